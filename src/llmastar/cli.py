@@ -1,0 +1,192 @@
+"""The `llmastar` command line. Only this module turns domain errors into messages and exit codes.
+
+Exit codes (a stable contract): 0 a path was found; 2 bad input (bad flag, bad map, start or goal off
+the map or blocked); 3 no path exists; 4 a budget ran out before a path was found.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from llmastar.errors import InputError, LlmastarError
+from llmastar.grid.builtin import PAPER_MAPS
+from llmastar.grid.core import Cell
+from llmastar.grid.load import load_map
+from llmastar.search.budget import Budget
+from llmastar.search.motion import MotionModel
+from llmastar.search.planners import PLANNER_HELP, PLANNERS, get_planner
+from llmastar.search.problem import Problem
+from llmastar.search.result import Result, Status
+
+EXIT_FOUND, EXIT_BAD_INPUT, EXIT_NO_PATH, EXIT_BUDGET = 0, 2, 3, 4
+FIGURE_SUFFIXES = (".png", ".svg", ".pdf")
+
+app = typer.Typer(help="LLM-advised A* path planning on occupancy grids.", no_args_is_help=True,
+                  add_completion=False, pretty_exceptions_enable=False)
+bench_app = typer.Typer(help="Benchmark suites.", no_args_is_help=True)
+app.add_typer(bench_app, name="bench")
+
+
+def _fail(message: str, code: int = EXIT_BAD_INPUT) -> None:
+    typer.echo(f"error: {message}", err=True)
+    raise typer.Exit(code)
+
+
+@contextmanager
+def user_errors() -> Iterator[None]:
+    """Turn a domain error into one sentence on stderr and exit code 2."""
+    try:
+        yield
+    except LlmastarError as error:
+        _fail(str(error))
+
+
+def parse_cell(text: str, what: str) -> Cell:
+    parts = text.replace(" ", "").split(",")
+    if len(parts) != 2 or not all(p.lstrip("-").isdigit() for p in parts):
+        raise InputError(f"{what} must be 'I,J' (row, column), for example 3,4; got '{text}'.")
+    return int(parts[0]), int(parts[1])
+
+
+def exit_code(status: Status) -> int:
+    if status is Status.FOUND:
+        return EXIT_FOUND
+    if status is Status.NO_PATH:
+        return EXIT_NO_PATH
+    if status.is_budget:
+        return EXIT_BUDGET
+    return EXIT_BAD_INPUT
+
+
+STATUS_SENTENCES: dict[Status, Callable[[Problem], str]] = {
+    Status.NO_PATH: lambda p: f"no path exists from {p.start} to {p.goal} on this map.",
+    Status.START_OFF_MAP: lambda p: f"the start {p.start} is off the {p.grid.height}x{p.grid.width} map.",
+    Status.GOAL_OFF_MAP: lambda p: f"the goal {p.goal} is off the {p.grid.height}x{p.grid.width} map.",
+    Status.START_BLOCKED: lambda p: f"the start {p.start} is on an obstacle.",
+    Status.GOAL_BLOCKED: lambda p: f"the goal {p.goal} is on an obstacle.",
+    Status.BUDGET_EXPANSIONS: lambda p: "the expansion budget ran out before a path was found.",
+    Status.BUDGET_SECONDS: lambda p: "the time budget ran out before a path was found.",
+}
+
+
+@app.command("maps")
+def maps_command(as_json: Annotated[bool, typer.Option("--json", help="One JSON list on stdout.")] = False) -> None:
+    """List the built-in maps with their size, start and goal (row, column)."""
+    rows = []
+    for name, paper_map in PAPER_MAPS.items():
+        grid = paper_map.grid()
+        rows.append({"name": name, "height": grid.height, "width": grid.width,
+                     "start": list(paper_map.start), "goal": list(paper_map.goal),
+                     "free_cells": grid.free_count()})
+    if as_json:
+        typer.echo(json.dumps(rows))
+        return
+    typer.echo(f"{'name':<16} {'size':>7}  {'start':>9}  {'goal':>9}  {'free':>5}")
+    for row in rows:
+        size = f"{row['height']}x{row['width']}"
+        start, goal = ",".join(map(str, row["start"])), ",".join(map(str, row["goal"]))
+        typer.echo(f"{row['name']:<16} {size:>7}  {start:>9}  {goal:>9}  {row['free_cells']:>5}")
+
+
+@app.command("plan")
+def plan_command(
+    map_spec: Annotated[str, typer.Option("--map", help="A built-in map name or a map file (.txt, .map, .yaml, image).")],
+    start: Annotated[Optional[str], typer.Option(help="Start cell 'I,J' (row, column); built-in maps have one.")] = None,
+    goal: Annotated[Optional[str], typer.Option(help="Goal cell 'I,J' (row, column); built-in maps have one.")] = None,
+    planner: Annotated[str, typer.Option(help="; ".join(f"{k}: {v}" for k, v in PLANNER_HELP.items()))] = "astar",
+    ranking: Annotated[str, typer.Option(help="For astar: 'textbook' or 'seed' (the authors' ranking, corner cutting on).")] = "textbook",
+    weight: Annotated[float, typer.Option(help="For wastar: the heuristic weight.")] = 2.0,
+    connectivity: Annotated[int, typer.Option(help="8 or 4 neighbours.")] = 8,
+    corner_cutting: Annotated[bool, typer.Option(help="Let a diagonal pass a blocked corner.")] = False,
+    cost: Annotated[str, typer.Option(help="'octile' (diagonal sqrt 2) or 'manhattan' (diagonal 2, the paper's).")] = "octile",
+    max_expansions: Annotated[Optional[int], typer.Option(min=1, help="Stop after this many expansions.")] = None,
+    max_seconds: Annotated[Optional[float], typer.Option(min=0.0, help="Stop after this many seconds of search.")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object on stdout.")] = False,
+    figure: Annotated[Optional[Path], typer.Option(help="Write a figure (.png, .svg or .pdf).")] = None,
+    show: Annotated[bool, typer.Option(help="Draw the map, search and path as text.")] = False,
+    unknown_free: Annotated[bool, typer.Option(help="ROS maps: plan through unknown cells.")] = False,
+    image_threshold: Annotated[int, typer.Option(help="Image maps: gray level (0-255) at or above which a pixel is free.")] = 128,
+) -> None:
+    """Plan one path and report the paper's metrics."""
+    from llmastar.report import result_record
+
+    with user_errors():
+        if figure is not None and figure.suffix.lower() not in FIGURE_SUFFIXES:
+            raise InputError(f"the figure must end in {', '.join(FIGURE_SUFFIXES)}, not '{figure.suffix}'.")
+        if connectivity not in (4, 8):
+            raise InputError(f"--connectivity must be 4 or 8, not {connectivity}.")
+        if cost not in ("octile", "manhattan"):
+            raise InputError(f"--cost must be 'octile' or 'manhattan', not '{cost}'.")
+        spec = load_map(map_spec, unknown_is_free=unknown_free, image_threshold=image_threshold)
+        start_cell = parse_cell(start, "--start") if start else spec.start
+        goal_cell = parse_cell(goal, "--goal") if goal else spec.goal
+        if start_cell is None or goal_cell is None:
+            raise InputError(f"{map_spec} has no built-in start and goal; give --start I,J and --goal I,J.")
+        chosen = get_planner(planner, ranking=ranking, weight=weight)
+        motion = MotionModel(connectivity=connectivity, corner_cutting=corner_cutting or ranking == "seed",  # type: ignore[arg-type]
+                             cost=cost)  # type: ignore[arg-type]
+        problem = Problem(spec.grid, start_cell, goal_cell, motion)
+    result = chosen.plan(problem, Budget(max_expansions, max_seconds), trace=figure is not None or show)
+    record = result_record(result, problem, spec.grid.name)
+    if as_json:
+        typer.echo(json.dumps(record))
+    else:
+        _print_summary(record)
+    if show:
+        from llmastar.viz import render_text
+
+        typer.echo(render_text(problem.grid, problem.start, problem.goal, result, color=sys.stdout.isatty()))
+    if figure is not None:
+        _write_figure(problem, result, spec.grid.name, figure)
+    if not result.found:
+        _fail(STATUS_SENTENCES[result.status](problem), exit_code(result.status))
+
+
+def _print_summary(record: dict) -> None:
+    typer.echo(f"{record['planner']} on {record['map']}: {record['status']}")
+    if record["found"]:
+        typer.echo(f"  path length {record['path_length']} cells, {record['moves']} moves, cost {record['cost']:.4f}, "
+                   f"MDT {record['mdt']}")
+    typer.echo(f"  search complexity {record['search_complexity']} (open {record['open_size']} + closed "
+               f"{record['closed_size']}), {record['expanded']} expanded, {record['search_s'] * 1e3:.3f} ms search")
+
+
+def _write_figure(problem: Problem, result: Result, map_name: str, figure: Path) -> None:
+    from llmastar import metrics
+    from llmastar.viz import draw, save_figure
+
+    title = (f"{result.planner} on {map_name}: {metrics.path_length(result.path)} cells, "
+             f"MDT {metrics.mdt(result.path, problem.start, problem.goal)}, "
+             f"search complexity {metrics.search_complexity(result)}")
+    try:
+        save_figure(draw(problem.grid, problem.start, problem.goal, result, title), figure)
+    except OSError as error:
+        _fail(f"cannot write the figure {figure} ({error.strerror or error}).")
+
+
+@bench_app.command("paper")
+def bench_paper_command(
+    out: Annotated[Path, typer.Option(help="Folder for the results, table and figures.")] = Path("results/paper"),
+    figures: Annotated[bool, typer.Option(help="Draw a figure per map and planner.")] = True,
+) -> None:
+    """The paper's nine maps with the classical planners: a table beside the paper's numbers, and figures."""
+    from llmastar.bench.paper import run_paper_suite
+
+    with user_errors():
+        summary = run_paper_suite(out, figures=figures, echo=typer.echo)
+    typer.echo(summary)
+
+
+def main() -> None:
+    app()
+
+
+if __name__ == "__main__":
+    main()

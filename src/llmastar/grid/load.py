@@ -1,0 +1,49 @@
+"""One entry point from a name or a file to a map: built-in names first, then files by suffix."""
+
+from __future__ import annotations
+
+import difflib
+from dataclasses import dataclass
+from pathlib import Path
+
+from llmastar.errors import MapFormatError
+from llmastar.grid.builtin import PAPER_MAPS
+from llmastar.grid.core import Cell, Grid
+from llmastar.grid.image import IMAGE_SUFFIXES, load_image
+from llmastar.grid.movingai import load_movingai
+from llmastar.grid.ros import load_ros
+from llmastar.grid.text import load_text
+
+
+@dataclass(frozen=True)
+class MapSpec:
+    """A grid plus the start and goal that come with it (built-in maps have them; files do not)."""
+
+    grid: Grid
+    start: Cell | None = None
+    goal: Cell | None = None
+
+
+FILE_KINDS = "text (.txt), MovingAI (.map), ROS map_server (.yaml) or an image (.png, .pgm, ...)"
+
+
+def load_map(spec: str, unknown_is_free: bool = False, image_threshold: int = 128) -> MapSpec:
+    """Resolve a built-in map name or a map file; raise MapFormatError with one sentence otherwise."""
+    builtin = PAPER_MAPS.get(spec.lower())
+    if builtin is not None:
+        return MapSpec(builtin.grid(), builtin.start, builtin.goal)
+    path = Path(spec)
+    if not path.exists():
+        close = difflib.get_close_matches(spec.lower(), list(PAPER_MAPS), n=1)
+        hint = f"; did you mean '{close[0]}'?" if close else f"; built-in maps are {', '.join(PAPER_MAPS)}."
+        raise MapFormatError(f"{spec}: no built-in map has this name and no such file exists{hint}")
+    suffix = path.suffix.lower()
+    if suffix == ".txt":
+        return MapSpec(load_text(path))
+    if suffix == ".map":
+        return MapSpec(load_movingai(path))
+    if suffix in (".yaml", ".yml"):
+        return MapSpec(load_ros(path, unknown_is_free=unknown_is_free))
+    if suffix in IMAGE_SUFFIXES:
+        return MapSpec(load_image(path, threshold=image_threshold))
+    raise MapFormatError(f"{path}: unknown map format '{suffix or 'no suffix'}'; use {FILE_KINDS}.")

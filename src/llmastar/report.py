@@ -1,0 +1,43 @@
+"""The flat record of one plan: what `plan --json` prints and what tables are built from."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+from llmastar import metrics
+from llmastar.search.problem import Problem
+from llmastar.search.result import Result
+
+
+def result_record(result: Result, problem: Problem, map_name: str) -> dict[str, Any]:
+    """A JSON-ready dict; the keys are a contract other tools parse, so only ever add to them."""
+    stats = result.stats
+    return {
+        "planner": result.planner,
+        "map": map_name,
+        "start": list(problem.start),
+        "goal": list(problem.goal),
+        "status": result.status.value,
+        "found": result.found,
+        "path": [list(cell) for cell in result.path],
+        "path_length": metrics.path_length(result.path),
+        "moves": metrics.moves(result.path),
+        "cost": round(result.cost, 9) if math.isfinite(result.cost) else None,
+        "octile_cost": round(metrics.octile_cost(result.path), 9),
+        "mdt": metrics.mdt(result.path, problem.start, problem.goal),
+        "search_complexity": metrics.search_complexity(result),
+        "expanded": stats.expanded,
+        "open_size": stats.open_size,
+        "closed_size": stats.closed_size,
+        "llm_calls": stats.llm_calls,
+        "prompt_tokens": stats.prompt_tokens,
+        "completion_tokens": stats.completion_tokens,
+        "search_s": stats.search_s,
+        "wall_s": stats.wall_s,
+        "motion": {
+            "connectivity": problem.motion.connectivity,
+            "corner_cutting": problem.motion.corner_cutting,
+            "cost": problem.motion.cost,
+        },
+    }

@@ -1,0 +1,79 @@
+"""Motion models: which moves exist between cells, what they cost, and the matching heuristic."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from llmastar.grid.core import Cell, Grid
+
+#: The eight moves in the order the authors' code tried them (N, S, W, E, NW, NE, SW, SE);
+#: the order matters for reproducing their tie-breaking, so every planner uses it.
+MOVES_8: tuple[Cell, ...] = ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1, 1))
+MOVES_4: tuple[Cell, ...] = MOVES_8[:4]
+
+CostName = Literal["octile", "manhattan"]
+
+
+@dataclass(frozen=True)
+class MotionModel:
+    """8-connected, no corner cutting, octile cost by default.
+
+    corner_cutting=True lets a diagonal pass a blocked corner as long as one of the two orthogonal
+    neighbours is free (it never squeezes between two diagonal obstacles). cost="manhattan" charges a
+    diagonal 2 and uses the Manhattan heuristic, the paper's setting.
+    """
+
+    connectivity: Literal[4, 8] = 8
+    corner_cutting: bool = False
+    cost: CostName = "octile"
+
+    def __post_init__(self) -> None:
+        if self.connectivity not in (4, 8):
+            raise ValueError(f"connectivity must be 4 or 8, not {self.connectivity}")
+        if self.cost not in ("octile", "manhattan"):
+            raise ValueError(f"cost must be 'octile' or 'manhattan', not {self.cost!r}")
+
+    @property
+    def moves(self) -> tuple[Cell, ...]:
+        return MOVES_8 if self.connectivity == 8 else MOVES_4
+
+    @property
+    def diagonal_cost(self) -> float:
+        return math.sqrt(2.0) if self.cost == "octile" else 2.0
+
+    @property
+    def heuristic_code(self) -> int:
+        """0 octile, 1 Manhattan: what the compiled kernel understands."""
+        return 1 if self.cost == "manhattan" or self.connectivity == 4 else 0
+
+    def step_cost(self, move: Cell) -> float:
+        return self.diagonal_cost if move[0] and move[1] else 1.0
+
+    def heuristic(self, cell: Cell, goal: Cell) -> float:
+        di, dj = abs(cell[0] - goal[0]), abs(cell[1] - goal[1])
+        if self.heuristic_code == 1:
+            return float(di + dj)
+        return max(di, dj) + (math.sqrt(2.0) - 1.0) * min(di, dj)
+
+    def is_valid_move(self, grid: Grid, cell: Cell, move: Cell) -> bool:
+        """Whether moving from a free `cell` by `move` is allowed on `grid` under this model."""
+        if move not in self.moves:
+            return False
+        target = (cell[0] + move[0], cell[1] + move[1])
+        if not grid.is_free(target):
+            return False
+        if move[0] and move[1]:
+            side_a = grid.is_free((cell[0] + move[0], cell[1]))
+            side_b = grid.is_free((cell[0], cell[1] + move[1]))
+            return (side_a or side_b) if self.corner_cutting else (side_a and side_b)
+        return True
+
+    def neighbours(self, grid: Grid, cell: Cell) -> list[Cell]:
+        return [(cell[0] + m[0], cell[1] + m[1]) for m in self.moves if self.is_valid_move(grid, cell, m)]
+
+    def moves_array(self) -> np.ndarray:
+        return np.array(self.moves, dtype=np.int64)

@@ -1,0 +1,73 @@
+"""The Planner protocol and the registry of planners selectable by name."""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Protocol
+
+from llmastar.errors import InputError
+from llmastar.search.best_first import Ranking, run_best_first
+from llmastar.search.budget import Budget
+from llmastar.search.problem import Problem
+from llmastar.search.result import Result
+
+
+class Planner(Protocol):
+    name: str
+
+    def plan(self, problem: Problem, budget: Budget = Budget(), trace: bool = False) -> Result: ...
+
+
+@dataclass(frozen=True)
+class BestFirstPlanner:
+    """A classical planner: a name and a ranking of open cells on the shared kernel."""
+
+    name: str
+    ranking: Ranking
+
+    def plan(self, problem: Problem, budget: Budget = Budget(), trace: bool = False) -> Result:
+        return run_best_first(self.name, problem, self.ranking, budget, trace)
+
+
+PlannerFactory = Callable[..., Planner]
+
+
+def _astar(ranking: str = "textbook", **_: object) -> Planner:
+    if ranking == "seed":
+        return BestFirstPlanner("astar-seed", Ranking(seed=True))
+    if ranking != "textbook":
+        raise InputError(f"unknown ranking '{ranking}'; use 'textbook' or 'seed'.")
+    return BestFirstPlanner("astar", Ranking())
+
+
+def _wastar(weight: float = 2.0, **_: object) -> Planner:
+    if not weight >= 1.0:
+        raise InputError(f"the weighted A* weight must be at least 1, not {weight}.")
+    return BestFirstPlanner("wastar", Ranking(h_weight=weight))
+
+
+PLANNERS: dict[str, PlannerFactory] = {
+    "astar": _astar,
+    "dijkstra": lambda **_: BestFirstPlanner("dijkstra", Ranking(h_weight=0.0)),
+    "wastar": _wastar,
+    "gbfs": lambda **_: BestFirstPlanner("gbfs", Ranking(g_weight=0.0)),
+}
+
+PLANNER_HELP: dict[str, str] = {
+    "astar": "textbook A* (g + h); --ranking seed ranks open cells as the authors' code did",
+    "dijkstra": "uniform-cost search (A* with a zero heuristic)",
+    "wastar": "weighted A* (g + w*h), at most w times the optimal cost; --weight, default 2",
+    "gbfs": "greedy best-first search (h only); fast, not optimal",
+}
+
+
+def get_planner(name: str, **options: object) -> Planner:
+    """Build a planner by name; unknown names get a 'did you mean' hint."""
+    factory = PLANNERS.get(name)
+    if factory is None:
+        close = difflib.get_close_matches(name, list(PLANNERS), n=1)
+        hint = f"did you mean '{close[0]}'?" if close else f"choose one of {', '.join(PLANNERS)}."
+        raise InputError(f"unknown planner '{name}'; {hint}")
+    return factory(**options)

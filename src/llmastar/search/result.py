@@ -1,0 +1,68 @@
+"""The Result every planner returns: a status, a path and the statistics metrics are made from."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import Enum
+
+import numpy as np
+
+from llmastar.grid.core import Cell
+
+
+class Status(str, Enum):
+    """Expected outcomes are statuses, never exceptions."""
+
+    FOUND = "found"
+    NO_PATH = "no_path"
+    START_OFF_MAP = "start_off_map"
+    GOAL_OFF_MAP = "goal_off_map"
+    START_BLOCKED = "start_blocked"
+    GOAL_BLOCKED = "goal_blocked"
+    BUDGET_EXPANSIONS = "budget_expansions"
+    BUDGET_SECONDS = "budget_seconds"
+
+    @property
+    def is_invalid_query(self) -> bool:
+        return self in (Status.START_OFF_MAP, Status.GOAL_OFF_MAP, Status.START_BLOCKED, Status.GOAL_BLOCKED)
+
+    @property
+    def is_budget(self) -> bool:
+        return self in (Status.BUDGET_EXPANSIONS, Status.BUDGET_SECONDS)
+
+
+@dataclass(frozen=True)
+class SearchStats:
+    expanded: int = 0
+    open_size: int = 0
+    closed_size: int = 0
+    search_s: float = 0.0
+    wall_s: float = 0.0
+    llm_calls: int = 0
+    prompt_tokens: int = 0
+    completion_tokens: int = 0
+    #: Distinct cells accessed, for walkers without an open list (greedy, RL); None for A*-family search.
+    accessed: int | None = None
+
+
+@dataclass(frozen=True, eq=False)
+class Trace:
+    """What the search touched: expansion order (k, 2) and the open/closed masks when it ended."""
+
+    expansion_order: np.ndarray
+    open_mask: np.ndarray
+    closed_mask: np.ndarray
+
+
+@dataclass(frozen=True)
+class Result:
+    planner: str
+    status: Status
+    path: tuple[Cell, ...] = ()
+    cost: float = float("inf")
+    stats: SearchStats = field(default_factory=SearchStats)
+    trace: Trace | None = None
+
+    @property
+    def found(self) -> bool:
+        return self.status is Status.FOUND

@@ -1,0 +1,105 @@
+"""Figures in the paper's style, and a small text rendering for terminals.
+
+Free cells white, obstacles black, searched cells green (closed darker, still-open lighter), the path
+coloured from blue at the start to red at the goal, the start pink and the goal yellow.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.colors import LinearSegmentedColormap  # noqa: E402
+from matplotlib.patches import Patch  # noqa: E402
+
+from llmastar.grid.core import Cell, Grid  # noqa: E402
+from llmastar.search.result import Result  # noqa: E402
+
+FREE = (1.0, 1.0, 1.0)
+OBSTACLE = (0.0, 0.0, 0.0)
+CLOSED = (0.30, 0.69, 0.31)
+OPEN = (0.70, 0.88, 0.65)
+START = (1.0, 0.41, 0.71)
+GOAL = (1.0, 0.84, 0.0)
+PATH_CMAP = LinearSegmentedColormap.from_list("start_to_goal", [(0.1, 0.3, 1.0), (0.9, 0.1, 0.1)])
+
+
+def _base_image(grid: Grid, result: Result | None) -> np.ndarray:
+    image = np.empty(grid.shape + (3,))
+    image[:] = FREE
+    image[~grid.free] = OBSTACLE
+    if result is not None and result.trace is not None:
+        image[result.trace.open_mask] = OPEN
+        image[result.trace.closed_mask] = CLOSED
+    return image
+
+
+def draw(grid: Grid, start: Cell, goal: Cell, result: Result | None = None, title: str | None = None,
+         ax: plt.Axes | None = None) -> plt.Figure:
+    """Draw one map with its search and path; returns the figure (new unless `ax` is given)."""
+    if ax is None:
+        side = 6.0
+        aspect = grid.height / grid.width
+        fig, ax = plt.subplots(figsize=(side, max(side * aspect, 2.0)), dpi=150)
+    else:
+        fig = ax.figure
+    image = _base_image(grid, result)
+    path: Sequence[Cell] = result.path if result is not None else ()
+    for k, (i, j) in enumerate(path):
+        image[i, j] = PATH_CMAP(k / max(len(path) - 1, 1))[:3]
+    image[start] = START
+    image[goal] = GOAL
+    ax.imshow(image, interpolation="nearest", origin="upper")
+    if max(grid.shape) <= 64:
+        ax.set_xticks(np.arange(-0.5, grid.width, 1), minor=True)
+        ax.set_yticks(np.arange(-0.5, grid.height, 1), minor=True)
+        ax.grid(which="minor", color=(0.75, 0.75, 0.75), linewidth=0.4)
+        ax.tick_params(which="minor", length=0)
+    if len(path) > 1:
+        ys, xs = zip(*path)
+        ax.plot(xs, ys, color=(0.15, 0.15, 0.15), linewidth=0.8, alpha=0.6)
+    ax.set_xlabel("column j")
+    ax.set_ylabel("row i")
+    if title:
+        ax.set_title(title, fontsize=9)
+    handles = [Patch(color=START, label="start"), Patch(color=GOAL, label="goal"),
+               Patch(facecolor=FREE, edgecolor="0.6", label="free"), Patch(color=OBSTACLE, label="obstacle")]
+    if result is not None and result.trace is not None:
+        handles += [Patch(color=CLOSED, label="searched (closed)"), Patch(color=OPEN, label="searched (open)")]
+    if path:
+        handles.append(Patch(color=PATH_CMAP(0.5), label="path (blue to red)"))
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False)
+    fig.tight_layout()
+    return fig
+
+
+def save_figure(fig: plt.Figure, path: Path) -> None:
+    """PNG, SVG or PDF, chosen by the file's suffix."""
+    fig.savefig(path, bbox_inches="tight")
+    plt.close(fig)
+
+
+ANSI = {"#": "\x1b[40m", "*": "\x1b[44m", "+": "\x1b[42m", "o": "\x1b[102m", "S": "\x1b[45m", "G": "\x1b[43m"}
+
+
+def render_text(grid: Grid, start: Cell, goal: Cell, result: Result | None = None, color: bool = False) -> str:
+    """One character a cell: '#' obstacle, '.' free, '+' closed, 'o' open, '*' path, 'S' start, 'G' goal."""
+    chars = np.where(grid.free, ".", "#").astype("<U1")
+    if result is not None and result.trace is not None:
+        chars[result.trace.open_mask] = "o"
+        chars[result.trace.closed_mask] = "+"
+    for i, j in result.path if result is not None else ():
+        chars[i, j] = "*"
+    chars[start] = "S"
+    chars[goal] = "G"
+    if not color:
+        return "\n".join("".join(row) for row in chars)
+    lines = []
+    for row in chars:
+        lines.append("".join(f"{ANSI[c]}{c}\x1b[0m" if c in ANSI else c for c in row))
+    return "\n".join(lines)
