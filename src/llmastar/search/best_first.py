@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import threading
 import time
 from dataclasses import dataclass
 
 import numpy as np
 
+from llmastar.grid.core import Grid
 from llmastar.search import kernel
 from llmastar.search.budget import Budget
 from llmastar.search.problem import Problem
@@ -25,19 +27,40 @@ class Ranking:
     seed: bool = False
 
 
+_local = threading.local()
+
+
+def _workspace(n_cells: int) -> kernel.Workspace:
+    """One workspace per thread and map size, so repeated queries allocate nothing."""
+    cache: dict[int, kernel.Workspace] = getattr(_local, "workspaces", None) or {}
+    _local.workspaces = cache
+    workspace = cache.get(n_cells)
+    if workspace is None:
+        if len(cache) >= 4:
+            cache.clear()
+        workspace = cache[n_cells] = kernel.Workspace(n_cells, 8)
+    return workspace
+
+
+def _free_bytes(grid: Grid) -> np.ndarray:
+    """The grid as the uint8 array the kernel reads, converted once per grid."""
+    cached = grid.__dict__.get("_free_uint8")
+    if cached is None:
+        cached = np.ascontiguousarray(grid.free, dtype=np.uint8)
+        grid.__dict__["_free_uint8"] = cached
+    return cached
+
+
 _warm = False
 
 
 def _warm_up() -> None:
     """Load the cached machine code on a 1x1 grid so the first real query's timing excludes it."""
     global _warm
-    if _warm:
-        return
-    from llmastar.grid.core import Grid
-
-    _warm = True
-    tiny = Problem(Grid(np.ones((1, 1), dtype=bool), "warm-up"), (0, 0), (0, 0))
-    run_best_first("warm-up", tiny, Ranking(), Budget(max_seconds=1.0))
+    if not _warm:
+        _warm = True
+        tiny = Problem(Grid(np.ones((1, 1), dtype=bool), "warm-up"), (0, 0), (0, 0))
+        run_best_first("warm-up", tiny, Ranking(), Budget(max_seconds=1.0))
 
 
 def run_best_first(name: str, problem: Problem, ranking: Ranking, budget: Budget = Budget(),
@@ -48,34 +71,26 @@ def run_best_first(name: str, problem: Problem, ranking: Ranking, budget: Budget
         return Result(name, invalid, stats=SearchStats(wall_s=time.perf_counter() - wall_start))
     _warm_up()
     grid, motion = problem.grid, problem.motion
-    free = np.ascontiguousarray(grid.free, dtype=np.uint8)
+    free = _free_bytes(grid)
     width = grid.width
-    n_cells = grid.height * width
+    ws = _workspace(grid.height * width)
     start = problem.start[0] * width + problem.start[1]
     goal = problem.goal[0] * width + problem.goal[1]
-    g = np.full(n_cells, np.inf)
-    parent = np.empty(n_cells, dtype=np.int64)
-    state = np.zeros(n_cells, dtype=np.uint8)
-    order = np.empty(n_cells, dtype=np.int64)
-    capacity = len(motion.moves) * n_cells + 1
-    k1, k2 = np.empty(capacity), np.empty(capacity)
-    cells = np.empty(capacity, dtype=np.int64)
-    counters = np.zeros(4, dtype=np.int64)
     moves = motion.moves_array()
     h_code = motion.heuristic_code
     corner_cutting = motion.corner_cutting or ranking.seed
+    counters = ws.counters
 
     search_start = time.perf_counter()
-    kernel.start_search(free, start, goal, h_code, ranking.g_weight, ranking.h_weight, ranking.seed,
-                        g, parent, state, k1, k2, cells, counters)
-    expansion_cap = budget.max_expansions if budget.max_expansions is not None else n_cells + 1
+    kernel.start_search(start, goal, width, h_code, ranking.h_weight, ranking.seed,
+                        ws.g, ws.parent, ws.state, ws.touched, ws.heap, counters)
+    expansion_cap = budget.max_expansions if budget.max_expansions is not None else ws.n_cells + 1
     deadline = None if budget.max_seconds is None else search_start + budget.max_seconds
-    status = Status.NO_PATH
     while True:
         limit = expansion_cap if deadline is None else min(expansion_cap, int(counters[kernel.EXPANDED]) + CHUNK)
         code = kernel.advance(free, start, goal, moves, corner_cutting, motion.diagonal_cost, h_code,
-                              ranking.g_weight, ranking.h_weight, ranking.seed, limit,
-                              g, parent, state, order, k1, k2, cells, counters)
+                              ranking.g_weight, ranking.h_weight, ranking.seed, limit, ws.g, ws.parent,
+                              ws.state, ws.order, ws.touched, ws.heap, ws.stack, counters, ws.current_f)
         if code == kernel.FOUND:
             status = Status.FOUND
             break
@@ -93,20 +108,24 @@ def run_best_first(name: str, problem: Problem, ranking: Ranking, budget: Budget
     path: tuple[tuple[int, int], ...] = ()
     cost = float("inf")
     if status is Status.FOUND:
-        flat = kernel.trace_path(parent, start, goal)
-        path = tuple((int(c) // width, int(c) % width) for c in flat)
-        cost = float(g[goal])
+        flat = kernel.trace_path(ws.parent, start, goal)
+        path = tuple(zip((flat // width).tolist(), (flat % width).tolist()))
+        cost = float(ws.g[goal])
     expanded = int(counters[kernel.EXPANDED])
-    open_size = int(np.count_nonzero(state == kernel.OPEN))
-    closed_size = int(np.count_nonzero(state == kernel.CLOSED))
-    search_trace = None
-    if trace:
-        expanded_cells = order[:expanded]
-        search_trace = Trace(
-            expansion_order=np.stack([expanded_cells // width, expanded_cells % width], axis=1),
-            open_mask=(state == kernel.OPEN).reshape(grid.shape),
-            closed_mask=(state == kernel.CLOSED).reshape(grid.shape),
-        )
-    stats = SearchStats(expanded=expanded, open_size=open_size, closed_size=closed_size,
+    touched = int(counters[kernel.TOUCHED])
+    search_trace = _trace(ws, grid, expanded, touched) if trace else None
+    stats = SearchStats(expanded=expanded, open_size=touched - expanded, closed_size=expanded,
                         search_s=search_s, wall_s=time.perf_counter() - wall_start)
     return Result(name, status, path, cost, stats, search_trace)
+
+
+def _trace(ws: kernel.Workspace, grid: Grid, expanded: int, touched: int) -> Trace:
+    width = grid.width
+    order = ws.order[:expanded].copy()
+    closed_mask = np.zeros(grid.height * width, dtype=bool)
+    closed_mask[order] = True
+    open_mask = np.zeros(grid.height * width, dtype=bool)
+    open_mask[ws.touched[:touched]] = True
+    open_mask &= ~closed_mask
+    return Trace(expansion_order=np.stack([order // width, order % width], axis=1),
+                 open_mask=open_mask.reshape(grid.shape), closed_mask=closed_mask.reshape(grid.shape))

@@ -2,9 +2,16 @@
 
 One loop covers A* (g + h), Dijkstra (h weight 0), weighted A* (g + w*h), greedy best-first
 (g weight 0) and the authors' ranking (|h(start) - h(n)| + h(n), Manhattan h, first-in first-out
-ties). It is resumable: all state lives in arrays owned by the caller, so a time budget can be
-checked between chunks without compiling a clock into the loop. numba caches the machine code on
-disk, so compilation is paid once per installation, not once per command.
+ties). Choices that make it fast, each measured in BENCHMARKS.md:
+- all state lives in a Workspace the caller reuses, so a query touches only the cells it searches
+  (no per-query allocation of map-sized arrays, no page faults) and is reset in time proportional to
+  what it touched;
+- the heap stores (key, tie, cell) rows side by side, one cache line per entry;
+- for plain A* a cell whose f equals the f just popped goes on a stack instead of the heap: with a
+  consistent heuristic nothing on the heap is smaller, so this keeps A*'s order and skips most heap work
+  in open space;
+- it is resumable, so a time budget can be checked between chunks without a clock in the loop.
+numba caches the machine code on disk: compilation is paid once per installation, not per command.
 """
 
 from __future__ import annotations
@@ -13,11 +20,33 @@ import numpy as np
 from numba import njit
 
 UNSEEN, OPEN, CLOSED = 0, 1, 2
-RUNNING, FOUND, EXHAUSTED, OUT_OF_EXPANSIONS = 0, 1, 2, 3
+RUNNING, FOUND, EXHAUSTED = 0, 1, 2
 # counters[...] slots
-HEAP_SIZE, EXPANDED, PUSHES, STATUS = 0, 1, 2, 3
+HEAP_SIZE, EXPANDED, PUSHES, TOUCHED, STACK_SIZE = 0, 1, 2, 3, 4
+N_COUNTERS = 5
 
-SQRT2_MINUS_1 = np.sqrt(2.0) - 1.0
+SQRT2 = np.sqrt(2.0)
+#: Keys this close to the current f count as equal: sums of sqrt(2) steps differ from the heuristic
+#: only by rounding, far below any real difference between two octile costs (about 1e-4 at 512x512).
+TIE_EPSILON = 1e-9
+SQRT2_MINUS_1 = SQRT2 - 1.0
+
+
+class Workspace:
+    """Reusable search arrays for one map size; `touched` lists the cells to reset next time."""
+
+    def __init__(self, n_cells: int, n_moves: int) -> None:
+        self.n_cells = n_cells
+        self.g = np.full(n_cells, np.inf)
+        self.parent = np.empty(n_cells, dtype=np.int64)
+        self.state = np.zeros(n_cells, dtype=np.uint8)
+        self.order = np.empty(n_cells, dtype=np.int64)
+        self.touched = np.empty(n_cells, dtype=np.int64)
+        capacity = n_moves * n_cells + 1  # each expansion pushes at most n_moves entries
+        self.heap = np.empty((capacity, 3))
+        self.stack = np.empty(capacity, dtype=np.int64)
+        self.counters = np.zeros(N_COUNTERS, dtype=np.int64)
+        self.current_f = np.zeros(1)
 
 
 @njit(cache=True, nogil=True, inline="always")
@@ -32,88 +61,115 @@ def _heuristic(i: int, j: int, gi: int, gj: int, h_code: int) -> float:
 
 
 @njit(cache=True, nogil=True, inline="always")
-def _less(k1: np.ndarray, k2: np.ndarray, a: int, b: int) -> bool:
-    return k1[a] < k1[b] or (k1[a] == k1[b] and k2[a] < k2[b])
+def _less(heap: np.ndarray, a: int, b: int) -> bool:
+    return heap[a, 0] < heap[b, 0] or (heap[a, 0] == heap[b, 0] and heap[a, 1] < heap[b, 1])
+
+
+@njit(cache=True, nogil=True, inline="always")
+def _swap(heap: np.ndarray, a: int, b: int) -> None:
+    for k in range(3):
+        tmp = heap[a, k]
+        heap[a, k] = heap[b, k]
+        heap[b, k] = tmp
 
 
 @njit(cache=True, nogil=True)
-def _push(k1, k2, cells, counters, key1, key2, cell) -> None:
-    pos = counters[HEAP_SIZE]
-    counters[HEAP_SIZE] = pos + 1
-    k1[pos] = key1
-    k2[pos] = key2
-    cells[pos] = cell
+def _push(heap, size, key, tie, cell) -> int:
+    """Insert an entry into a heap of `size` entries; returns the new size."""
+    pos = size
+    heap[pos, 0] = key
+    heap[pos, 1] = tie
+    heap[pos, 2] = cell
     while pos > 0:
         up = (pos - 1) >> 1
-        if not _less(k1, k2, pos, up):
+        if not _less(heap, pos, up):
             break
-        k1[pos], k1[up] = k1[up], k1[pos]
-        k2[pos], k2[up] = k2[up], k2[pos]
-        cells[pos], cells[up] = cells[up], cells[pos]
+        _swap(heap, pos, up)
         pos = up
+    return size + 1
 
 
 @njit(cache=True, nogil=True)
-def _pop(k1, k2, cells, counters) -> int:
-    top = cells[0]
-    last = counters[HEAP_SIZE] - 1
-    counters[HEAP_SIZE] = last
-    k1[0] = k1[last]
-    k2[0] = k2[last]
-    cells[0] = cells[last]
+def _pop(heap, size) -> int:
+    """Move the smallest entry to row `size - 1` (the caller reads it there) and restore the heap."""
+    last = size - 1
+    _swap(heap, 0, last)
     pos = 0
     while True:
         child = 2 * pos + 1
         if child >= last:
             break
-        if child + 1 < last and _less(k1, k2, child + 1, child):
+        if child + 1 < last and _less(heap, child + 1, child):
             child += 1
-        if not _less(k1, k2, child, pos):
+        if not _less(heap, child, pos):
             break
-        k1[pos], k1[child] = k1[child], k1[pos]
-        k2[pos], k2[child] = k2[child], k2[pos]
-        cells[pos], cells[child] = cells[child], cells[pos]
+        _swap(heap, pos, child)
         pos = child
-    return top
+    return last
 
 
 @njit(cache=True, nogil=True)
-def start_search(free, start, goal, h_code, g_weight, h_weight, seed_ranking, g, parent, state, k1, k2, cells, counters):
-    """Put the start on the open list."""
-    width = free.shape[1]
-    si, sj = start // width, start % width
-    gi, gj = goal // width, goal % width
+def start_search(start, goal, width, h_code, h_weight, seed_ranking, g, parent, state, touched, heap, counters):
+    """Reset what the previous search touched, then put the start on the open list."""
+    for k in range(counters[TOUCHED]):
+        cell = touched[k]
+        g[cell] = np.inf
+        state[cell] = UNSEEN
+    counters[:] = 0
     g[start] = 0.0
     parent[start] = start
     state[start] = OPEN
-    h = _heuristic(si, sj, gi, gj, h_code)
+    touched[0] = start
+    counters[TOUCHED] = 1
+    h = _heuristic(start // width, start % width, goal // width, goal % width, h_code)
     if seed_ranking:
-        _push(k1, k2, cells, counters, h, 0.0, start)
+        counters[HEAP_SIZE] = _push(heap, 0, h, 0.0, start)
     else:
-        _push(k1, k2, cells, counters, h_weight * h, h, start)
+        counters[HEAP_SIZE] = _push(heap, 0, h_weight * h, h, start)
     counters[PUSHES] = 1
 
 
 @njit(cache=True, nogil=True)
 def advance(free, start, goal, moves, corner_cutting, diag_cost, h_code, g_weight, h_weight, seed_ranking,
-            expansion_limit, g, parent, state, order, k1, k2, cells, counters) -> int:
-    """Expand cells until the goal is closed, the open list is empty or `expansion_limit` is reached."""
+            expansion_limit, g, parent, state, order, touched, heap, stack, counters, current_f) -> int:
+    """Expand cells until the goal is closed, the open list is empty or `expansion_limit` is reached.
+
+    Counters live in locals inside the loop (arrays could alias them, which would force a memory
+    round trip per access) and are written back on every exit.
+    """
     height, width = free.shape
     gi, gj = goal // width, goal % width
     h_start = _heuristic(start // width, start % width, gi, gj, 1)
+    use_stack = (not seed_ranking) and g_weight == 1.0 and h_weight == 1.0
     n_moves = moves.shape[0]
-    while counters[HEAP_SIZE] > 0:
-        if counters[EXPANDED] >= expansion_limit:
-            return RUNNING
-        cell = _pop(k1, k2, cells, counters)
+    heap_size = counters[HEAP_SIZE]
+    expanded = counters[EXPANDED]
+    pushes = counters[PUSHES]
+    n_touched = counters[TOUCHED]
+    stack_size = counters[STACK_SIZE]
+    f_now = current_f[0]
+    code = EXHAUSTED
+    while heap_size > 0 or stack_size > 0:
+        if expanded >= expansion_limit:
+            code = RUNNING
+            break
+        if stack_size > 0:
+            stack_size -= 1
+            cell = stack[stack_size]
+        else:
+            heap_size = _pop(heap, heap_size)
+            cell = int(heap[heap_size, 2])
+            f_now = heap[heap_size, 0]
         if state[cell] == CLOSED:
             continue  # a stale duplicate left behind by a cheaper re-push
         state[cell] = CLOSED
-        order[counters[EXPANDED]] = cell
-        counters[EXPANDED] += 1
+        order[expanded] = cell
+        expanded += 1
         if cell == goal:
-            return FOUND
+            code = FOUND
+            break
         ci, cj = cell // width, cell % width
+        g_cell = g[cell]
         for m in range(n_moves):
             di = moves[m, 0]
             dj = moves[m, 1]
@@ -132,10 +188,11 @@ def advance(free, start, goal, moves, corner_cutting, diag_cost, h_code, g_weigh
                     continue
                 step = diag_cost
             nb = ni * width + nj
-            if state[nb] == CLOSED:
+            seen = state[nb]
+            if seen == CLOSED:
                 continue
-            new_g = g[cell] + step
-            if state[nb] == OPEN:
+            new_g = g_cell + step
+            if seen == OPEN:
                 if seed_ranking or new_g >= g[nb]:
                     continue
                 g[nb] = new_g
@@ -146,14 +203,27 @@ def advance(free, start, goal, moves, corner_cutting, diag_cost, h_code, g_weigh
                 g[nb] = new_g
                 parent[nb] = cell
                 state[nb] = OPEN
-            counters[PUSHES] += 1
+                touched[n_touched] = nb
+                n_touched += 1
+            pushes += 1
             if seed_ranking:
                 h_man = _heuristic(ni, nj, gi, gj, 1)
-                _push(k1, k2, cells, counters, abs(h_start - h_man) + h_man, float(counters[PUSHES]), nb)
+                heap_size = _push(heap, heap_size, abs(h_start - h_man) + h_man, float(pushes), nb)
+                continue
+            h = _heuristic(ni, nj, gi, gj, h_code)
+            key = g_weight * new_g + h_weight * h
+            if use_stack and key <= f_now + TIE_EPSILON:
+                stack[stack_size] = nb
+                stack_size += 1
             else:
-                h = _heuristic(ni, nj, gi, gj, h_code)
-                _push(k1, k2, cells, counters, g_weight * new_g + h_weight * h, h, nb)
-    return EXHAUSTED
+                heap_size = _push(heap, heap_size, key, h, nb)
+    counters[HEAP_SIZE] = heap_size
+    counters[EXPANDED] = expanded
+    counters[PUSHES] = pushes
+    counters[TOUCHED] = n_touched
+    counters[STACK_SIZE] = stack_size
+    current_f[0] = f_now
+    return code
 
 
 @njit(cache=True, nogil=True)
