@@ -27,6 +27,16 @@ class MapSpec:
 FILE_KINDS = "text (.txt), MovingAI (.map), ROS map_server (.yaml) or an image (.png, .pgm, ...)"
 
 
+def _closest_builtin(name: str) -> str | None:
+    """The same layout at the nearest size when the layout is right, else the closest spelling."""
+    kind, _, size = name.rpartition("-")
+    same_kind = [m for m in PAPER_MAPS if m.rpartition("-")[0] == kind]
+    if same_kind and size.isdigit():
+        return min(same_kind, key=lambda m: abs(int(m.rpartition("-")[2]) - int(size)))
+    close = difflib.get_close_matches(name, list(PAPER_MAPS), n=1)
+    return close[0] if close else None
+
+
 def load_map(spec: str, unknown_is_free: bool = False, image_threshold: int = 128) -> MapSpec:
     """Resolve a built-in map name or a map file; raise MapFormatError with one sentence otherwise."""
     builtin = PAPER_MAPS.get(spec.lower())
@@ -34,8 +44,8 @@ def load_map(spec: str, unknown_is_free: bool = False, image_threshold: int = 12
         return MapSpec(builtin.grid(), builtin.start, builtin.goal)
     path = Path(spec)
     if not path.exists():
-        close = difflib.get_close_matches(spec.lower(), list(PAPER_MAPS), n=1)
-        hint = f"; did you mean '{close[0]}'?" if close else f"; built-in maps are {', '.join(PAPER_MAPS)}."
+        close = _closest_builtin(spec.lower())
+        hint = f"; did you mean '{close}'?" if close else f"; built-in maps are {', '.join(PAPER_MAPS)}."
         raise MapFormatError(f"{spec}: no built-in map has this name and no such file exists{hint}")
     suffix = path.suffix.lower()
     if suffix == ".txt":

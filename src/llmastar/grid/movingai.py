@@ -45,9 +45,12 @@ def parse_movingai(text: str, source: str) -> np.ndarray:
     if lines[3].strip().lower() != "map":
         raise MapFormatError(f"{source}: line 4 should be 'map' but is {lines[3][:40]!r}.")
     check_size(height, width, source)
-    rows = lines[4 : 4 + height]
-    if len(rows) < height:
-        raise MapFormatError(f"{source}: the header says {height} rows but the file has {len(rows)}.")
+    body = lines[4:]
+    while body and not body[-1].strip():
+        body.pop()
+    if len(body) != height:
+        raise MapFormatError(f"{source}: the header says {height} rows but the file has {len(body)}.")
+    rows = body
     allowed = PASSABLE | BLOCKED
     for i, row in enumerate(rows):
         if len(row) != width:
@@ -59,9 +62,6 @@ def parse_movingai(text: str, source: str) -> np.ndarray:
                 f"{source}: unknown terrain {char!r} in map row {i} (column {row.index(char)}); "
                 f"passable are {''.join(sorted(PASSABLE))}, blocked are {''.join(sorted(BLOCKED))}."
             )
-    extra = [line for line in lines[4 + height :] if line.strip()]
-    if extra:
-        raise MapFormatError(f"{source}: the header says {height} rows but there are {height + len(extra)}.")
     codes = np.frombuffer("".join(rows).encode("ascii"), dtype=np.uint8).reshape(height, width)
     return np.isin(codes, np.frombuffer("".join(sorted(PASSABLE)).encode("ascii"), dtype=np.uint8))
 
