@@ -101,7 +101,7 @@ def plan_command(
     start: Annotated[Optional[str], typer.Option(help="Start cell 'I,J' (row, column); built-in maps have one.")] = None,
     goal: Annotated[Optional[str], typer.Option(help="Goal cell 'I,J' (row, column); built-in maps have one.")] = None,
     planner: Annotated[str, typer.Option(help="; ".join(f"{k}: {v}" for k, v in PLANNER_HELP.items()))] = "astar",
-    ranking: Annotated[str, typer.Option(help="For astar: 'textbook' or 'seed' (the authors' ranking, corner cutting on).")] = "textbook",
+    ranking: Annotated[str, typer.Option(help="For astar: 'textbook' or 'seed' (the authors' ranking; turns --corner-cutting on, as their code had it).")] = "textbook",
     weight: Annotated[float, typer.Option(help="For wastar: the heuristic weight.")] = 2.0,
     connectivity: Annotated[int, typer.Option(help="8 or 4 neighbours.")] = 8,
     corner_cutting: Annotated[bool, typer.Option(help="Let a diagonal pass a blocked corner.")] = False,

@@ -78,7 +78,6 @@ def run_best_first(name: str, problem: Problem, ranking: Ranking, budget: Budget
     goal = problem.goal[0] * width + problem.goal[1]
     moves = motion.moves_array()
     h_code = motion.heuristic_code
-    corner_cutting = motion.corner_cutting or ranking.seed
     counters = ws.counters
 
     search_start = time.perf_counter()
@@ -88,7 +87,7 @@ def run_best_first(name: str, problem: Problem, ranking: Ranking, budget: Budget
     deadline = None if budget.max_seconds is None else search_start + budget.max_seconds
     while True:
         limit = expansion_cap if deadline is None else min(expansion_cap, int(counters[kernel.EXPANDED]) + CHUNK)
-        code = kernel.advance(free, start, goal, moves, corner_cutting, motion.diagonal_cost, h_code,
+        code = kernel.advance(free, start, goal, moves, motion.corner_cutting, motion.diagonal_cost, h_code,
                               ranking.g_weight, ranking.h_weight, ranking.seed, limit, ws.g, ws.parent,
                               ws.state, ws.order, ws.touched, ws.heap, ws.stack, counters, ws.current_f)
         if code == kernel.FOUND:
