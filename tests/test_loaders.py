@@ -97,6 +97,7 @@ BROKEN: dict[str, tuple[str, bytes | str, str]] = {
     "yaml not a mapping": ("m.yaml", "- just\n- a list\n", "YAML mapping"),
     "bad yaml": ("m.yaml", "image: [unclosed\n", "not valid YAML"),
     "bad thresholds": ("m.yaml", "image: m.pgm\nfree_thresh: 0.9\noccupied_thresh: 0.1\n", "thresholds"),
+    "raw mode": ("m.yaml", "image: m.pgm\nmode: raw\n", "not supported"),
     "not an image": ("m.png", "this is text", "not a readable image"),
     "unknown suffix": ("m.xyz", "...", "unknown map format"),
     "bad scen": ("m.scen", "version 1\n0\tm.map\t4\n", "fields, not 9"),

@@ -3,6 +3,7 @@
 Follows map_server's trinary interpretation: with negate 0, occupancy p = (255 - value) / 255;
 p > occupied_thresh is an obstacle, p < free_thresh is free, anything between is unknown.
 Unknown cells are blocked unless the caller asks otherwise: a robot should not plan through them.
+'scale' mode reads the same way for a yes/no grid; 'raw' mode (values are occupancy numbers) is refused.
 """
 
 from __future__ import annotations
@@ -59,6 +60,9 @@ def read_ros_info(path: Path) -> RosMapInfo:
     negate = meta.get("negate", 0)
     if negate not in (0, 1, True, False):
         raise MapFormatError(f"{source}: 'negate' must be 0 or 1, not {negate!r}.")
+    mode = meta.get("mode", "trinary")
+    if mode not in ("trinary", "scale"):
+        raise MapFormatError(f"{source}: map mode {mode!r} is not supported; use 'trinary' or 'scale'.")
     origin = meta.get("origin", [0.0, 0.0, 0.0])
     if not isinstance(origin, list) or len(origin) != 3:
         raise MapFormatError(f"{source}: 'origin' must be a list [x, y, yaw].")
