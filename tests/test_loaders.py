@@ -12,7 +12,7 @@ from llmastar.errors import MapFormatError
 from llmastar.grid.core import Grid
 from llmastar.grid.image import load_image, write_image
 from llmastar.grid.load import load_map
-from llmastar.grid.movingai import format_movingai, load_movingai, load_scen, write_movingai
+from llmastar.grid.movingai import load_movingai, load_scen, write_movingai
 from llmastar.grid.ros import load_ros
 from llmastar.grid.text import load_text, write_text
 

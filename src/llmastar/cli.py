@@ -21,12 +21,13 @@ from llmastar.grid.core import Cell
 from llmastar.grid.load import load_map
 from llmastar.search.budget import Budget
 from llmastar.search.motion import MotionModel
-from llmastar.search.planners import PLANNER_HELP, PLANNERS, get_planner
+from llmastar.search.planners import PLANNER_HELP, get_planner
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result, Status
 
 EXIT_FOUND, EXIT_BAD_INPUT, EXIT_NO_PATH, EXIT_BUDGET = 0, 2, 3, 4
 FIGURE_SUFFIXES = (".png", ".svg", ".pdf")
+RANKING_HELP = "For astar: 'textbook' or 'seed' (the authors' ranking; turns --corner-cutting on, as their code had)."
 
 app = typer.Typer(help="LLM-advised A* path planning on occupancy grids.", no_args_is_help=True,
                   add_completion=False, pretty_exceptions_enable=False)
@@ -97,22 +98,22 @@ def maps_command(as_json: Annotated[bool, typer.Option("--json", help="One JSON 
 
 @app.command("plan")
 def plan_command(
-    map_spec: Annotated[str, typer.Option("--map", help="A built-in map name or a map file (.txt, .map, .yaml, image).")],
+    map_spec: Annotated[str, typer.Option("--map", help="A built-in map name or a file (.txt, .map, .yaml, image).")],
     start: Annotated[Optional[str], typer.Option(help="Start cell 'I,J' (row, column); built-in maps have one.")] = None,
     goal: Annotated[Optional[str], typer.Option(help="Goal cell 'I,J' (row, column); built-in maps have one.")] = None,
     planner: Annotated[str, typer.Option(help="; ".join(f"{k}: {v}" for k, v in PLANNER_HELP.items()))] = "astar",
-    ranking: Annotated[str, typer.Option(help="For astar: 'textbook' or 'seed' (the authors' ranking; turns --corner-cutting on, as their code had it).")] = "textbook",
+    ranking: Annotated[str, typer.Option(help=RANKING_HELP)] = "textbook",
     weight: Annotated[float, typer.Option(help="For wastar: the heuristic weight.")] = 2.0,
     connectivity: Annotated[int, typer.Option(help="8 or 4 neighbours.")] = 8,
     corner_cutting: Annotated[bool, typer.Option(help="Let a diagonal pass a blocked corner.")] = False,
-    cost: Annotated[str, typer.Option(help="'octile' (diagonal sqrt 2) or 'manhattan' (diagonal 2, the paper's).")] = "octile",
+    cost: Annotated[str, typer.Option(help="'octile' (diagonal sqrt 2) or 'manhattan' (diagonal 2).")] = "octile",
     max_expansions: Annotated[Optional[int], typer.Option(min=1, help="Stop after this many expansions.")] = None,
-    max_seconds: Annotated[Optional[float], typer.Option(min=0.0, help="Stop after this many seconds of search.")] = None,
+    max_seconds: Annotated[Optional[float], typer.Option(min=0.0, help="Stop after this many seconds.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object on stdout.")] = False,
     figure: Annotated[Optional[Path], typer.Option(help="Write a figure (.png, .svg or .pdf).")] = None,
     show: Annotated[bool, typer.Option(help="Draw the map, search and path as text.")] = False,
     unknown_free: Annotated[bool, typer.Option(help="ROS maps: plan through unknown cells.")] = False,
-    image_threshold: Annotated[int, typer.Option(help="Image maps: gray level (0-255) at or above which a pixel is free.")] = 128,
+    image_threshold: Annotated[int, typer.Option(help="Image maps: gray level (0-255) from which a pixel is free.")] = 128,
 ) -> None:
     """Plan one path and report the paper's metrics."""
     from llmastar.report import result_record
