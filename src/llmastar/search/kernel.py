@@ -2,14 +2,14 @@
 
 One loop covers A* (g + h), Dijkstra (h weight 0), weighted A* (g + w*h), greedy best-first
 (g weight 0) and the authors' ranking (|h(start) - h(n)| + h(n), Manhattan h, first-in first-out
-ties). Choices that make it fast, each measured in BENCHMARKS.md:
+ties). Choices made for speed (BENCHMARKS.md has the timings of the whole, not of each choice):
 - all state lives in a Workspace the caller reuses, so a query touches only the cells it searches
   (no per-query allocation of map-sized arrays, no page faults) and is reset in time proportional to
   what it touched;
 - the heap stores (key, tie, cell) rows side by side, one cache line per entry;
 - for plain A* a cell whose f equals the f just popped goes on a stack instead of the heap: with a
-  consistent heuristic nothing on the heap is smaller, so this keeps A*'s order and skips most heap work
-  in open space;
+  consistent heuristic nothing on the heap is smaller (up to TIE_EPSILON of rounding), so this keeps
+  A*'s order and skips heap work on ties;
 - it is resumable, so a time budget can be checked between chunks without a clock in the loop.
 numba caches the machine code on disk: compilation is paid once per installation, not per command.
 """
