@@ -8,6 +8,9 @@ if [ ! -x .venv/bin/python ]; then
 fi
 stamp=.venv/.llmastar-installed
 want="$(cat pyproject.toml | sha256sum | cut -d' ' -f1)"
+# llama-cpp-python builds from source here; a native build crashed on this CPU (AVX-512/AMX), these
+# flags build one that works on any x86-64 with AVX2. pip caches the wheel, so this is paid once.
+export CMAKE_ARGS="${CMAKE_ARGS:--DGGML_NATIVE=OFF -DGGML_AVX2=ON -DGGML_AVX512=OFF -DGGML_AMX_INT8=OFF -DGGML_AMX_TILE=OFF}"
 if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
   .venv/bin/python -m pip install --quiet --disable-pip-version-check -e ".[test]"
   echo "$want" > "$stamp"

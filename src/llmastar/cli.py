@@ -1,7 +1,8 @@
 """The `llmastar` command line. Only this module turns domain errors into messages and exit codes.
 
 Exit codes (a stable contract): 0 a path was found; 2 bad input (bad flag, bad map, start or goal off
-the map or blocked); 3 no path exists; 4 a budget ran out before a path was found.
+the map or blocked); 3 no path exists; 4 a budget ran out before a path was found; 5 the LLM could not
+be used (server down, model missing, replay miss).
 """
 
 from __future__ import annotations
@@ -15,7 +16,8 @@ from typing import Annotated, Optional
 
 import typer
 
-from llmastar.errors import InputError, LlmastarError
+from llmastar.cli_llm import llm_app
+from llmastar.errors import InputError, LlmastarError, LlmError
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.core import Cell
 from llmastar.grid.load import load_map
@@ -25,7 +27,7 @@ from llmastar.search.planners import PLANNER_HELP, get_planner
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result, Status
 
-EXIT_FOUND, EXIT_BAD_INPUT, EXIT_NO_PATH, EXIT_BUDGET = 0, 2, 3, 4
+EXIT_FOUND, EXIT_BAD_INPUT, EXIT_NO_PATH, EXIT_BUDGET, EXIT_LLM = 0, 2, 3, 4, 5
 FIGURE_SUFFIXES = (".png", ".svg", ".pdf")
 RANKING_HELP = "For astar: 'textbook' or 'seed' (the authors' ranking; turns --corner-cutting on, as their code had)."
 
@@ -33,6 +35,7 @@ app = typer.Typer(help="LLM-advised A* path planning on occupancy grids.", no_ar
                   add_completion=False, pretty_exceptions_enable=False)
 bench_app = typer.Typer(help="Benchmark suites.", no_args_is_help=True)
 app.add_typer(bench_app, name="bench")
+app.add_typer(llm_app, name="llm")
 
 
 def _fail(message: str, code: int = EXIT_BAD_INPUT) -> None:
@@ -42,9 +45,11 @@ def _fail(message: str, code: int = EXIT_BAD_INPUT) -> None:
 
 @contextmanager
 def user_errors() -> Iterator[None]:
-    """Turn a domain error into one sentence on stderr and exit code 2."""
+    """Turn a domain error into one sentence on stderr and exit code 2 (5 for the LLM's own failures)."""
     try:
         yield
+    except LlmError as error:
+        _fail(str(error), EXIT_LLM)
     except LlmastarError as error:
         _fail(str(error))
 

@@ -11,3 +11,11 @@ class MapFormatError(LlmastarError):
 
 class InputError(LlmastarError):
     """A command-line value (cell, planner name, option) is not acceptable."""
+
+
+class LlmError(LlmastarError):
+    """The LLM could not be reached or used (server down, bad model file, replay miss)."""
+
+
+class LlmBudgetSpent(LlmastarError):
+    """A per-plan LLM budget (calls, tokens or seconds) is used up; planners turn it into a status."""

@@ -1,0 +1,111 @@
+"""Any OpenAI-compatible chat-completions server (OpenAI, Ollama, vLLM, llama.cpp, LM Studio)."""
+
+from __future__ import annotations
+
+import os
+import re
+import time
+from typing import Any
+
+import openai
+from tenacity import Retrying, retry_if_exception, stop_after_attempt, stop_after_delay
+
+from llmastar.errors import LlmError
+from llmastar.llm.retry import RetryPolicy, is_transient, wait_seconds
+from llmastar.llm.types import ChatReply, ChatRequest
+
+#: A local server needs no key, but the SDK insists on one.
+PLACEHOLDER_KEY = "no-key-needed"
+#: Replies longer than this are cut before parsing: a hostile server must not exhaust memory.
+MAX_REPLY_CHARS = 100_000
+#: How to ask for JSON, best first; a server that refuses one format is asked with the next.
+JSON_MODES = ("json_schema", "json_object", "none")
+
+
+def _redact(text: str, key: str) -> str:
+    """The key never appears in a message, nor anything that looks like one."""
+    if key and key != PLACEHOLDER_KEY:
+        text = text.replace(key, "[redacted]")
+    return re.sub(r"sk-[A-Za-z0-9_\-*]{6,}", "sk-[redacted]", text)
+
+
+class OpenAIBackend:
+    def __init__(self, model: str, base_url: str | None = None, timeout_s: float = 60.0,
+                 policy: RetryPolicy = RetryPolicy()) -> None:
+        self._key = os.environ.get("OPENAI_API_KEY") or PLACEHOLDER_KEY
+        self._base_url = base_url or os.environ.get("OPENAI_BASE_URL") or None
+        self._client = openai.OpenAI(api_key=self._key, base_url=self._base_url, timeout=timeout_s,
+                                     max_retries=0)
+        self._model = model
+        self._timeout_s = timeout_s
+        self._policy = policy
+        self._json_mode = 0
+
+    @property
+    def model(self) -> str:
+        return f"openai:{self._model}"
+
+    def _response_format(self, schema: dict[str, Any] | None) -> dict[str, Any] | None:
+        mode = JSON_MODES[self._json_mode]
+        if schema is None or mode == "none":
+            return None
+        if mode == "json_schema":
+            return {"type": "json_schema", "json_schema": {"name": "reply", "schema": schema}}
+        return {"type": "json_object", "schema": schema}
+
+    def _call(self, request: ChatRequest) -> Any:
+        options: dict[str, Any] = {"model": self._model, "messages": list(request.messages),
+                                   "temperature": request.temperature, "seed": request.seed,
+                                   "max_tokens": request.max_tokens}
+        response_format = self._response_format(request.schema)
+        if response_format is not None:
+            options["response_format"] = response_format
+        return self._client.chat.completions.create(**options)
+
+    def _call_with_format_fallback(self, request: ChatRequest) -> Any:
+        while True:
+            try:
+                return self._call(request)
+            except (openai.BadRequestError, openai.UnprocessableEntityError):
+                if request.schema is None or self._json_mode == len(JSON_MODES) - 1:
+                    raise
+                self._json_mode += 1
+
+    def complete(self, request: ChatRequest) -> ChatReply:
+        started = time.perf_counter()
+        retrying = Retrying(stop=stop_after_attempt(self._policy.attempts)
+                            | stop_after_delay(self._timeout_s * self._policy.attempts),
+                            wait=wait_seconds(self._policy), retry=retry_if_exception(is_transient),
+                            reraise=True)
+        try:
+            response = retrying(self._call_with_format_fallback, request)
+        except openai.APIError as error:
+            raise LlmError(self._describe(error)) from error
+        seconds = time.perf_counter() - started
+        return self._reply(response, seconds)
+
+    def _describe(self, error: openai.APIError) -> str:
+        where = self._base_url or "the OpenAI API"
+        if isinstance(error, openai.APITimeoutError):
+            what = f"did not answer within {self._timeout_s:g} s"
+        elif isinstance(error, openai.APIConnectionError):
+            what = "could not be reached (is the server running?)"
+        elif isinstance(error, openai.APIStatusError):
+            what = f"answered HTTP {error.status_code}: {str(error.message)[:200]}"
+        else:
+            what = f"sent a reply that is not a chat completion ({str(error)[:200]})"
+        return _redact(f"the LLM server at {where} {what}.", self._key)
+
+    def _reply(self, response: Any, seconds: float) -> ChatReply:
+        choices = getattr(response, "choices", None)
+        if not choices:
+            raise LlmError(_redact(f"the LLM server at {self._base_url} sent a reply with no choices.", self._key))
+        message = getattr(choices[0], "message", None)
+        text = getattr(message, "content", None) or ""
+        if not isinstance(text, str):
+            text = str(text)
+        usage = getattr(response, "usage", None)
+        return ChatReply(text=text[:MAX_REPLY_CHARS],
+                         prompt_tokens=int(getattr(usage, "prompt_tokens", 0) or 0),
+                         completion_tokens=int(getattr(usage, "completion_tokens", 0) or 0),
+                         seconds=seconds, model=self.model)

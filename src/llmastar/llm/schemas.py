@@ -1,0 +1,83 @@
+"""Typed replies, one per kind of question. Bounds keep a reply short even from a model that rambles.
+
+These only say what shape a reply has; whether a cell is free or a move valid is checked by the
+planner against the grid.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+Direction = Literal["N", "S", "W", "E", "NW", "NE", "SW", "SE"]
+DIRECTIONS: tuple[str, ...] = ("N", "S", "W", "E", "NW", "NE", "SW", "SE")
+#: (row change, column change) of each direction, in the same order as the search's moves.
+DIRECTION_DELTAS: dict[str, tuple[int, int]] = {
+    "N": (-1, 0), "S": (1, 0), "W": (0, -1), "E": (0, 1),
+    "NW": (-1, -1), "NE": (-1, 1), "SW": (1, -1), "SE": (1, 1),
+}
+Coordinate = Annotated[int, Field(ge=0, le=100_000)]
+Reason = Annotated[str, Field(max_length=80)]
+
+
+class Reply(BaseModel):
+    model_config = ConfigDict(extra="ignore")
+
+
+class MoveChoice(Reply):
+    """Which of the 8 moves from the current cell are worth taking."""
+
+    moves: list[Direction] = Field(min_length=1, max_length=8)
+
+
+class Point(Reply):
+    row: Coordinate
+    col: Coordinate
+
+
+class SubgoalChoice(Reply):
+    """The next sub-goal of the hierarchical planner."""
+
+    row: Coordinate
+    col: Coordinate
+    reason: Reason = ""
+
+
+class WaypointList(Reply):
+    """Waypoints from start to goal, in order (Meng et al.'s method)."""
+
+    waypoints: list[Point] = Field(max_length=8)
+
+
+class RewardRegion(Reply):
+    """A rectangle of cells to prefer (value > 0) or avoid (value < 0), inclusive bounds."""
+
+    top: Coordinate
+    left: Coordinate
+    bottom: Coordinate
+    right: Coordinate
+    value: float = Field(ge=-1.0, le=1.0)
+
+
+class RewardLayout(Reply):
+    """The initial reward layout of a stage of the hierarchical planner."""
+
+    regions: list[RewardRegion] = Field(max_length=6)
+
+
+def json_schema(model: type[Reply]) -> dict[str, Any]:
+    """The JSON schema sent to the backend, with references inlined (llama.cpp's grammar wants that)."""
+    schema = model.model_json_schema()
+    definitions = schema.pop("$defs", {})
+
+    def inline(node: Any) -> Any:
+        if isinstance(node, dict):
+            if "$ref" in node:
+                return inline(definitions[node["$ref"].rsplit("/", 1)[-1]])
+            return {k: inline(v) for k, v in node.items() if k != "title"}
+        if isinstance(node, list):
+            return [inline(v) for v in node]
+        return node
+
+    return inline(schema)

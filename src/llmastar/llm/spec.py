@@ -1,0 +1,86 @@
+"""`--llm SPEC` and its companion options, turned into a backend (possibly behind a record file)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from llmastar.errors import InputError, LlmError
+from llmastar.llm.client import LlmBudget, LlmClient, LlmOptions
+from llmastar.llm.types import Backend
+
+SPEC_HELP = ("'embedded' (SmolLM2-135M, offline, the default), 'gguf:PATH' (any GGUF file), or "
+             "'openai:MODEL' (any OpenAI-compatible server; --llm-base-url or OPENAI_BASE_URL, key from "
+             "OPENAI_API_KEY).")
+
+
+@dataclass(frozen=True)
+class LlmSettings:
+    spec: str = "embedded"
+    base_url: str | None = None
+    temperature: float = 0.0
+    seed: int = 0
+    timeout_s: float = 60.0
+    max_tokens: int = 200
+    cache: Path | None = None
+    replay: bool = False
+    budget: LlmBudget = LlmBudget()
+
+    def label(self) -> str:
+        """The model as it is named in records and cache keys (never a key or URL secret)."""
+        kind, _, rest = self.spec.partition(":")
+        if kind == "gguf":
+            return f"gguf:{Path(rest).name}"
+        return self.spec
+
+
+def _check(settings: LlmSettings) -> None:
+    kind, _, rest = settings.spec.partition(":")
+    if kind == "embedded" and not rest:
+        pass
+    elif kind in ("gguf", "openai") and rest:
+        pass
+    else:
+        raise InputError(f"unknown --llm '{settings.spec}'; use {SPEC_HELP}")
+    if not 0.0 <= settings.temperature <= 2.0:
+        raise InputError(f"--llm-temperature must be between 0 and 2, not {settings.temperature}.")
+    if not settings.timeout_s > 0:
+        raise InputError(f"--llm-timeout must be positive, not {settings.timeout_s}.")
+    if settings.replay and settings.cache is None:
+        raise InputError("--llm-replay needs --llm-cache FILE to replay from.")
+
+
+def build_backend(settings: LlmSettings) -> Backend:
+    """The backend for the settings; with --llm-replay no model is loaded or contacted at all."""
+    _check(settings)
+    from llmastar.llm.cache import RecordingBackend
+
+    if settings.replay:
+        assert settings.cache is not None
+        return RecordingBackend(None, settings.cache, settings.label(), replay=True)
+    inner = _live_backend(settings)
+    if settings.cache is not None:
+        return RecordingBackend(inner, settings.cache, settings.label(), replay=False)
+    return inner
+
+
+def _live_backend(settings: LlmSettings) -> Backend:
+    kind, _, rest = settings.spec.partition(":")
+    if kind == "openai":
+        from llmastar.llm.openai_backend import OpenAIBackend
+
+        return OpenAIBackend(rest, base_url=settings.base_url, timeout_s=settings.timeout_s)
+    from llmastar.llm.embedded import embedded_model_path, load_gguf
+
+    if kind == "gguf":
+        path = Path(rest).expanduser()
+        if not path.is_file():
+            raise LlmError(f"the GGUF file {path} does not exist.")
+        return load_gguf(path, settings.label())
+    return load_gguf(embedded_model_path(), "embedded:SmolLM2-135M-Instruct-Q4_1")
+
+
+def build_client(settings: LlmSettings) -> LlmClient:
+    return LlmClient(build_backend(settings),
+                     LlmOptions(temperature=settings.temperature, seed=settings.seed, max_tokens=settings.max_tokens),
+                     settings.budget)

@@ -1,0 +1,43 @@
+"""What goes to a backend and what comes back: plain values, so they can be cached and compared."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+
+@dataclass(frozen=True)
+class ChatRequest:
+    """One chat completion; `schema` asks for JSON that follows it where the backend can enforce that."""
+
+    messages: tuple[dict[str, str], ...]
+    schema: dict[str, Any] | None = None
+    temperature: float = 0.0
+    seed: int = 0
+    max_tokens: int = 256
+
+    def key_material(self, model: str) -> dict[str, Any]:
+        """Everything that decides the reply: the cache key is made from this."""
+        return {"model": model, "messages": list(self.messages), "schema": self.schema,
+                "temperature": self.temperature, "seed": self.seed, "max_tokens": self.max_tokens}
+
+
+@dataclass(frozen=True)
+class ChatReply:
+    text: str
+    prompt_tokens: int = 0
+    completion_tokens: int = 0
+    seconds: float = 0.0
+    model: str = ""
+    #: True when the reply came from a record file rather than the model.
+    cached: bool = False
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+class Backend(Protocol):
+    """A chat model. Raises LlmError when it cannot answer at all."""
+
+    @property
+    def model(self) -> str: ...
+
+    def complete(self, request: ChatRequest) -> ChatReply: ...
