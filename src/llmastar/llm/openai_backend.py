@@ -29,6 +29,13 @@ def _redact(text: str, key: str) -> str:
     return re.sub(r"sk-[A-Za-z0-9_\-*]{6,}", "sk-[redacted]", text)
 
 
+def _refuses_format(error: openai.APIStatusError) -> bool:
+    """400 and 422 refuse a request; llama-cpp-python's server answers a response_format it lacks with 500."""
+    if isinstance(error, (openai.BadRequestError, openai.UnprocessableEntityError)):
+        return True
+    return error.status_code == 500 and "response_format" in str(error.message)
+
+
 class OpenAIBackend:
     def __init__(self, model: str, base_url: str | None = None, timeout_s: float = 60.0,
                  policy: RetryPolicy = RetryPolicy()) -> None:
@@ -66,8 +73,8 @@ class OpenAIBackend:
         while True:
             try:
                 return self._call(request)
-            except (openai.BadRequestError, openai.UnprocessableEntityError):
-                if request.schema is None or self._json_mode == len(JSON_MODES) - 1:
+            except openai.APIStatusError as error:
+                if not _refuses_format(error) or request.schema is None or self._json_mode == len(JSON_MODES) - 1:
                     raise
                 self._json_mode += 1
 
@@ -81,6 +88,9 @@ class OpenAIBackend:
             response = retrying(self._call_with_format_fallback, request)
         except openai.APIError as error:
             raise LlmError(self._describe(error)) from error
+        except ValueError as error:  # a body that is not JSON at all
+            raise LlmError(_redact(f"the LLM server at {self._base_url} sent a reply that is not a chat "
+                                   f"completion ({str(error)[:120]}).", self._key)) from error
         seconds = time.perf_counter() - started
         return self._reply(response, seconds)
 

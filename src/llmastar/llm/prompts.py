@@ -77,9 +77,9 @@ def waypoints_question(start: Cell, goal: Cell, guidance: Sequence[str] = ()) ->
 
 def reward_question(current: Cell, goal: Cell, subgoal: Cell, guidance: Sequence[str] = ()) -> str:
     return (f"The robot at {_cell(current)} is heading for the sub-goal {_cell(subgoal)} on the way to "
-            f"{_cell(goal)}. Mark up to 6 rectangles of cells to prefer (value up to 1) or avoid (value down "
-            "to -1). Reply as {\"regions\": [{\"top\": R, \"left\": C, \"bottom\": R, \"right\": C, "
-            "\"value\": V}, ...]}." + _guidance(guidance))
+            f"{_cell(goal)}. Mark up to 6 rectangles of cells to prefer or to avoid. Reply as "
+            "{\"regions\": [{\"top\": R, \"left\": C, \"bottom\": R, \"right\": C, "
+            "\"kind\": \"prefer\" or \"avoid\"}, ...]}." + _guidance(guidance))
 
 
 def initial_messages(problem: Problem, obstacle_style: str = "auto") -> list[Message]:

@@ -51,13 +51,14 @@ class WaypointList(Reply):
 
 
 class RewardRegion(Reply):
-    """A rectangle of cells to prefer (value > 0) or avoid (value < 0), inclusive bounds."""
+    """A rectangle of cells (inclusive bounds) to prefer or avoid. A word rather than a number because
+    grammar-constrained decoding enforces a choice of words everywhere, numeric ranges not always."""
 
     top: Coordinate
     left: Coordinate
     bottom: Coordinate
     right: Coordinate
-    value: float = Field(ge=-1.0, le=1.0)
+    kind: Literal["prefer", "avoid"]
 
 
 class RewardLayout(Reply):
