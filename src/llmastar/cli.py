@@ -16,6 +16,7 @@ from typing import Annotated, Optional
 
 import typer
 
+from llmastar import cli_llm
 from llmastar.cli_llm import llm_app
 from llmastar.errors import InputError, LlmastarError, LlmError
 from llmastar.grid.builtin import PAPER_MAPS
@@ -23,7 +24,8 @@ from llmastar.grid.core import Cell
 from llmastar.grid.load import load_map
 from llmastar.search.budget import Budget
 from llmastar.search.motion import MotionModel
-from llmastar.search.planners import PLANNER_HELP, get_planner
+from llmastar.llm.history import parse_history
+from llmastar.planners.registry import ALL_HELP, PlannerOptions, make_planner
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result, Status
 
@@ -79,6 +81,8 @@ STATUS_SENTENCES: dict[Status, Callable[[Problem], str]] = {
     Status.GOAL_BLOCKED: lambda p: f"the goal {p.goal} is on an obstacle.",
     Status.BUDGET_EXPANSIONS: lambda p: "the expansion budget ran out before a path was found.",
     Status.BUDGET_SECONDS: lambda p: "the time budget ran out before a path was found.",
+    Status.BUDGET_LLM: lambda p: "the LLM budget ran out before a path was found.",
+    Status.STALLED: lambda p: "the walk looped or ran out of steps before reaching the goal.",
 }
 
 
@@ -106,7 +110,7 @@ def plan_command(
     map_spec: Annotated[str, typer.Option("--map", help="A built-in map name or a file (.txt, .map, .yaml, image).")],
     start: Annotated[Optional[str], typer.Option(help="Start cell 'I,J' (row, column); built-in maps have one.")] = None,
     goal: Annotated[Optional[str], typer.Option(help="Goal cell 'I,J' (row, column); built-in maps have one.")] = None,
-    planner: Annotated[str, typer.Option(help="; ".join(f"{k}: {v}" for k, v in PLANNER_HELP.items()))] = "astar",
+    planner: Annotated[str, typer.Option(help="; ".join(f"{k}: {v}" for k, v in ALL_HELP.items()))] = "astar",
     ranking: Annotated[str, typer.Option(help=RANKING_HELP)] = "textbook",
     weight: Annotated[float, typer.Option(help="For wastar: the heuristic weight.")] = 2.0,
     connectivity: Annotated[int, typer.Option(help="8 or 4 neighbours.")] = 8,
@@ -119,6 +123,26 @@ def plan_command(
     show: Annotated[bool, typer.Option(help="Draw the map, search and path as text.")] = False,
     unknown_free: Annotated[bool, typer.Option(help="ROS maps: plan through unknown cells.")] = False,
     image_threshold: Annotated[int, typer.Option(help="Image maps: gray level (0-255) from which a pixel is free.")] = 128,
+    advisor: Annotated[str, typer.Option(help="For llm-* planners: 'llm', or 'oracle' (answers from the true "
+                                              "optimal path: an upper bound, not an LLM).")] = "llm",
+    llm: cli_llm.LlmSpec = "embedded",
+    llm_base_url: cli_llm.BaseUrl = None,
+    llm_temperature: cli_llm.Temperature = 0.0,
+    seed: cli_llm.Seed = 0,
+    llm_timeout: cli_llm.Timeout = 60.0,
+    llm_cache: cli_llm.Cache = None,
+    llm_replay: cli_llm.Replay = False,
+    max_llm_calls: cli_llm.MaxCalls = None,
+    max_llm_tokens: cli_llm.MaxTokens = None,
+    max_llm_seconds: cli_llm.MaxLlmSeconds = None,
+    obstacles: Annotated[str, typer.Option(help="How the prompt describes obstacles: auto, rectangles, grid or "
+                                                "coarse.")] = "auto",
+    llm_history: Annotated[str, typer.Option(help="'reset' (initial messages only, each step: the paper's "
+                                                  "choice) or 'window:N' (also the last N exchanges).")] = "reset",
+    max_stages: Annotated[int, typer.Option(help="For llm-astar: stages at most; the last one targets the goal.")] = 8,
+    adaptive_value: Annotated[bool, typer.Option(help="For llm-astar: the learned environment value.")] = True,
+    max_steps: Annotated[Optional[int], typer.Option(min=1, help="For llm-greedy: steps before it stops as "
+                                                                 "stalled (default 4x the perimeter).")] = None,
 ) -> None:
     """Plan one path and report the paper's metrics."""
     from llmastar.report import result_record
@@ -135,11 +159,17 @@ def plan_command(
         goal_cell = parse_cell(goal, "--goal") if goal else spec.goal
         if start_cell is None or goal_cell is None:
             raise InputError(f"{map_spec} has no built-in start and goal; give --start I,J and --goal I,J.")
-        chosen = get_planner(planner, ranking=ranking, weight=weight)
+        settings = cli_llm.llm_settings(llm, llm_base_url, llm_temperature, seed, llm_timeout, llm_cache, llm_replay,
+                                        max_llm_calls, max_llm_tokens, max_llm_seconds)
+        chosen = make_planner(planner, PlannerOptions(
+            ranking=ranking, weight=weight, advisor=advisor, llm=settings, obstacle_style=obstacles,
+            history=parse_history(llm_history), max_stages=max_stages, adaptive_value=adaptive_value,
+            max_steps=max_steps, seed=seed))
         motion = MotionModel(connectivity=connectivity, corner_cutting=corner_cutting or ranking == "seed",  # type: ignore[arg-type]
                              cost=cost)  # type: ignore[arg-type]
         problem = Problem(spec.grid, start_cell, goal_cell, motion)
-    result = chosen.plan(problem, Budget(max_expansions, max_seconds), trace=figure is not None or show)
+    with user_errors():
+        result = chosen.plan(problem, Budget(max_expansions, max_seconds), trace=figure is not None or show)
     record = result_record(result, problem, spec.grid.name)
     if as_json:
         typer.echo(json.dumps(record))
@@ -162,6 +192,10 @@ def _print_summary(record: dict) -> None:
                    f"MDT {record['mdt']}")
     typer.echo(f"  search complexity {record['search_complexity']} (open {record['open_size']} + closed "
                f"{record['closed_size']}), {record['expanded']} expanded, {record['search_s'] * 1e3:.3f} ms search")
+    if "advisor" in record:
+        typer.echo(f"  advisor {record['advisor']}: {record['llm_calls']} calls, {record['prompt_tokens']} prompt + "
+                   f"{record['completion_tokens']} completion tokens, {record['llm_seconds']:.2f} s, "
+                   f"{record['fallbacks']} fallbacks")
 
 
 def _write_figure(problem: Problem, result: Result, map_name: str, figure: Path) -> None:

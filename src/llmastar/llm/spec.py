@@ -12,6 +12,7 @@ from llmastar.llm.types import Backend
 SPEC_HELP = ("'embedded' (SmolLM2-135M, offline, the default), 'gguf:PATH' (any GGUF file), or "
              "'openai:MODEL' (any OpenAI-compatible server; --llm-base-url or OPENAI_BASE_URL, key from "
              "OPENAI_API_KEY).")
+EMBEDDED_LABEL = "embedded:SmolLM2-135M-Instruct-Q4_1"
 
 
 @dataclass(frozen=True)
@@ -31,6 +32,8 @@ class LlmSettings:
         kind, _, rest = self.spec.partition(":")
         if kind == "gguf":
             return f"gguf:{Path(rest).name}"
+        if kind == "embedded":
+            return EMBEDDED_LABEL
         return self.spec
 
 
@@ -77,7 +80,7 @@ def _live_backend(settings: LlmSettings) -> Backend:
         if not path.is_file():
             raise LlmError(f"the GGUF file {path} does not exist.")
         return load_gguf(path, settings.label())
-    return load_gguf(embedded_model_path(), "embedded:SmolLM2-135M-Instruct-Q4_1")
+    return load_gguf(embedded_model_path(), EMBEDDED_LABEL)
 
 
 def build_client(settings: LlmSettings) -> LlmClient:

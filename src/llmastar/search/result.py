@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from enum import Enum
+from typing import Any
 
 import numpy as np
 
@@ -21,6 +22,10 @@ class Status(str, Enum):
     GOAL_BLOCKED = "goal_blocked"
     BUDGET_EXPANSIONS = "budget_expansions"
     BUDGET_SECONDS = "budget_seconds"
+    #: An LLM budget (calls, tokens or seconds) ran out before a path was found.
+    BUDGET_LLM = "budget_llm"
+    #: A walker without backtracking (LLM Greedy, a policy roll-out) looped or used up its steps.
+    STALLED = "stalled"
 
     @property
     def is_invalid_query(self) -> bool:
@@ -28,7 +33,7 @@ class Status(str, Enum):
 
     @property
     def is_budget(self) -> bool:
-        return self in (Status.BUDGET_EXPANSIONS, Status.BUDGET_SECONDS)
+        return self in (Status.BUDGET_EXPANSIONS, Status.BUDGET_SECONDS, Status.BUDGET_LLM, Status.STALLED)
 
 
 @dataclass(frozen=True)
@@ -41,6 +46,9 @@ class SearchStats:
     llm_calls: int = 0
     prompt_tokens: int = 0
     completion_tokens: int = 0
+    llm_seconds: float = 0.0
+    #: Times an advisor's answer was unusable and the planner fell back to all valid moves or the goal.
+    fallbacks: int = 0
     #: Distinct cells accessed, for walkers without an open list (greedy, RL); None for A*-family search.
     accessed: int | None = None
 
@@ -62,6 +70,8 @@ class Result:
     cost: float = float("inf")
     stats: SearchStats = field(default_factory=SearchStats)
     trace: Trace | None = None
+    #: Planner-specific facts (stages, sub-goals, jump points, the advisor's label), JSON-ready.
+    extras: dict[str, Any] = field(default_factory=dict, compare=False)
 
     @property
     def found(self) -> bool:

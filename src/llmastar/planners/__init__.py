@@ -1,0 +1,1 @@
+"""Planners that consult an advisor (an LLM, the oracle bound, or a person) around a correct search."""

@@ -1,0 +1,129 @@
+"""A* in Python with hooks, for planners that must consult someone at every expansion or stage.
+
+The compiled kernel cannot call back into Python cheaply; these planners make at most a few thousand
+expansions per LLM call anyway, so clarity wins here. Successors are always re-checked against the
+motion model: a hook can only remove moves, never add an invalid one.
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from llmastar.grid.core import Cell
+from llmastar.search.budget import Budget
+from llmastar.search.problem import Problem
+from llmastar.search.result import Status
+
+#: Given a cell and its parent, the neighbours worth entering (the hook may ask an advisor).
+Successors = Callable[[Cell, Cell | None], Sequence[Cell]]
+#: When the open list runs dry: the (cell, neighbour) moves a hook held back, to admit after all.
+Reserve = Callable[[], Sequence[tuple[Cell, Cell]]]
+
+
+@dataclass
+class SearchRecord:
+    """What a run of the hooked search did: the material for metrics, figures and jump points."""
+
+    status: Status = Status.NO_PATH
+    path: list[Cell] = field(default_factory=list)
+    cost: float = float("inf")
+    expansion_order: list[Cell] = field(default_factory=list)
+    open_cells: set[Cell] = field(default_factory=set)
+    closed_cells: set[Cell] = field(default_factory=set)
+    #: Expansions whose cell is not adjacent to the cell expanded just before: the search jumped branch.
+    jump_points: list[Cell] = field(default_factory=list)
+
+
+def all_valid(problem: Problem) -> Successors:
+    return lambda cell, _parent: problem.motion.neighbours(problem.grid, cell)
+
+
+def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], successors: Successors,
+                 penalty: np.ndarray | None = None, budget: Budget = Budget(),
+                 clock_start: float | None = None, record: SearchRecord | None = None,
+                 reserve: Reserve | None = None) -> SearchRecord:
+    """A* from `start` through `targets` in turn (the last is the goal of this search).
+
+    Open cells are ranked by g + h(target) + penalty[cell]; when the current target is expanded the
+    next one not yet expanded takes over and the open list is re-ranked (Meng et al.'s target
+    switching; one target is plain A*). The search ends when the last target is expanded, whichever
+    target is current, so a target that cannot be reached only costs expansions. Ties go to the
+    larger g, then first in. Pass `record` to keep what was done if a hook raises. A hook that prunes
+    moves passes `reserve`, so the search stays complete: pruned moves are admitted when nothing else is
+    left.
+    """
+    grid, motion = problem.grid, problem.motion
+    record = record if record is not None else SearchRecord()
+    target_index = 0
+    counter = itertools.count()
+    g: dict[Cell, float] = {start: 0.0}
+    parent: dict[Cell, Cell | None] = {start: None}
+
+    def key(cell: Cell) -> tuple[float, float, int]:
+        extra = float(penalty[cell]) if penalty is not None else 0.0
+        return (g[cell] + motion.heuristic(cell, targets[target_index]) + extra, -g[cell], next(counter))
+
+    heap: list[tuple[tuple[float, float, int], Cell]] = [(key(start), start)]
+    record.open_cells.add(start)
+    previous: Cell | None = None
+    started = clock_start if clock_start is not None else time.perf_counter()
+    def relax(cell: Cell, neighbour: Cell) -> None:
+        move = (neighbour[0] - cell[0], neighbour[1] - cell[1])
+        if neighbour in record.closed_cells or not motion.is_valid_move(grid, cell, move):
+            return
+        tentative = g[cell] + motion.step_cost(move)
+        if tentative < g.get(neighbour, float("inf")):
+            g[neighbour] = tentative
+            parent[neighbour] = cell
+            record.open_cells.add(neighbour)
+            heapq.heappush(heap, (key(neighbour), neighbour))
+
+    while True:
+        if not heap and reserve is not None:
+            for cell, neighbour in reserve():
+                relax(cell, neighbour)
+        if not heap:
+            break
+        if budget.max_expansions is not None and len(record.closed_cells) >= budget.max_expansions:
+            record.status = Status.BUDGET_EXPANSIONS
+            return record
+        if budget.max_seconds is not None and time.perf_counter() - started >= budget.max_seconds:
+            record.status = Status.BUDGET_SECONDS
+            return record
+        (f_key, neg_g, _), cell = heapq.heappop(heap)
+        if cell in record.closed_cells or -neg_g > g[cell]:
+            continue
+        record.open_cells.discard(cell)
+        record.closed_cells.add(cell)
+        record.expansion_order.append(cell)
+        if previous is not None and max(abs(cell[0] - previous[0]), abs(cell[1] - previous[1])) > 1:
+            record.jump_points.append(cell)
+        previous = cell
+        if cell == targets[-1]:
+            record.status = Status.FOUND
+            record.path = _trace(parent, cell)
+            record.cost = g[cell]
+            return record
+        if targets[target_index] in record.closed_cells:
+            # Skip every target already expanded (reached early, on the way to another).
+            while targets[target_index] in record.closed_cells:
+                target_index += 1
+            heap = [(key(c), c) for c in record.open_cells]
+            heapq.heapify(heap)
+        for neighbour in successors(cell, parent[cell]):
+            relax(cell, neighbour)
+    record.status = Status.NO_PATH
+    return record
+
+
+def _trace(parent: dict[Cell, Cell | None], end: Cell) -> list[Cell]:
+    path = [end]
+    while (step := parent[path[-1]]) is not None:
+        path.append(step)
+    return path[::-1]

@@ -1,0 +1,66 @@
+"""Every LLM planner with the real embedded model on the 24x24 paper maps, then replayed from the
+record of that run with no model at all: the same Result, bit for bit."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+
+from llmastar.grid.builtin import PAPER_MAPS
+from llmastar.llm.spec import LlmSettings
+from llmastar.planners.registry import PlannerOptions, make_planner
+from llmastar.search.problem import Problem
+from llmastar.search.result import Result, Status
+from llmastar.search.validate import path_violation
+
+#: llm-astar-step asks once per expansion (about 0.9 s each here), so it runs live on one map only.
+RUNS = [("canyon-24", "llm-astar-step")] + [(m, p) for m in ("aisle-24", "canyon-24", "double-door-24")
+                                            for p in ("llm-greedy", "llm-astar", "llm-waypoints")]
+
+
+def problem(name: str) -> Problem:
+    return Problem(PAPER_MAPS[name].grid(), PAPER_MAPS[name].start, PAPER_MAPS[name].goal)
+
+
+def options(record, replay: bool = False) -> PlannerOptions:
+    return PlannerOptions(llm=LlmSettings(cache=record, replay=replay), max_stages=4)
+
+
+@pytest.fixture(scope="module")
+def live(tmp_path_factory):
+    record = tmp_path_factory.mktemp("llm") / "embedded.jsonl"
+    results = {(m, p): make_planner(p, options(record)).plan(problem(m)) for m, p in RUNS}
+    return record, results
+
+
+@pytest.mark.parametrize("run", RUNS, ids=lambda r: f"{r[1]}-{r[0]}")
+def test_the_embedded_model_gives_a_valid_path_or_a_partial_walk_with_a_status(live, run):
+    _, results = live
+    result = results[run]
+    p = problem(run[0])
+    assert result.stats.llm_calls > 0 and result.stats.prompt_tokens > 0 and result.stats.completion_tokens > 0
+    assert result.extras["advisor"].startswith("embedded:SmolLM2")
+    if run[1] == "llm-greedy":
+        assert result.status in (Status.FOUND, Status.STALLED)
+        assert result.path[0] == p.start and result.stats.accessed >= len(set(result.path))
+        for a, b in zip(result.path, result.path[1:]):
+            assert p.motion.is_valid_move(p.grid, a, (b[0] - a[0], b[1] - a[1]))
+    else:
+        assert result.status is Status.FOUND
+        assert path_violation(p, result.path) is None
+    if run[1] == "llm-astar":
+        assert 1 <= result.extras["stages"] <= 4 and len(result.extras["subgoals"]) == result.extras["stages"]
+
+
+def comparable(result: Result) -> tuple:
+    """Everything but clock readings."""
+    stats = dataclasses.replace(result.stats, search_s=0.0, wall_s=0.0)
+    return result.status, result.path, result.cost, stats, result.extras
+
+
+def test_a_replayed_run_gives_the_same_results_bit_for_bit(live):
+    record, results = live
+    for (m, p), result in results.items():
+        replayed = make_planner(p, options(record, replay=True)).plan(problem(m))
+        assert comparable(replayed) == comparable(result), (m, p)
