@@ -129,3 +129,38 @@ def test_bench_paper_writes_table_results_and_figures(tmp_path):
     assert (tmp_path / "results.csv").read_text().count("\n") == 1 + 9 * 5
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["authors_astar_row_search_complexity"] == [372, 145, 210]
+
+
+def test_llm_astar_json_has_stages_subgoals_jump_points_and_fallbacks():
+    result = run("plan", "--map", "double-door-24", "--planner", "llm-astar", "--advisor", "oracle", "--json")
+    assert result.exit_code == 0, result.output
+    record = json.loads(result.stdout)
+    assert {"llm_calls", "prompt_tokens", "completion_tokens", "fallbacks", "stages", "subgoals",
+            "jump_points"} <= set(record)
+    assert record["advisor"] == "oracle (upper bound, not an LLM)"
+    assert record["stages"] == len(record["subgoals"]) >= 2 and record["subgoals"][-1] == record["goal"]
+    assert record["jump_points"] and record["fallbacks"] == 0
+
+
+def test_an_llm_server_that_is_down_is_one_sentence_and_exit_5():
+    result = run("plan", "--map", "aisle-16", "--planner", "llm-astar-step", "--llm", "openai:m",
+                 "--llm-base-url", "http://127.0.0.1:9/v1", "--llm-timeout", "1")
+    assert result.exit_code == 5
+    assert result.stderr.strip().splitlines() == [
+        "error: the LLM server at http://127.0.0.1:9/v1 could not be reached (is the server running?)."]
+
+
+def test_an_llm_call_budget_ends_the_run_with_exit_4(tmp_path):
+    result = run("plan", "--map", "aisle-16", "--planner", "llm-astar-step", "--max-llm-calls", "2", "--json")
+    assert result.exit_code == 4
+    record = json.loads(result.stdout)
+    assert record["status"] == "budget_llm" and record["llm_calls"] == 2
+    assert "the LLM budget ran out" in result.stderr
+
+
+def test_replay_without_a_record_file_is_bad_input(tmp_path):
+    result = run("plan", "--map", "aisle-16", "--planner", "llm-greedy", "--llm-replay")
+    assert result.exit_code == 2 and "--llm-replay needs --llm-cache FILE" in result.stderr
+    missing = tmp_path / "none.jsonl"
+    result = run("plan", "--map", "aisle-16", "--planner", "llm-greedy", "--llm-cache", str(missing), "--llm-replay")
+    assert result.exit_code == 5 and f"{missing} does not exist" in result.stderr
