@@ -12,6 +12,8 @@ want="$(cat pyproject.toml | sha256sum | cut -d' ' -f1)"
 # flags build one that works on any x86-64 with AVX2. pip caches the wheel, so this is paid once.
 export CMAKE_ARGS="${CMAKE_ARGS:--DGGML_NATIVE=OFF -DGGML_AVX2=ON -DGGML_AVX512=OFF -DGGML_AMX_INT8=OFF -DGGML_AMX_TILE=OFF}"
 if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$want" ]; then
+  # torch 2.13.0 is the CPU build this machine serves from disk; any other version downloads gigabytes.
+  .venv/bin/python -m pip install --quiet --disable-pip-version-check "torch==2.13.0"
   .venv/bin/python -m pip install --quiet --disable-pip-version-check -e ".[test]"
   echo "$want" > "$stamp"
 fi

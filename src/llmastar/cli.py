@@ -143,6 +143,9 @@ def plan_command(
     adaptive_value: Annotated[bool, typer.Option(help="For llm-astar: the learned environment value.")] = True,
     max_steps: Annotated[Optional[int], typer.Option(min=1, help="For llm-greedy: steps before it stops as "
                                                                  "stalled (default 4x the perimeter).")] = None,
+    model: Annotated[Optional[Path], typer.Option(help="For ppo: a model from `llmastar train-ppo`.")] = None,
+    ppo_episodes: Annotated[int, typer.Option(min=1, help="For ppo without --model: train on the fly for this "
+                                                          "many episodes first.")] = 2000,
 ) -> None:
     """Plan one path and report the paper's metrics."""
     from llmastar.report import result_record
@@ -164,7 +167,7 @@ def plan_command(
         chosen = make_planner(planner, PlannerOptions(
             ranking=ranking, weight=weight, advisor=advisor, llm=settings, obstacle_style=obstacles,
             history=parse_history(llm_history), max_stages=max_stages, adaptive_value=adaptive_value,
-            max_steps=max_steps, seed=seed))
+            max_steps=max_steps, seed=seed, model=model, ppo_episodes=ppo_episodes))
         motion = MotionModel(connectivity=connectivity, corner_cutting=corner_cutting or ranking == "seed",  # type: ignore[arg-type]
                              cost=cost)  # type: ignore[arg-type]
         problem = Problem(spec.grid, start_cell, goal_cell, motion)
@@ -222,6 +225,40 @@ def bench_paper_command(
     with user_errors():
         summary = run_paper_suite(out, figures=figures, echo=typer.echo)
     typer.echo(summary)
+
+
+@app.command("train-ppo")
+def train_ppo_command(
+    map_spec: Annotated[str, typer.Option("--map", help="A built-in map name or a map file.")],
+    out: Annotated[Path, typer.Option(help="Where to save the model (.zip); the log (.json) and the "
+                                           "convergence plots (.png) go beside it.")],
+    start: Annotated[Optional[str], typer.Option(help="Start cell 'I,J'; built-in maps have one.")] = None,
+    goal: Annotated[Optional[str], typer.Option(help="Goal cell 'I,J'; built-in maps have one.")] = None,
+    episodes: Annotated[int, typer.Option(min=1, help="Training episodes (at most 200 steps each).")] = 2000,
+    seed: Annotated[int, typer.Option(help="Seed: the same seed repeats a run on this machine.")] = 0,
+    progress: Annotated[bool, typer.Option(help="Show a progress bar.")] = True,
+) -> None:
+    """Train the paper's PPO baseline on one map, with its easy-to-difficult curriculum."""
+    from llmastar.rl.train import save, train_ppo
+
+    with user_errors():
+        if out.suffix != ".zip":
+            raise InputError(f"--out must end in .zip, not '{out.name}'.")
+        spec = load_map(map_spec)
+        start_cell = parse_cell(start, "--start") if start else spec.start
+        goal_cell = parse_cell(goal, "--goal") if goal else spec.goal
+        if start_cell is None or goal_cell is None:
+            raise InputError(f"{map_spec} has no built-in start and goal; give --start I,J and --goal I,J.")
+        problem = Problem(spec.grid, start_cell, goal_cell)
+        invalid = problem.invalid_status()
+        if invalid is not None:
+            raise InputError(STATUS_SENTENCES[invalid](problem))
+        model, log = train_ppo(problem, spec.grid.name, episodes, seed, progress=progress)
+        written = save(model, log, out)
+    reached = sum(log.successes[-50:])
+    typer.echo(f"trained {log.episodes} episodes in {log.seconds:.1f} s; {reached} of the last "
+               f"{min(50, log.episodes)} reached the goal; {log.distinct_cells_visited} distinct cells visited.")
+    typer.echo("wrote " + ", ".join(str(p) for p in written))
 
 
 def main() -> None:

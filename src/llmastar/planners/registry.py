@@ -5,6 +5,7 @@ from __future__ import annotations
 import difflib
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 
 from llmastar.errors import InputError
 from llmastar.llm.spec import LlmSettings
@@ -21,6 +22,7 @@ ADVISED_HELP: dict[str, str] = {
     "llm-greedy": "the paper's LLM Greedy: step to the proposed neighbour nearest the goal, no backtracking",
     "llm-astar": "the paper's hierarchical planner: advisor sub-goals, A* stages, jump points, learned value",
     "llm-waypoints": "Meng et al.'s LLM-A* (EMNLP 2024): one call for waypoints, A* switching targets",
+    "ppo": "the paper's PPO baseline: the greedy roll-out of --model MODEL.zip (or trained on the fly)",
 }
 ALL_HELP = {**PLANNER_HELP, **ADVISED_HELP}
 ADVISORS = ("llm", "oracle")
@@ -38,6 +40,8 @@ class PlannerOptions:
     adaptive_value: bool = True
     max_steps: int | None = None
     seed: int = 0
+    model: Path | None = None
+    ppo_episodes: int = 2000
 
 
 def advisor_factory(options: PlannerOptions) -> AdvisorFactory:
@@ -73,10 +77,17 @@ def make_planner(name: str, options: PlannerOptions = PlannerOptions()) -> Plann
     """A planner by name; unknown names get a 'did you mean' hint."""
     if name in PLANNERS:
         return get_planner(name, ranking=options.ranking, weight=options.weight)
+    if name == "ppo":
+        from llmastar.rl.planner import PpoPlanner
+
+        if options.model is not None and not options.model.is_file():
+            raise InputError(f"the PPO model {options.model} does not exist; train one with `llmastar train-ppo`.")
+        return PpoPlanner(options.model, options.ppo_episodes, options.seed)
     build = ADVISED.get(name)
     if build is None:
-        close = difflib.get_close_matches(name, [*PLANNERS, *ADVISED], n=1)
-        hint = f"did you mean '{close[0]}'?" if close else f"choose one of {', '.join([*PLANNERS, *ADVISED])}."
+        known = [*PLANNERS, *ADVISED, "ppo"]
+        close = difflib.get_close_matches(name, known, n=1)
+        hint = f"did you mean '{close[0]}'?" if close else f"choose one of {', '.join(known)}."
         raise InputError(f"unknown planner '{name}'; {hint}")
     if options.max_stages < 1:
         raise InputError(f"--max-stages must be at least 1, not {options.max_stages}.")

@@ -1,0 +1,71 @@
+"""PPO as a planner: the greedy roll-out of a trained policy, returned as the same Result as every
+other planner. Search complexity is the paper's RL definition: distinct cells accessed until the goal."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from llmastar.errors import InputError
+from llmastar.grid.core import Cell
+from llmastar.rl.train import DEFAULT_EPISODES, load_log, require_torch, train_ppo
+from llmastar.search.budget import Budget
+from llmastar.search.problem import Problem
+from llmastar.search.result import Result, SearchStats, Status
+
+
+@dataclass(frozen=True)
+class PpoPlanner:
+    model_path: Path | None = None
+    #: When no model is given, train one on the fly for this many episodes (a stated budget).
+    train_episodes: int = DEFAULT_EPISODES
+    seed: int = 0
+    name: str = "ppo"
+
+    def plan(self, problem: Problem, budget: Budget = Budget(), trace: bool = False) -> Result:
+        require_torch()
+        from stable_baselines3 import PPO
+
+        from llmastar.rl.env import GridNavEnv
+
+        started = time.perf_counter()
+        invalid = problem.invalid_status()
+        if invalid is not None:
+            return Result(self.name, invalid)
+        if self.model_path is not None:
+            try:
+                model = PPO.load(self.model_path, device="cpu")
+            except (OSError, ValueError, KeyError) as error:
+                raise InputError(f"cannot load the PPO model {self.model_path} ({error}).") from error
+            log = load_log(self.model_path)
+        else:
+            model, log = train_ppo(problem, problem.grid.name, self.train_episodes, self.seed, progress=False)
+        env = GridNavEnv(grid=problem.grid, start=problem.start, goal=problem.goal)
+        expected = env.observation_space.shape
+        if model.observation_space.shape != expected:
+            raise InputError(f"the PPO model was trained on a map of another size (observation "
+                             f"{model.observation_space.shape}, this map needs {expected}).")
+        observation, _ = env.reset(options={"start": problem.start})
+        env.visited = {problem.start}
+        path: list[Cell] = [problem.start]
+        status = Status.STALLED
+        limit = budget.max_expansions or env.max_steps
+        for _ in range(limit):
+            action, _ = model.predict(observation, deterministic=True)
+            observation, _, terminated, _, info = env.step(int(action))
+            if tuple(info["position"]) != path[-1]:
+                path.append(tuple(info["position"]))
+            if terminated:
+                status = Status.FOUND
+                break
+        cost = sum(problem.motion.step_cost((b[0] - a[0], b[1] - a[1])) for a, b in zip(path, path[1:]))
+        wall = time.perf_counter() - started
+        stats = SearchStats(expanded=len(path), closed_size=len(env.visited), search_s=wall, wall_s=wall,
+                            accessed=len(env.visited))
+        extras = {"trained_on": log.map if log else None,
+                  "training_cells_visited": log.distinct_cells_visited if log else None,
+                  "training_episodes": log.episodes if log else None,
+                  "training_seconds": round(log.seconds, 3) if log else None}
+        return Result(self.name, status, tuple(path), cost if status is Status.FOUND else float("inf"), stats,
+                      None, extras)
