@@ -121,14 +121,22 @@ def test_real_entry_point_never_prints_a_traceback(tmp_path):
         assert "Traceback" not in done.stderr
 
 
-def test_bench_paper_writes_table_results_and_figures(tmp_path):
-    result = run("bench", "paper", "--out", str(tmp_path), "--no-figures")
+def test_bench_paper_reproduces_the_authors_astar_row_and_writes_table_results_and_figures(tmp_path):
+    result = run("bench", "paper", "--out", str(tmp_path), "--only", "classical,oracle", "--no-progress")
     assert result.exit_code == 0, result.output
     table = (tmp_path / "table.md").read_text()
-    assert "| A* (authors' ranking) | 27 / 24 / 31 | 0 / 0 / 0 | 372 / 145 / 210 |" in table
-    assert (tmp_path / "results.csv").read_text().count("\n") == 1 + 9 * 5
+    assert "| A* (authors' ranking) | 1/1 / 1/1 / 1/1 | 27 / 24 / 31 | 0 / 0 / 0 | 372 / 145 / 210 |" in table
+    assert "| paper: A* | | 27 / 24 / 31 | 1 / 0 / 0 | 372 / 145 / 210 |" in table
+    assert "llm-astar-step [oracle bound] | 1/1 / 1/1 / 1/1 | 28 / 25 / 32 | 0 / 0 / 0 | 89 / 37 / 95 |" in table
+    assert (tmp_path / "results.csv").read_text().count("\n") == 1 + 9 * (4 + 5)
+    assert len(list((tmp_path / "figures").glob("*.png"))) == 9 * (4 + 5)
     summary = json.loads((tmp_path / "summary.json").read_text())
-    assert summary["authors_astar_row_search_complexity"] == [372, 145, 210]
+    assert summary["groups"] == ["classical", "oracle"] and summary["jobs"] == 81
+
+
+def test_bench_paper_refuses_an_unknown_group(tmp_path):
+    result = run("bench", "paper", "--out", str(tmp_path), "--only", "classical,gpt")
+    assert result.exit_code == 2 and "--only takes groups from" in result.stderr
 
 
 def test_llm_astar_json_has_stages_subgoals_jump_points_and_fallbacks():

@@ -17,6 +17,7 @@ from typing import Annotated, Optional
 import typer
 
 from llmastar import cli_llm
+from llmastar.cli_bench import bench_app
 from llmastar.cli_llm import llm_app
 from llmastar.errors import InputError, LlmastarError, LlmError
 from llmastar.grid.builtin import PAPER_MAPS
@@ -35,7 +36,6 @@ RANKING_HELP = "For astar: 'textbook' or 'seed' (the authors' ranking; turns --c
 
 app = typer.Typer(help="LLM-advised A* path planning on occupancy grids.", no_args_is_help=True,
                   add_completion=False, pretty_exceptions_enable=False)
-bench_app = typer.Typer(help="Benchmark suites.", no_args_is_help=True)
 app.add_typer(bench_app, name="bench")
 app.add_typer(llm_app, name="llm")
 
@@ -212,19 +212,6 @@ def _write_figure(problem: Problem, result: Result, map_name: str, figure: Path)
         save_figure(draw(problem.grid, problem.start, problem.goal, result, title), figure)
     except OSError as error:
         _fail(f"cannot write the figure {figure} ({error.strerror or error}).")
-
-
-@bench_app.command("paper")
-def bench_paper_command(
-    out: Annotated[Path, typer.Option(help="Folder for the results, table and figures.")] = Path("results/paper"),
-    figures: Annotated[bool, typer.Option(help="Draw a figure per map and planner.")] = True,
-) -> None:
-    """The paper's nine maps with the classical planners: a table beside the paper's numbers, and figures."""
-    from llmastar.bench.paper import run_paper_suite
-
-    with user_errors():
-        summary = run_paper_suite(out, figures=figures, echo=typer.echo)
-    typer.echo(summary)
 
 
 @app.command("train-ppo")

@@ -37,7 +37,7 @@ class LlmSettings:
         return self.spec
 
 
-def _check(settings: LlmSettings) -> None:
+def check_settings(settings: LlmSettings) -> None:
     kind, _, rest = settings.spec.partition(":")
     if kind == "embedded" and not rest:
         pass
@@ -55,7 +55,7 @@ def _check(settings: LlmSettings) -> None:
 
 def build_backend(settings: LlmSettings) -> Backend:
     """The backend for the settings; with --llm-replay no model is loaded or contacted at all."""
-    _check(settings)
+    check_settings(settings)
     from llmastar.llm.cache import RecordingBackend
 
     if settings.replay:

@@ -73,8 +73,18 @@ ADVISED: dict[str, Callable[[AdvisorFactory, PlannerOptions], Planner]] = {
 }
 
 
+def check_planner_name(name: str) -> None:
+    """Refuse an unknown planner name with a 'did you mean' hint."""
+    known = [*PLANNERS, *ADVISED, "ppo"]
+    if name not in known:
+        close = difflib.get_close_matches(name, known, n=1)
+        hint = f"did you mean '{close[0]}'?" if close else f"choose one of {', '.join(known)}."
+        raise InputError(f"unknown planner '{name}'; {hint}")
+
+
 def make_planner(name: str, options: PlannerOptions = PlannerOptions()) -> Planner:
     """A planner by name; unknown names get a 'did you mean' hint."""
+    check_planner_name(name)
     if name in PLANNERS:
         return get_planner(name, ranking=options.ranking, weight=options.weight)
     if name == "ppo":
@@ -83,12 +93,7 @@ def make_planner(name: str, options: PlannerOptions = PlannerOptions()) -> Plann
         if options.model is not None and not options.model.is_file():
             raise InputError(f"the PPO model {options.model} does not exist; train one with `llmastar train-ppo`.")
         return PpoPlanner(options.model, options.ppo_episodes, options.seed)
-    build = ADVISED.get(name)
-    if build is None:
-        known = [*PLANNERS, *ADVISED, "ppo"]
-        close = difflib.get_close_matches(name, known, n=1)
-        hint = f"did you mean '{close[0]}'?" if close else f"choose one of {', '.join(known)}."
-        raise InputError(f"unknown planner '{name}'; {hint}")
+    build = ADVISED[name]
     if options.max_stages < 1:
         raise InputError(f"--max-stages must be at least 1, not {options.max_stages}.")
     return build(advisor_factory(options), options)

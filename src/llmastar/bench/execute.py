@@ -1,0 +1,57 @@
+"""Run one job and flatten its Result into a results row. Runs in worker processes and on Ray."""
+
+from __future__ import annotations
+
+import json
+import re
+from pathlib import Path
+from typing import Any
+
+from llmastar.bench.jobs import Job
+from llmastar.bench.maps import resolve
+from llmastar.llm.spec import LlmSettings
+from llmastar.planners.registry import PlannerOptions, make_planner
+from llmastar.report import result_record
+from llmastar.search.motion import MotionModel
+from llmastar.search.problem import Problem
+
+COLUMNS = ("key", "suite", "map", "query", "row", "planner", "advisor", "seed", "status", "found", "path_length",
+           "moves", "cost", "optimum", "mdt", "search_complexity", "expanded", "llm_calls", "prompt_tokens",
+           "completion_tokens", "llm_seconds", "fallbacks", "wall_s", "llm", "extras")
+EXTRA_KEYS = ("stages", "subgoals", "jump_points", "waypoints", "walk_steps", "training_cells_visited",
+              "training_episodes", "training_seconds")
+
+
+def llm_settings(job: Job) -> LlmSettings:
+    values = dict(job.llm)
+    if values.get("cache"):
+        values["cache"] = Path(values["cache"])
+    return LlmSettings(**values, seed=job.seed)
+
+
+def figure_name(job: Job) -> str:
+    slug = re.sub(r"[^a-z0-9]+", "-", job.row.lower()).strip("-")
+    return f"{job.map.replace(':', '-')}__{slug}__q{job.query}__s{job.seed}.png"
+
+
+def run_job(job: Job, figure_dir: str | None = None) -> dict[str, Any]:
+    grid, start, goal = resolve(job.map)
+    start = tuple(job.start) if job.start is not None else start
+    goal = tuple(job.goal) if job.goal is not None else goal
+    problem = Problem(grid, start, goal, MotionModel(corner_cutting=job.corner_cutting))
+    options = PlannerOptions(ranking=job.ranking, advisor=job.advisor, llm=llm_settings(job),
+                             adaptive_value=job.adaptive_value, seed=job.seed, ppo_episodes=job.ppo_episodes)
+    result = make_planner(job.planner, options).plan(problem, trace=figure_dir is not None)
+    record = result_record(result, problem, grid.name)
+    if figure_dir is not None:
+        from llmastar.viz import draw, save_figure
+
+        title = (f"{job.row} on {grid.name}: {record['path_length']} cells, MDT {record['mdt']}, "
+                 f"search complexity {record['search_complexity']}")
+        save_figure(draw(grid, problem.start, problem.goal, result, title), Path(figure_dir) / figure_name(job))
+    row = {column: record.get(column) for column in COLUMNS}
+    row.update(key=job.key(), suite=job.suite, map=job.map, query=job.query, row=job.row, planner=job.planner,
+               advisor=record.get("advisor", ""), seed=job.seed, optimum=job.optimum,
+               llm=job.llm.get("spec", "") if job.uses_llm else "",
+               extras=json.dumps({k: record[k] for k in EXTRA_KEYS if k in record}))
+    return row

@@ -1,0 +1,45 @@
+"""The `meng` suite (Meng et al.'s kind of maps, from a seed) and the `scale` suite (bigger maps)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from llmastar.bench.jobs import Job
+from llmastar.bench.meng_maps import meng_map
+from llmastar.bench.tables import size_table
+from llmastar.grid.builtin import PAPER_MAPS
+
+SCALE_FACTORS = (2, 4, 6, 8, 10)
+
+
+def meng_jobs(seed: int, maps: int, planners: Sequence[str], llm: dict, advisor: str = "llm") -> list[Job]:
+    jobs = []
+    for index in range(maps):
+        _, pairs = meng_map(seed, index)
+        for query, (start, goal) in enumerate(pairs):
+            for planner in planners:
+                jobs.append(Job(suite="meng", map=f"meng:{seed}:{index}", row=planner, planner=planner, query=query,
+                                start=start, goal=goal, seed=seed, advisor=advisor, llm=llm))
+    return jobs
+
+
+def scale_jobs(planners: Sequence[str], factors: Sequence[int], llm: dict, advisor: str = "llm",
+               maps: Sequence[str] = ("aisle-24", "canyon-24", "double-door-24")) -> list[Job]:
+    return [Job(suite="scale", map=f"scale:{name}:{factor}", row=planner, planner=planner, advisor=advisor, llm=llm)
+            for name in maps if name in PAPER_MAPS for factor in factors for planner in planners]
+
+
+def pooled_table(rows: list[dict]) -> str:
+    """All queries of a suite pooled per planner (the meng suite's view)."""
+    pooled = [{**r, "map": "all"} for r in rows]
+    return size_table(pooled, ["all"])
+
+
+def scale_table(rows: list[dict]) -> str:
+    parts = []
+    for factor in sorted({int(r["map"].rsplit(":", 1)[1]) for r in rows}):
+        maps = sorted({r["map"] for r in rows if r["map"].endswith(f":{factor}")})
+        parts.append(f"### x{factor}: {' / '.join(maps)}\n")
+        parts.append(size_table(rows, maps))
+        parts.append("")
+    return "\n".join(parts)

@@ -1,0 +1,55 @@
+"""The `movingai` suite: the .scen queries of the maps in a folder, against the scen optimum."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+from llmastar.bench.jobs import Job
+from llmastar.bench.tables import is_found, number
+from llmastar.errors import InputError
+from llmastar.grid.movingai import load_scen
+
+
+def movingai_jobs(folder: Path, planners: Sequence[str], every: int, llm: dict, advisor: str = "llm") -> list[Job]:
+    scens = sorted(folder.glob("*.scen"))
+    if not scens:
+        raise InputError(f"{folder} has no .scen files.")
+    jobs = []
+    for scen_path in scens:
+        map_path = folder / Path(scen_path.name).with_suffix("").name
+        if not map_path.exists():
+            map_path = scen_path.with_suffix(".map")
+        if not map_path.exists():
+            continue
+        for index, scenario in enumerate(load_scen(scen_path)):
+            if index % every:
+                continue
+            for planner in planners:
+                jobs.append(Job(suite="movingai", map=f"file:{map_path}", row=planner, planner=planner, query=index,
+                                start=scenario.start, goal=scenario.goal, optimum=scenario.optimal_length, advisor=advisor,
+                                llm=llm))
+    return jobs
+
+
+def movingai_table(rows: list[dict]) -> str:
+    """Per map and planner: mean cost / optimum, mean search complexity / A*'s, mean seconds."""
+    astar = {(r["map"], r["query"]): number(r["search_complexity"]) for r in rows if r["planner"] == "astar"}
+    groups: dict[tuple[str, str], list[dict]] = {}
+    for row in rows:
+        groups.setdefault((Path(row["map"].removeprefix("file:")).name, row["row"]), []).append(row)
+    lines = ["| map | planner | queries | found | cost / optimal | search complexity / A* | ms per query |",
+             "|---|---|---|---|---|---|---|"]
+    for (map_name, label), members in sorted(groups.items()):
+        found = [r for r in members if is_found(r)]
+        ratios = [number(r["cost"]) / number(r["optimum"]) for r in found if number(r["optimum"])]
+        relative = [number(r["search_complexity"]) / astar[(r["map"], r["query"])] for r in members
+                    if astar.get((r["map"], r["query"]))]
+        ms = [1000 * number(r["wall_s"]) for r in members if number(r["wall_s"]) is not None]
+
+        def mean(values: list[float], digits: int = 3) -> str:
+            return f"{sum(values) / len(values):.{digits}f}" if values else "-"
+
+        lines.append(f"| {map_name} | {label} | {len(members)} | {len(found)} | {mean(ratios, 4)} | {mean(relative)} "
+                     f"| {mean(ms, 2)} |")
+    return "\n".join(lines)

@@ -1,0 +1,101 @@
+"""The `paper` suite: the nine paper maps, every planner row, Table I and its ablation over sizes."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from llmastar.bench.jobs import Job
+from llmastar.bench.paper_numbers import TABLE_I
+from llmastar.bench.tables import size_table
+from llmastar.grid.builtin import PAPER_MAPS
+
+
+@dataclass(frozen=True)
+class RowSpec:
+    label: str
+    planner: str
+    advisor: str = "llm"
+    ranking: str = "textbook"
+    corner_cutting: bool = False
+    adaptive_value: bool = True
+    #: Rows that vary with the seed run --runs times; deterministic ones run once.
+    repeats: bool = False
+
+    @property
+    def group(self) -> str:
+        if self.planner == "ppo":
+            return "ppo"
+        if self.planner.startswith("llm-"):
+            return "oracle" if self.advisor == "oracle" else "llm"
+        return "classical"
+
+
+CLASSICAL = [
+    RowSpec("A* (textbook)", "astar"),
+    RowSpec("A* (authors' ranking)", "astar", ranking="seed", corner_cutting=True),
+    RowSpec("weighted A* (w = 2)", "wastar"),
+    RowSpec("greedy best-first", "gbfs"),
+]
+LLM_ROWS = [
+    RowSpec("llm-astar-step", "llm-astar-step", repeats=True),
+    RowSpec("llm-astar", "llm-astar", repeats=True),
+    RowSpec("llm-astar (no adaptive value)", "llm-astar", adaptive_value=False, repeats=True),
+    RowSpec("llm-greedy", "llm-greedy", repeats=True),
+    RowSpec("llm-waypoints (Meng et al.)", "llm-waypoints", repeats=True),
+]
+ORACLE_ROWS = [RowSpec(f"{r.label} [oracle bound]", r.planner, advisor="oracle", adaptive_value=r.adaptive_value)
+               for r in LLM_ROWS]
+PPO_ROW = RowSpec("PPO", "ppo", repeats=True)
+ROWS = [*CLASSICAL, *LLM_ROWS, PPO_ROW, *ORACLE_ROWS]
+SIZES = (24, 16, 32)
+GROUPS = ("classical", "llm", "oracle", "ppo")
+
+
+def paper_jobs(runs: int, llm: dict, ppo_episodes: int, llm_maps: Sequence[str] | None = None,
+               ppo_maps: Sequence[str] | None = None, groups: Sequence[str] = GROUPS) -> list[Job]:
+    jobs = []
+    for name in PAPER_MAPS:
+        for spec in ROWS:
+            if spec.group not in groups:
+                continue
+            if spec.advisor == "llm" and spec.planner.startswith("llm-") and llm_maps is not None \
+                    and name not in llm_maps:
+                continue
+            if spec.planner == "ppo" and ppo_maps is not None and name not in ppo_maps:
+                continue
+            for seed in range(runs if spec.repeats else 1):
+                jobs.append(Job(suite="paper", map=name, row=spec.label, planner=spec.planner, seed=seed,
+                                advisor=spec.advisor, ranking=spec.ranking, corner_cutting=spec.corner_cutting,
+                                adaptive_value=spec.adaptive_value, ppo_episodes=ppo_episodes, llm=llm))
+    return jobs
+
+
+PAPER_DIFFERENCES = [
+    "A* (authors' ranking) is their code's ranking, |h(start) - h(n)| + h(n): a breadth-first search, which is "
+    "why it reproduces their A* row; textbook A* searches far fewer cells.",
+    "Their LLM A* and LLM Greedy used GPT-3.5 (2024); ours use the LLM named in summary.json, so the LLM rows "
+    "measure that model, not theirs.",
+    "Their PPO trained 2,000 episodes from random free cells; ours uses the curriculum and the episode budget "
+    "in summary.json.",
+    "Their MDT of 1 on Aisle comes from their tie-breaking; path length counts cells, start and goal included, "
+    "in both.",
+]
+
+
+def paper_tables(rows: list[dict]) -> str:
+    labels = [r.label for r in ROWS]
+    parts = []
+    for size in SIZES:
+        maps = [m for m in PAPER_MAPS if m.endswith(f"-{size}")]
+        title = "Table I" if size == 24 else "ablation (Fig. 4)"
+        parts.append(f"### {size}x{size} maps, {title}: {' / '.join(maps)}\n")
+        parts.append(size_table(rows, maps, labels, paper=TABLE_I_COLUMNS if size == 24 else None))
+        parts.append("")
+    parts.append("How the paper's numbers differ from ours, in one line each:\n")
+    parts.extend(f"- {line}" for line in PAPER_DIFFERENCES)
+    return "\n".join(parts)
+
+
+TABLE_I_COLUMNS = {column: {metric: TABLE_I[metric][column] for metric in TABLE_I}
+                   for column in TABLE_I["path_length"]}

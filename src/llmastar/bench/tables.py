@@ -1,0 +1,82 @@
+"""Markdown tables from results rows: mean and spread per (row, map), in the paper's Table I layout."""
+
+from __future__ import annotations
+
+import math
+import statistics
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+Row = dict[str, Any]
+
+
+def number(value: Any) -> float | None:
+    if value in (None, "", "None"):
+        return None
+    try:
+        result = float(value)
+    except (TypeError, ValueError):
+        return None
+    return result if math.isfinite(result) else None
+
+
+def is_found(row: Row) -> bool:
+    return str(row.get("found")).lower() == "true"
+
+
+@dataclass(frozen=True)
+class Cell:
+    """Mean and spread (sample standard deviation) of one metric over runs."""
+
+    values: tuple[float, ...]
+
+    def text(self) -> str:
+        if not self.values:
+            return "-"
+        mean = statistics.fmean(self.values)
+        shown = f"{mean:g}" if float(mean).is_integer() else f"{mean:.2f}"
+        if len(self.values) > 1:
+            spread = statistics.stdev(self.values)
+            if spread > 0:
+                shown += f" ± {spread:.2f}"
+        return shown
+
+
+def metric(rows: Sequence[Row], key: str, found_only: bool) -> Cell:
+    picked = [number(r[key]) for r in rows if is_found(r) or not found_only]
+    return Cell(tuple(v for v in picked if v is not None))
+
+
+def group(rows: Sequence[Row]) -> dict[tuple[str, str], list[Row]]:
+    groups: dict[tuple[str, str], list[Row]] = {}
+    for row in rows:
+        groups.setdefault((row["row"], row["map"]), []).append(row)
+    return groups
+
+
+METRICS = (("path_length", "path length", True), ("mdt", "MDT", True), ("search_complexity", "search complexity", False))
+LLM_METRICS = (("llm_calls", "LLM calls", False), ("prompt_tokens", "prompt tokens", False),
+               ("completion_tokens", "completion tokens", False), ("llm_seconds", "LLM s", False))
+
+
+def size_table(rows: Sequence[Row], maps: Sequence[str], labels: Sequence[str] | None = None,
+               paper: dict[str, dict[str, tuple[float, ...]]] | None = None) -> str:
+    """One line per row label; each metric column lists the maps' values as 'a / b / c'."""
+    groups = group(rows)
+    labels = labels or list(dict.fromkeys(r["row"] for r in rows))
+    columns = [*METRICS, *LLM_METRICS]
+    lines = ["| planner | found | " + " | ".join(title for _, title, _ in columns) + " |",
+             "|---|---|" + "---|" * len(columns)]
+    for label in labels:
+        if not any((label, m) in groups for m in maps):
+            continue
+        found = " / ".join(f"{sum(is_found(r) for r in groups.get((label, m), []))}/{len(groups.get((label, m), []))}"
+                           for m in maps)
+        cells = [" / ".join(metric(groups.get((label, m), []), key, only).text() for m in maps)
+                 for key, _, only in columns]
+        lines.append(f"| {label} | {found} | " + " | ".join(cells) + " |")
+    for column, values in (paper or {}).items():
+        cells = [" / ".join(f"{v:g}" for v in values[key]) if key in values else "" for key, _, _ in columns]
+        lines.append(f"| paper: {column} | | " + " | ".join(cells) + " |")
+    return "\n".join(lines)

@@ -1,0 +1,169 @@
+"""`llmastar bench SUITE`: the paper suite and the larger ones, resumable, local or on Ray."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from llmastar import cli_llm
+
+bench_app = typer.Typer(help="Benchmark suites; a rerun with the same --out skips finished jobs.",
+                        no_args_is_help=True)
+
+Out = Annotated[Optional[Path], typer.Option(help="Output folder (default results/SUITE).")]
+Executor = Annotated[str, typer.Option(help="'local' (processes on this machine) or 'ray'.")]
+Address = Annotated[Optional[str], typer.Option(help="Ray cluster address (default: start a local Ray).")]
+Workers = Annotated[Optional[int], typer.Option(min=1, help="Local processes (default: 1 with the embedded "
+                                                            "LLM, else one per core).")]
+Planners = Annotated[str, typer.Option(help="Comma-separated planner names.")]
+Advisor = Annotated[str, typer.Option(help="For llm-* planners: 'llm' or 'oracle' (the upper bound).")]
+Progress = Annotated[bool, typer.Option(help="Show a progress bar.")]
+QUICK_PPO_EPISODES = 300
+QUICK_MAPS = ("aisle-24", "canyon-24", "double-door-24")
+
+
+def _llm(spec: str, base_url: str | None, temperature: float, timeout: float, cache: Path | None,
+         replay: bool) -> dict:
+    settings = cli_llm.llm_settings(spec, base_url, temperature, 0, timeout, cache, replay)
+    from llmastar.llm.spec import check_settings
+
+    check_settings(settings)
+    return {"spec": spec, "base_url": base_url, "temperature": temperature, "timeout_s": timeout,
+            "cache": str(cache) if cache else None, "replay": replay}
+
+
+def _finish(text: str, table: Path) -> None:
+    typer.echo(text)
+    typer.echo(f"\nwrote {table}, {table.parent / 'results.csv'} and {table.parent / 'summary.json'}")
+
+
+@bench_app.command("paper")
+def paper_command(
+    out: Out = None, runs: Annotated[int, typer.Option(min=1, help="Runs of each seeded row.")] = 3,
+    quick: Annotated[bool, typer.Option(help=f"One run; LLM and PPO rows on the 24x24 maps only; PPO "
+                                             f"{QUICK_PPO_EPISODES} episodes.")] = False,
+    ppo_episodes: Annotated[int, typer.Option(min=1, help="PPO training episodes per map and run.")] = 2000,
+    figures: Annotated[bool, typer.Option(help="A path figure per map and row, like the paper's Fig. 2.")] = True,
+    only: Annotated[str, typer.Option(help="Row groups to run, comma-separated: classical, llm, oracle, ppo.")]
+    = "classical,llm,oracle,ppo",
+    llm: cli_llm.LlmSpec = "embedded", llm_base_url: cli_llm.BaseUrl = None,
+    llm_temperature: cli_llm.Temperature = 0.0, llm_timeout: cli_llm.Timeout = 60.0,
+    llm_cache: cli_llm.Cache = None, llm_replay: cli_llm.Replay = False,
+    executor: Executor = "local", address: Address = None, workers: Workers = None, progress: Progress = True,
+) -> None:
+    """The paper's Table I and its size ablation, every planner row, beside the paper's numbers."""
+    from llmastar.bench.suite_run import run_suite
+    from llmastar.bench.suites.paper import paper_jobs, paper_tables
+    from llmastar.cli import user_errors
+
+    with user_errors():
+        settings = _llm(llm, llm_base_url, llm_temperature, llm_timeout, llm_cache, llm_replay)
+        if quick:
+            runs, ppo_episodes = 1, QUICK_PPO_EPISODES
+        jobs = paper_jobs(runs, settings, ppo_episodes, llm_maps=QUICK_MAPS if quick else None,
+                          ppo_maps=QUICK_MAPS if quick else None, groups=_groups(only))
+        text, table = run_suite("paper", jobs, out or Path("results/paper"), paper_tables,
+                                {"llm": settings, "runs": runs, "quick": quick, "ppo_episodes": ppo_episodes,
+                                 "groups": _groups(only)},
+                                executor, address, workers, figures, progress)
+    _finish(text, table)
+
+
+@bench_app.command("movingai")
+def movingai_command(
+    folder: Annotated[Path, typer.Argument(help="A folder of MovingAI .map files and their .scen files.")],
+    out: Out = None, planners: Planners = "astar,wastar,gbfs",
+    every: Annotated[int, typer.Option(min=1, help="Use every Nth scen line.")] = 10,
+    advisor: Advisor = "llm", llm: cli_llm.LlmSpec = "embedded", llm_base_url: cli_llm.BaseUrl = None,
+    llm_cache: cli_llm.Cache = None, llm_replay: cli_llm.Replay = False,
+    executor: Executor = "local", address: Address = None, workers: Workers = None, progress: Progress = True,
+) -> None:
+    """MovingAI scenarios: cost relative to optimal, search complexity relative to A*, time."""
+    from llmastar.bench.suite_run import run_suite
+    from llmastar.bench.suites.movingai import movingai_jobs, movingai_table
+    from llmastar.cli import user_errors
+
+    with user_errors():
+        settings = _llm(llm, llm_base_url, 0.0, 60.0, llm_cache, llm_replay)
+        names = _planners(planners)
+        jobs = movingai_jobs(folder, names, every, settings, advisor)
+        text, table = run_suite("movingai", jobs, out or Path("results/movingai"), movingai_table,
+                                {"folder": str(folder), "every": every, "planners": names, "llm": settings},
+                                executor, address, workers, False, progress)
+    _finish(text, table)
+
+
+@bench_app.command("meng")
+def meng_command(
+    out: Out = None, planners: Planners = "astar,wastar,gbfs,llm-waypoints",
+    maps: Annotated[int, typer.Option(min=1, help="Maps to generate (ten queries each).")] = 10,
+    seed: Annotated[int, typer.Option(help="Seed of the generated maps.")] = 0,
+    advisor: Advisor = "llm", llm: cli_llm.LlmSpec = "embedded", llm_base_url: cli_llm.BaseUrl = None,
+    llm_cache: cli_llm.Cache = None, llm_replay: cli_llm.Replay = False,
+    executor: Executor = "local", address: Address = None, workers: Workers = None, progress: Progress = True,
+) -> None:
+    """Maps made as Meng et al. made theirs (50x30, wall segments, blocked straight lines), from a seed."""
+    from llmastar.bench.suite_run import run_suite
+    from llmastar.bench.suites.generated import meng_jobs, pooled_table
+    from llmastar.cli import user_errors
+
+    with user_errors():
+        settings = _llm(llm, llm_base_url, 0.0, 60.0, llm_cache, llm_replay)
+        names = _planners(planners)
+        jobs = meng_jobs(seed, maps, names, settings, advisor)
+        text, table = run_suite("meng", jobs, out or Path("results/meng"), pooled_table,
+                                {"maps": maps, "map_seed": seed, "planners": names, "llm": settings},
+                                executor, address, workers, False, progress)
+    _finish(text, table)
+
+
+@bench_app.command("scale")
+def scale_command(
+    out: Out = None, planners: Planners = "astar,wastar,gbfs,llm-waypoints",
+    factors: Annotated[str, typer.Option(help="Comma-separated enlargement factors.")] = "2,4,6,8,10",
+    advisor: Advisor = "llm", llm: cli_llm.LlmSpec = "embedded", llm_base_url: cli_llm.BaseUrl = None,
+    llm_cache: cli_llm.Cache = None, llm_replay: cli_llm.Replay = False,
+    executor: Executor = "local", address: Address = None, workers: Workers = None, progress: Progress = True,
+) -> None:
+    """The 24x24 paper maps enlarged: how search, prompt tokens and time grow with size."""
+    from llmastar.bench.suite_run import run_suite
+    from llmastar.bench.suites.generated import scale_jobs, scale_table
+    from llmastar.cli import user_errors
+    from llmastar.errors import InputError
+
+    with user_errors():
+        settings = _llm(llm, llm_base_url, 0.0, 60.0, llm_cache, llm_replay)
+        names = _planners(planners)
+        try:
+            chosen = [int(f) for f in factors.split(",")]
+        except ValueError:
+            raise InputError(f"--factors must be whole numbers separated by commas, not '{factors}'.") from None
+        if any(not 1 <= f <= 22 for f in chosen):
+            raise InputError("every --factors value must be between 1 and 22 (512 cells a side at most).")
+        jobs = scale_jobs(names, chosen, settings, advisor)
+        text, table = run_suite("scale", jobs, out or Path("results/scale"), scale_table,
+                                {"factors": chosen, "planners": names, "llm": settings},
+                                executor, address, workers, False, progress)
+    _finish(text, table)
+
+
+def _planners(text: str) -> list[str]:
+    from llmastar.planners.registry import check_planner_name
+
+    names = [n.strip() for n in text.split(",") if n.strip()]
+    for name in names:
+        check_planner_name(name)
+    return names
+
+
+def _groups(text: str) -> list[str]:
+    from llmastar.bench.suites.paper import GROUPS
+    from llmastar.errors import InputError
+
+    chosen = [g.strip() for g in text.split(",") if g.strip()]
+    unknown = [g for g in chosen if g not in GROUPS]
+    if unknown or not chosen:
+        raise InputError(f"--only takes groups from {', '.join(GROUPS)}, not '{text}'.")
+    return chosen

@@ -1,0 +1,86 @@
+"""The benchmark runner: resume after a kill, the Ray executor, and the table builder."""
+
+from __future__ import annotations
+
+import csv
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from llmastar.bench.jobs import Job
+from llmastar.bench.runner import read_rows, run_jobs
+from llmastar.bench.suites.generated import meng_jobs, scale_jobs
+from llmastar.bench.tables import size_table
+
+ROOT = Path(__file__).resolve().parents[2]
+TIMING = ("wall_s", "llm_seconds")
+
+
+def comparable(rows: list[dict]) -> dict[str, dict]:
+    return {r["key"]: {k: v for k, v in r.items() if k not in TIMING} for r in rows}
+
+
+def test_a_killed_run_resumes_without_losing_or_duplicating_jobs(tmp_path):
+    out = tmp_path / "scale"
+    command = [sys.executable, "-m", "llmastar.cli", "bench", "scale", "--planners", "astar,llm-astar-step",
+               "--advisor", "oracle", "--factors", "6,8,10", "--workers", "1", "--no-progress", "--out", str(out)]
+    process = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                               start_new_session=True)
+    results = out / "results.csv"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and len(read_rows(results)) < 3:
+        time.sleep(0.05)
+    os.killpg(process.pid, signal.SIGKILL)
+    process.wait()
+    kept = read_rows(results)
+    assert 3 <= len(kept) < 18, "the run should be killed part-way"
+    with results.open("a") as handle:
+        handle.write("deadbeef,scale,scale:aisle")  # a torn line, as a kill mid-write leaves
+
+    finished = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert finished.returncode == 0, finished.stderr
+    rows = read_rows(results)
+    expected = {job.key() for job in scale_jobs(["astar", "llm-astar-step"], [6, 8, 10], {}, "oracle")}
+    assert [r["key"] for r in rows[:len(kept)]] == [r["key"] for r in kept]
+    assert len(rows) == len({r["key"] for r in rows}) == 18
+    assert {r["key"] for r in rows} == expected
+
+
+def test_the_ray_executor_gives_the_same_results_as_local_processes(tmp_path):
+    jobs = meng_jobs(seed=1, maps=1, planners=["astar", "gbfs", "llm-astar"], llm={}, advisor="oracle")
+    local = run_jobs(jobs, tmp_path / "local.csv", executor="local", workers=2, progress=False)
+    on_ray = run_jobs(jobs, tmp_path / "ray.csv", executor="ray", progress=False)
+    assert len(local) == len(jobs) == 30
+    assert comparable(on_ray) == comparable(local)
+
+
+def test_a_rerun_with_everything_done_runs_nothing(tmp_path):
+    jobs = [Job(suite="t", map="aisle-16", row="A*", planner="astar")]
+    first = run_jobs(jobs, tmp_path / "r.csv", progress=False)
+    again = run_jobs(jobs, tmp_path / "r.csv", progress=False, on_row=lambda row: (_ for _ in ()).throw(AssertionError))
+    assert first == again
+
+
+def test_the_table_builder_on_a_small_known_results_file(tmp_path):
+    path = tmp_path / "known.csv"
+    fields = ["key", "row", "map", "found", "path_length", "mdt", "search_complexity", "llm_calls", "prompt_tokens",
+              "completion_tokens", "llm_seconds"]
+    values = [
+        ["a", "P", "m1", "True", "10", "1", "100", "4", "400", "40", "2.0"],
+        ["b", "P", "m1", "True", "12", "3", "110", "6", "600", "60", "4.0"],
+        ["c", "P", "m1", "False", "", "", "150", "8", "800", "80", "6.0"],
+        ["d", "P", "m2", "True", "7", "0", "30", "0", "0", "0", "0"],
+    ]
+    with path.open("w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(fields)
+        writer.writerows(values)
+    rows = list(csv.DictReader(path.open()))
+    table = size_table(rows, ["m1", "m2"], paper={"theirs": {"path_length": (9, 8)}})
+    lines = table.splitlines()
+    assert lines[2] == ("| P | 2/3 / 1/1 | 11 ± 1.41 / 7 | 2 ± 1.41 / 0 | 120 ± 26.46 / 30 | 6 ± 2.00 / 0 "
+                        "| 600 ± 200.00 / 0 | 60 ± 20.00 / 0 | 4 ± 2.00 / 0 |")
+    assert lines[3] == "| paper: theirs | | 9 / 8 |  |  |  |  |  |  |"
