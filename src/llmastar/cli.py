@@ -1,8 +1,8 @@
 """The `llmastar` command line. Only this module turns domain errors into messages and exit codes.
 
 Exit codes (a stable contract): 0 a path was found; 2 bad input (bad flag, bad map, start or goal off
-the map or blocked); 3 no path exists; 4 a budget ran out before a path was found; 5 the LLM could not
-be used (server down, model missing, replay miss).
+the map or blocked); 3 no path exists; 4 the run ended early (a budget ran out, a walk stalled, a person
+stopped it); 5 the LLM could not be used (server down, model missing, replay miss).
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ from llmastar import cli_llm
 from llmastar.cli_bench import bench_app
 from llmastar.cli_llm import llm_app
 from llmastar.errors import InputError, LlmastarError, LlmError
+from llmastar.llm.spec import LlmSettings
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.core import Cell
 from llmastar.grid.load import load_map
@@ -83,6 +84,7 @@ STATUS_SENTENCES: dict[Status, Callable[[Problem], str]] = {
     Status.BUDGET_SECONDS: lambda p: "the time budget ran out before a path was found.",
     Status.BUDGET_LLM: lambda p: "the LLM budget ran out before a path was found.",
     Status.STALLED: lambda p: "the walk looped or ran out of steps before reaching the goal.",
+    Status.STOPPED: lambda p: "the run was stopped before reaching the goal.",
 }
 
 
@@ -146,6 +148,11 @@ def plan_command(
     model: Annotated[Optional[Path], typer.Option(help="For ppo: a model from `llmastar train-ppo`.")] = None,
     ppo_episodes: Annotated[int, typer.Option(min=1, help="For ppo without --model: train on the fly for this "
                                                           "many episodes first.")] = 2000,
+    interactive: Annotated[bool, typer.Option(help="Steer llm-astar yourself: see each proposed sub-goal, "
+                                                   "accept, decline, edit, guide or stop (type 'help').")] = False,
+    mode: Annotated[str, typer.Option(help="With --interactive: approve-each, on-request or auto.")] = "approve-each",
+    transcript: Annotated[Optional[Path], typer.Option(help="With --interactive: where to write the session "
+                                                            "transcript (default results/transcripts/).")] = None,
 ) -> None:
     """Plan one path and report the paper's metrics."""
     from llmastar.report import result_record
@@ -171,8 +178,13 @@ def plan_command(
         motion = MotionModel(connectivity=connectivity, corner_cutting=corner_cutting or ranking == "seed",  # type: ignore[arg-type]
                              cost=cost)  # type: ignore[arg-type]
         problem = Problem(spec.grid, start_cell, goal_cell, motion)
-    with user_errors():
-        result = chosen.plan(problem, Budget(max_expansions, max_seconds), trace=figure is not None or show)
+    if interactive:
+        with user_errors():
+            result = _interactive(problem, spec.grid.name, planner, mode, transcript, settings, advisor, obstacles,
+                                  max_stages, adaptive_value, seed)
+    else:
+        with user_errors():
+            result = chosen.plan(problem, Budget(max_expansions, max_seconds), trace=figure is not None or show)
     record = result_record(result, problem, spec.grid.name)
     if as_json:
         typer.echo(json.dumps(record))
@@ -186,6 +198,37 @@ def plan_command(
         _write_figure(problem, result, spec.grid.name, figure)
     if not result.found:
         _fail(STATUS_SENTENCES[result.status](problem), exit_code(result.status))
+
+
+def _interactive(problem: Problem, map_name: str, planner: str, mode: str, transcript: Path | None,
+                 settings: "LlmSettings", advisor: str, obstacles: str, max_stages: int, adaptive_value: bool,
+                 seed: int) -> Result:
+    import time
+
+    from llmastar.hitl.session import MODES, Session, SessionSettings
+    from llmastar.hitl.terminal import run_terminal
+
+    if planner != "llm-astar":
+        raise InputError("--interactive steers the sub-goals of --planner llm-astar; choose that planner.")
+    if mode not in MODES:
+        raise InputError(f"--mode must be one of {', '.join(MODES)}, not '{mode}'.")
+    session = Session(problem, map_name, SessionSettings(advisor=advisor, llm=settings, mode=mode,  # type: ignore[arg-type]
+                                                         max_stages=max_stages, adaptive_value=adaptive_value,
+                                                         seed=seed, obstacle_style=obstacles))
+    try:
+        run_terminal(session, sys.stdin, typer.echo, color=sys.stdout.isatty())
+    finally:
+        path = transcript or Path("results/transcripts") / f"session-{time.strftime('%Y%m%d-%H%M%S')}.json"
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(json.dumps(session.transcript(), indent=1))
+            typer.echo(f"transcript written to {path}")
+        except OSError as error:
+            typer.echo(f"error: cannot write the transcript {path} ({error.strerror}).", err=True)
+    if session.error is not None:
+        raise LlmError(session.error) if "LLM" in session.error else InputError(session.error)
+    assert session.result is not None
+    return session.result
 
 
 def _print_summary(record: dict) -> None:
@@ -212,6 +255,28 @@ def _write_figure(problem: Problem, result: Result, map_name: str, figure: Path)
         save_figure(draw(problem.grid, problem.start, problem.goal, result, title), figure)
     except OSError as error:
         _fail(f"cannot write the figure {figure} ({error.strerror or error}).")
+
+
+@app.command("replay")
+def replay_command(
+    transcript: Annotated[Path, typer.Argument(help="A transcript written by `plan --interactive` or `serve`.")],
+) -> None:
+    """Re-run a session from its transcript and check that it arrives at the same result."""
+    from llmastar.hitl.replay import load_transcript, outcome, replay
+
+    with user_errors():
+        data = load_transcript(transcript)
+        session = replay(data)
+    if session.error is not None:
+        _fail(f"the replay failed: {session.error}", EXIT_LLM)
+    assert session.result is not None
+    from llmastar.report import result_record
+
+    again = outcome(result_record(session.result, session.problem, session.map_name))
+    if again != outcome(data.get("result")):
+        _fail("the replay arrived at a different result than the transcript records.")
+    typer.echo(f"replayed {len(data.get('decisions', []))} decisions: the same result ({again['status']}, "
+               f"path length {again['path_length']}, search complexity {again['search_complexity']}).")
 
 
 @app.command("train-ppo")

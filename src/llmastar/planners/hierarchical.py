@@ -6,7 +6,7 @@ planner is complete whatever the advisor says."""
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from typing import Literal, Protocol
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -22,8 +22,31 @@ from llmastar.search.problem import Problem
 from llmastar.search.result import Result, Status
 
 DEFAULT_MAX_STAGES = 8
-#: A person (or any reviewer) may replace a proposed sub-goal; returning it unchanged accepts it.
-SubgoalReview = Callable[[Cell, StageContext], Cell]
+#: Proposals a reviewer may decline in one stage before the goal itself is taken.
+MAX_DECLINES = 5
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """A reviewer's answer to a proposed sub-goal."""
+
+    action: Literal["accept", "decline", "edit", "stop"]
+    cell: Cell | None = None
+    reason: str = ""
+
+
+class StopPlanning(Exception):
+    """The reviewer stopped the run; the planner returns what it has with status stopped."""
+
+
+class StageReviewer(Protocol):
+    """A person (through the session engine) watching the stages; every method runs in the planner's thread."""
+
+    def review(self, proposal: Cell, context: StageContext) -> Verdict: ...
+
+    def guidance(self) -> list[str]: ...
+
+    def stage_done(self, run: Exploration) -> None: ...
 
 
 @dataclass
@@ -57,7 +80,7 @@ class HierarchicalLlmAStar:
     adaptive_value: bool = True
     value_settings: ValueSettings = ValueSettings()
     seed: int = 0
-    review: SubgoalReview | None = None
+    reviewer: StageReviewer | None = None
     name: str = "llm-astar"
 
     def plan(self, problem: Problem, budget: Budget = Budget(), trace: bool = False) -> Result:
@@ -72,6 +95,8 @@ class HierarchicalLlmAStar:
             status = self._stages(problem, advisor, run, budget, started)
         except LlmBudgetSpent:
             status = Status.BUDGET_LLM
+        except StopPlanning:
+            status = Status.STOPPED
         extras = {"stages": len(run.stages), "subgoals": [list(c) for c in run.subgoals],
                   "jump_points": [list(c) for c in run.jump_points], "stage_log": run.stages,
                   "adaptive_value": self.adaptive_value}
@@ -79,21 +104,34 @@ class HierarchicalLlmAStar:
                               run.open_cells, run.closed_cells, started, run.fallbacks, trace, extras=extras)
 
     def _pick(self, problem: Problem, advisor: Advisor, run: Exploration, current: Cell, last: bool) -> Cell:
-        """The advisor's sub-goal if usable, else the goal (a counted fallback)."""
+        """The next sub-goal: the advisor's if usable (else the goal, a counted fallback), then the
+        reviewer's verdict on it: accepted, moved, declined (the advisor is asked again, told why) or stop."""
         if last:
             return problem.goal
         context = StageContext(current=current, goal=problem.goal, subgoals=list(run.subgoals),
                                explored=run.summary(), key_points=list(run.jump_points))
-        proposal = advisor.subgoal(context)
-        if self.review is not None and proposal is not None:
-            proposal = self.review(proposal, context)
-        usable = (proposal is not None and problem.grid.is_free(proposal) and proposal != current
-                  and proposal not in run.subgoals)
-        if not usable:
-            run.fallbacks += 1
-            return problem.goal
-        assert proposal is not None
-        return proposal
+        for attempt in range(MAX_DECLINES + 1):
+            if self.reviewer is not None:
+                context.guidance = self.reviewer.guidance()
+            proposal = advisor.subgoal(context) if attempt < MAX_DECLINES else problem.goal
+            usable = (proposal is not None and problem.grid.is_free(proposal) and proposal != current
+                      and proposal not in run.subgoals)
+            if not usable:
+                run.fallbacks += 1
+                proposal = problem.goal
+            assert proposal is not None
+            if self.reviewer is None:
+                return proposal
+            verdict = self.reviewer.review(proposal, context)
+            if verdict.action == "stop":
+                raise StopPlanning()
+            if verdict.action == "edit" and verdict.cell is not None:
+                return verdict.cell
+            if verdict.action == "accept" or attempt == MAX_DECLINES:
+                return proposal
+            reason = f": {verdict.reason}" if verdict.reason else ""
+            context.declined.append(f"({proposal[0]}, {proposal[1]}){reason}")
+        return problem.goal
 
     def _stages(self, problem: Problem, advisor: Advisor, run: Exploration, budget: Budget,
                 started: float) -> Status:
@@ -120,6 +158,8 @@ class HierarchicalLlmAStar:
             run.stages.append({"target": list(target), "expanded": len(record.expansion_order),
                                "path_cells": len(record.path), "jump_points": len(record.jump_points)})
             current = target
+            if self.reviewer is not None and current != problem.goal:
+                self.reviewer.stage_done(run)
         return Status.FOUND if current == problem.goal else Status.NO_PATH
 
     @staticmethod

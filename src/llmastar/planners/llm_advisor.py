@@ -37,7 +37,7 @@ class LlmAdvisor:
 
     def subgoal(self, context: StageContext) -> Cell | None:
         question = prompts.subgoal_question(context.current, context.goal, context.subgoals, context.explored,
-                                            context.key_points, [*self.guidance, *context.guidance],
+                                            context.key_points, list(dict.fromkeys([*self.guidance, *context.guidance])),
                                             context.declined)
         reply = self._ask(question, SubgoalChoice)
         return None if reply is None else (reply.row, reply.col)  # type: ignore[attr-defined]

@@ -26,6 +26,8 @@ class Status(str, Enum):
     BUDGET_LLM = "budget_llm"
     #: A walker without backtracking (LLM Greedy, a policy roll-out) looped or used up its steps.
     STALLED = "stalled"
+    #: A person stopped the run.
+    STOPPED = "stopped"
 
     @property
     def is_invalid_query(self) -> bool:
@@ -33,7 +35,9 @@ class Status(str, Enum):
 
     @property
     def is_budget(self) -> bool:
-        return self in (Status.BUDGET_EXPANSIONS, Status.BUDGET_SECONDS, Status.BUDGET_LLM, Status.STALLED)
+        """Ended early without a path: a budget ran out, a walk stalled or a person stopped it."""
+        return self in (Status.BUDGET_EXPANSIONS, Status.BUDGET_SECONDS, Status.BUDGET_LLM, Status.STALLED,
+                        Status.STOPPED)
 
 
 @dataclass(frozen=True)

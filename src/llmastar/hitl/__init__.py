@@ -1,0 +1,1 @@
+"""A person in the loop: one session engine, a terminal front end and a browser front end."""

@@ -1,0 +1,119 @@
+"""The terminal front end: the map in colour with the proposal marked, and short typed commands.
+It reads plain standard input, so a session can be scripted with a pipe."""
+
+from __future__ import annotations
+
+import json
+import threading
+from collections.abc import Callable
+from typing import IO
+
+import numpy as np
+
+from llmastar.hitl.decisions import Decision, parse_decision
+from llmastar.hitl.session import Session
+
+HELP = ("commands: accept (a) | decline [reason] (d) | edit I,J (e) | guide TEXT (g) | show (s) | "
+        "interrupt (i) | stop (q) | help (h)")
+ALIASES = {"a": "accept", "d": "decline", "e": "edit", "g": "guide", "s": "show", "q": "stop", "i": "interrupt",
+           "h": "help", "?": "help"}
+COLOURS = {"#": "\x1b[90m", "+": "\x1b[36m", "*": "\x1b[33m", "S": "\x1b[32;1m", "G": "\x1b[31;1m",
+           "P": "\x1b[35;1m"}
+
+
+def draw(session: Session, proposal: list[int] | None, color: bool) -> str:
+    """'#' obstacle, '.' free, '+' searched, '*' path so far, 'S' start, 'G' goal, 'P' the proposal."""
+    grid, snapshot = session.problem.grid, session.snapshot()
+    chars = np.where(grid.free, ".", "#").astype("<U1")
+    for i, j in snapshot.get("searched", []):
+        chars[i, j] = "+"
+    for i, j in snapshot.get("path", []):
+        chars[i, j] = "*"
+    chars[session.problem.start] = "S"
+    chars[session.problem.goal] = "G"
+    if proposal is not None:
+        chars[tuple(proposal)] = "P"
+    rows = ["".join(f"{COLOURS[c]}{c}\x1b[0m" if color and c in COLOURS else c for c in row) for row in chars]
+    return "\n".join(rows)
+
+
+def parse_line(line: str) -> Decision | str:
+    """A typed command as a decision, or a sentence saying what is wrong with it."""
+    word, _, rest = line.strip().partition(" ")
+    action = ALIASES.get(word.lower(), word.lower())
+    if action == "help":
+        return HELP
+    data: dict = {"action": action, "text": rest}
+    if action == "edit":
+        parts = rest.replace(" ", "").split(",")
+        data["cell"] = parts if len(parts) == 2 else None
+        data["text"] = ""
+    try:
+        return parse_decision(data)
+    except ValueError as error:
+        return str(error)
+
+
+def run_terminal(session: Session, lines: IO[str], say: Callable[[str], None], color: bool = False) -> None:
+    """Drive a session from `lines` until it finishes; in approve-each mode end of input stops the run."""
+    say(f"planning on {session.map_name} in {session.settings.mode} mode; {HELP}")
+    shown = 0
+    reader_done = threading.Event()
+
+    def read() -> None:
+        for line in lines:
+            if not line.strip():
+                continue
+            parsed = parse_line(line)
+            if isinstance(parsed, str):
+                say(parsed)
+                continue
+            if parsed.action in ("accept", "decline", "edit"):
+                # A scripted line may arrive before its proposal: wait for one (or the end of the run).
+                session.wait(timeout=3600, for_pending=True)
+            ok, message = session.decide(parsed)
+            say(_show(message) if parsed.action == "show" and ok else message)
+        reader_done.set()
+        if not session.done and session.settings.mode == "approve-each":
+            say("end of input: nobody is left to approve, so the run stops here.")
+            session.decide(Decision("stop"))
+
+    session.start()
+    threading.Thread(target=read, daemon=True).start()
+    while True:
+        session.wait(timeout=0.2, for_pending=False)
+        while shown < len(session.events):
+            event = session.events[shown]
+            shown += 1
+            _report(session, event, say, color)
+        if session.done and shown >= len(session.events):
+            return
+
+
+def _show(message: str) -> str:
+    snapshot = json.loads(message)
+    return (f"so far: stage {snapshot['stages']}, path {len(snapshot['path'])} cells, "
+            f"{len(snapshot.get('searched', []))} cells searched, {snapshot.get('llm_calls', 0)} LLM calls, "
+            f"{snapshot.get('prompt_tokens', 0)} prompt + {snapshot.get('completion_tokens', 0)} completion tokens")
+
+
+def _report(session: Session, event: dict, say: Callable[[str], None], color: bool) -> None:
+    kind = event["type"]
+    if kind == "proposal":
+        say(draw(session, event["cell"], color))
+        say(f"proposal {event['index']}: sub-goal ({event['cell'][0]}, {event['cell'][1]}) from "
+            f"({event['current'][0]}, {event['current'][1]}), straight-line cost {event['cost_to_here']}")
+    elif kind == "decision":
+        say(f"decision on proposal {event['proposal']}: {event['action']}"
+            + (f" ({event['cell'][0]}, {event['cell'][1]})" if event.get("cell") else "")
+            + (f" - {event['text']}" if event.get("text") else ""))
+    elif kind == "stage":
+        say(f"stage {event['stage']} done: path {event['path_length']} cells, search complexity "
+            f"{event['search_complexity']}")
+    elif kind == "finished":
+        say(draw(session, None, color))
+        length = f", path length {event['path_length']}, MDT {event['mdt']}" if event["found"] else ""
+        say(f"finished: {event['status']}{length}, search complexity {event['search_complexity']}, "
+            f"{event['llm_calls']} LLM calls")
+    elif kind == "error":
+        say(f"error: {event['message']}")
