@@ -257,6 +257,23 @@ def _write_figure(problem: Problem, result: Result, map_name: str, figure: Path)
         _fail(f"cannot write the figure {figure} ({error.strerror or error}).")
 
 
+@app.command("serve")
+def serve_command(
+    host: Annotated[str, typer.Option(help="Address to bind; 127.0.0.1 keeps it on this machine.")] = "127.0.0.1",
+    port: Annotated[int, typer.Option(min=1, max=65535, help="Port.")] = 8000,
+) -> None:
+    """The browser front end: pick a map, place start and goal, run and steer the planner."""
+    import uvicorn
+
+    from llmastar.hitl.web import create_app
+
+    typer.echo(f"llmastar is serving on http://{host}:{port}/ (Ctrl-C stops it)")
+    try:
+        uvicorn.run(create_app(), host=host, port=port, log_level="warning")
+    except OSError as error:
+        _fail(f"cannot serve on {host}:{port} ({error.strerror or error}).")
+
+
 @app.command("replay")
 def replay_command(
     transcript: Annotated[Path, typer.Argument(help="A transcript written by `plan --interactive` or `serve`.")],

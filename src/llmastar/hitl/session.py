@@ -181,7 +181,16 @@ class Session:
                                            reviewer=self)
             result = planner.plan(self.problem, trace=True)
             record = result_record(result, self.problem, self.map_name)
+            searched = []
+            if result.trace is not None:
+                import numpy as np
+
+                mask = result.trace.open_mask | result.trace.closed_mask
+                searched = [[int(i), int(j)] for i, j in np.argwhere(mask)]
             with self._lock:
+                self._snapshot = {**self._snapshot, "path": record["path"], "searched": searched,
+                                  "stages": record.get("stages", 0), "path_length": record["path_length"],
+                                  "search_complexity": record["search_complexity"]}
                 self.result = result
             self._emit({"type": "finished", **{k: record[k] for k in (
                 "status", "found", "path", "path_length", "mdt", "search_complexity", "cost", "llm_calls",

@@ -1,0 +1,101 @@
+"""End to end in a real headless Chromium (Debian's package, driven by Playwright): load a map, run in
+approve-each mode with the embedded LLM, accept, decline with a reason, edit by clicking, finish."""
+
+from __future__ import annotations
+
+import shutil
+import socket
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+ARTIFACTS = ROOT / "test-artifacts"
+CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+
+
+@pytest.fixture(scope="module")
+def server():
+    import uvicorn
+
+    from llmastar.hitl.web import create_app
+
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        port = sock.getsockname()[1]
+    config = uvicorn.Config(create_app(), host="127.0.0.1", port=port, log_level="warning")
+    running = uvicorn.Server(config)
+    thread = threading.Thread(target=running.run, daemon=True)
+    thread.start()
+    deadline = time.monotonic() + 20
+    while not running.started:
+        assert time.monotonic() < deadline, "uvicorn did not start"
+        time.sleep(0.05)
+    yield f"http://127.0.0.1:{port}/"
+    running.should_exit = True
+    thread.join(timeout=10)
+
+
+@pytest.fixture(scope="module")
+def browser():
+    if not Path(CHROMIUM).exists():
+        pytest.fail("Chromium is missing: apt-get install chromium (scripts/setup.sh does it in CI)")
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as playwright:
+        launched = playwright.chromium.launch(executable_path=CHROMIUM, args=["--no-sandbox", "--headless"])
+        yield launched
+        launched.close()
+
+
+def wait_for_proposal_or_end(page) -> str:
+    page.wait_for_function("() => !document.getElementById('accept').disabled || "
+                           "document.getElementById('message').textContent.startsWith('finished')", timeout=120_000)
+    return "end" if page.locator("#message").inner_text().startswith("finished") else "proposal"
+
+
+def test_plan_and_steer_on_double_door_in_a_real_browser(server, browser):
+    page = browser.new_page(viewport={"width": 1200, "height": 800})
+    page.goto(server)
+    page.wait_for_function("() => document.getElementById('map').options.length === 9")
+    page.select_option("#map", "double-door-16")
+    page.select_option("#mode", "approve-each")
+    page.uncheck("#adaptive")
+    page.click("#run")
+
+    assert wait_for_proposal_or_end(page) == "proposal"
+    page.click("#accept")                                   # accept one
+    assert wait_for_proposal_or_end(page) == "proposal"
+    page.fill("#reason", "keep away from the left wall")
+    page.click("#decline")                                  # decline one, with a reason
+    assert wait_for_proposal_or_end(page) == "proposal"
+    page.click("#grid", position={"x": 12 * 40 + 20, "y": 12 * 40 + 20})  # edit: move it to (12, 12)
+    page.wait_for_function("() => document.getElementById('message').textContent !== 'decline sent.'", timeout=10_000)
+    assert page.locator("#message").inner_text() == "edit sent."
+    while wait_for_proposal_or_end(page) == "proposal":
+        page.click("#accept")
+
+    metrics = page.locator("#metrics").inner_text()
+    assert "status found" in metrics and "path length" in metrics and "search complexity" in metrics
+    orange = page.evaluate("""() => { const c = document.getElementById('grid').getContext('2d');
+        const d = c.getImageData(0, 0, 640, 640).data; let n = 0;
+        for (let k = 0; k < d.length; k += 4) if (d[k] === 255 && d[k+1] === 153 && d[k+2] === 0) n++; return n; }""")
+    assert orange > 16 * 40 * 30  # more than 16 path cells of 40x40 pixels, less grid lines
+    assert page.locator("#transcript").get_attribute("href").endswith("/transcript")
+    with page.expect_download() as download:
+        page.click("#transcript")
+    ARTIFACTS.mkdir(exist_ok=True)
+    saved = ARTIFACTS / "transcript.json"
+    download.value.save_as(saved)
+    import json
+
+    transcript = json.loads(saved.read_text())
+    actions = [d["action"] for d in transcript["decisions"]]
+    assert actions[:3] == ["accept", "decline", "edit"] and transcript["result"]["found"]
+    assert transcript["decisions"][1]["text"] == "keep away from the left wall"
+    assert transcript["decisions"][2]["cell"] == [12, 12]
+    page.evaluate("window.scrollTo(0, 0)")
+    page.screenshot(path=str(ARTIFACTS / "web-session.png"), full_page=True)
+    page.close()

@@ -1,0 +1,104 @@
+"""The HTTP API through FastAPI's test client: sessions, decisions, uploads, errors, isolation."""
+
+from __future__ import annotations
+
+import time
+
+import pytest
+from fastapi.testclient import TestClient
+
+from llmastar.hitl.web import MAX_UPLOAD_BYTES, create_app
+
+
+@pytest.fixture
+def client():
+    with TestClient(create_app()) as test_client:
+        yield test_client
+
+
+def start(client, **fields) -> dict:
+    reply = client.post("/api/sessions", data={"map_name": "double-door-16", "advisor": "oracle",
+                                               "adaptive_value": "false", **fields})
+    assert reply.status_code == 200, reply.text
+    return reply.json()
+
+
+def wait_pending(client, session_id: str) -> dict:
+    for _ in range(400):
+        state = client.get(f"/api/sessions/{session_id}").json()
+        if state["pending"] or state["done"]:
+            return state
+        time.sleep(0.02)
+    raise AssertionError("nothing happened")
+
+
+def test_the_page_and_the_map_list_are_served(client):
+    assert "llmastar" in client.get("/").text
+    names = [m["name"] for m in client.get("/api/maps").json()]
+    assert "double-door-24" in names and len(names) == 9
+
+
+def test_a_session_runs_with_decisions_to_a_transcript_and_a_figure(client):
+    session = start(client)
+    sid = session["id"]
+    assert len(session["rows"]) == 16
+    state = wait_pending(client, sid)
+    refused = client.post(f"/api/sessions/{sid}/decision", json={"action": "edit", "cell": [0, 0]}).json()
+    assert refused == {"ok": False, "message": "(0, 0) is an obstacle; the proposal is unchanged."}
+    assert client.post(f"/api/sessions/{sid}/decision", json={"action": "decline", "text": "no"}).json()["ok"]
+    while not state["done"]:
+        state = wait_pending(client, sid)
+        if state["pending"]:
+            client.post(f"/api/sessions/{sid}/decision", json={"action": "accept"})
+    assert state["finished"]["status"] == "found"
+    transcript = client.get(f"/api/sessions/{sid}/transcript").json()
+    assert transcript["decisions"][0]["action"] == "decline" and transcript["result"]["found"]
+    figure = client.get(f"/api/sessions/{sid}/figure.png")
+    assert figure.status_code == 200 and figure.content[:4] == b"\x89PNG"
+
+
+def test_concurrent_sessions_are_isolated(client):
+    a, b = start(client), start(client, map_name="canyon-24")
+    wait_pending(client, a["id"])
+    wait_pending(client, b["id"])
+    client.post(f"/api/sessions/{a['id']}/decision", json={"action": "stop"})
+    state_b = client.get(f"/api/sessions/{b['id']}").json()
+    assert state_b["pending"] is not None and not state_b["done"]
+    for _ in range(200):
+        if client.get(f"/api/sessions/{a['id']}").json()["done"]:
+            break
+        time.sleep(0.02)
+    assert client.get(f"/api/sessions/{a['id']}").json()["finished"]["status"] == "stopped"
+    assert len(b["rows"]) == 24
+
+
+def test_a_text_map_can_be_uploaded(client):
+    text = "......\n.####.\n......\n"
+    reply = client.post("/api/sessions", data={"start": "0,0", "goal": "2,5", "advisor": "oracle", "mode": "auto"},
+                        files={"file": ("../../etc/evil.txt", text.encode(), "text/plain")})
+    assert reply.status_code == 200, reply.text
+    assert reply.json()["rows"] == ["......", ".####.", "......"] and reply.json()["map"] == "evil.txt"
+
+
+@pytest.mark.parametrize("files,data,message", [
+    ({"file": ("map.exe", b"MZ", "application/octet-stream")}, {}, "a map file must end in"),
+    ({"file": ("big.txt", b"." * (MAX_UPLOAD_BYTES + 10), "text/plain")}, {}, "larger than 4 MiB"),
+    ({"file": ("bad.txt", b"..x\n...\n", "text/plain")}, {"start": "0,0", "goal": "1,1"}, "bad.txt"),
+    ({"file": ("m.yaml", b"image: /etc/passwd\n", "text/yaml")}, {}, "uploaded together"),
+    ({}, {"map_name": "double-door-16", "start": "0,0"}, "cannot plan: start blocked."),
+    ({}, {"map_name": "double-door-16", "mode": "yolo"}, "mode must be one of"),
+    ({}, {"map_name": "nowhere"}, "nowhere"),
+    ({}, {}, "pick a built-in map or upload"),
+])
+def test_bad_requests_get_a_sentence_and_the_server_keeps_serving(client, files, data, message):
+    reply = client.post("/api/sessions", data={"advisor": "oracle", **data}, files=files or None)
+    assert reply.status_code == 400 and message in reply.json()["error"]
+    assert client.get("/api/maps").status_code == 200
+
+
+def test_bad_decisions_and_unknown_sessions(client):
+    sid = start(client)["id"]
+    assert client.post(f"/api/sessions/{sid}/decision", json={"action": "fly"}).status_code == 400
+    assert client.post(f"/api/sessions/{sid}/decision", content=b"{oops").status_code == 400
+    assert client.get("/api/sessions/nope").status_code == 404
+    client.post(f"/api/sessions/{sid}/decision", json={"action": "stop"})
