@@ -3,4 +3,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-.venv/bin/llmastar bench paper --out results/paper "$@"
+.venv/bin/llmastar bench paper --quick --out results/paper "$@"

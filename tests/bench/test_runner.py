@@ -84,3 +84,15 @@ def test_the_table_builder_on_a_small_known_results_file(tmp_path):
     assert lines[2] == ("| P | 2/3 / 1/1 | 11 ± 1.41 / 7 | 2 ± 1.41 / 0 | 120 ± 26.46 / 30 | 6 ± 2.00 / 0 "
                         "| 600 ± 200.00 / 0 | 60 ± 20.00 / 0 | 4 ± 2.00 / 0 |")
     assert lines[3] == "| paper: theirs | | 9 / 8 |  |  |  |  |  |  |"
+
+
+def test_a_results_file_with_other_columns_is_refused_not_mixed(tmp_path):
+    import pytest
+
+    from llmastar.errors import InputError
+
+    path = tmp_path / "old.csv"
+    path.write_text("row,planner,map\nA*,astar,aisle-16\n")
+    with pytest.raises(InputError, match="not a results file of this version"):
+        run_jobs([Job(suite="t", map="aisle-16", row="A*", planner="astar")], path, progress=False)
+    assert path.read_text() == "row,planner,map\nA*,astar,aisle-16\n"

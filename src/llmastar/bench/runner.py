@@ -24,7 +24,11 @@ def read_rows(path: Path) -> list[Row]:
     if not path.exists():
         return []
     with path.open(newline="") as handle:
-        rows = list(csv.DictReader(handle))
+        reader = csv.DictReader(handle)
+        if reader.fieldnames is not None and list(reader.fieldnames) != list(COLUMNS):
+            raise InputError(f"{path} is not a results file of this version (other columns); "
+                             "choose another --out or delete it.")
+        rows = list(reader)
     if rows and (rows[-1].get("extras") is None or None in rows[-1].values()):
         rows.pop()
     return rows

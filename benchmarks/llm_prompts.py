@@ -1,0 +1,64 @@
+"""Prompt tokens and seconds per reply of the embedded model, for the nine paper maps and a 512x512
+MovingAI map in each obstacle description style. Writes BENCHMARKS.md between the llm-prompts markers.
+
+    .venv/bin/python benchmarks/llm_prompts.py [--movingai ../shared/benchmarks/movingai]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from markers import write_block  # noqa: E402
+
+from llmastar.grid.builtin import PAPER_MAPS  # noqa: E402
+from llmastar.grid.movingai import load_movingai  # noqa: E402
+from llmastar.llm import prompts  # noqa: E402
+from llmastar.llm.embedded import CONTEXT_TOKENS  # noqa: E402
+from llmastar.llm.obstacles import choose_style  # noqa: E402
+from llmastar.llm.schemas import MoveChoice  # noqa: E402
+from llmastar.llm.spec import LlmSettings, build_client  # noqa: E402
+from llmastar.search.problem import Problem  # noqa: E402
+
+STYLES = ("rectangles", "grid", "coarse")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--movingai", type=Path, default=Path(__file__).resolve().parents[2] / "shared" / "benchmarks"
+                        / "movingai")
+    args = parser.parse_args()
+    problems = [(name, Problem(m.grid(), m.start, m.goal)) for name, m in PAPER_MAPS.items()]
+    big = load_movingai(args.movingai / "random512-10-0.map")
+    free = [tuple(c) for c in zip(*big.free.nonzero())]
+    problems.append(("random512-10-0", Problem(big, free[0], free[-1])))
+    client = build_client(LlmSettings())
+    rows = ["| map | auto picks | " + " | ".join(f"{s}: prompt tokens / s per reply" for s in STYLES) + " |",
+            "|---|---|" + "---|" * len(STYLES)]
+    for name, problem in problems:
+        cells = []
+        for style in STYLES:
+            text = prompts.system_prompt(problem, style)
+            tokens = client.backend.count_tokens(text)  # type: ignore[attr-defined]
+            if tokens + 300 > CONTEXT_TOKENS:
+                cells.append(f"{tokens} / too long for the {CONTEXT_TOKENS}-token context")
+                continue
+            question = prompts.move_question(problem.start, None, problem.goal)
+            before = client.usage.calls
+            client.backend._llama.reset()  # type: ignore[attr-defined]  # time a cold prompt, not a cached one
+            client.ask([{"role": "system", "content": text}, {"role": "user", "content": question}], MoveChoice)
+            seconds = client.usage.call_seconds[before]
+            cells.append(f"{tokens} / {seconds:.2f}")
+        rows.append(f"| {name} | {choose_style(problem.grid, 'auto')} | " + " | ".join(cells) + " |")
+        print(rows[-1], flush=True)
+    header = ("Embedded SmolLM2-135M (Q4_1, llama.cpp, 2 threads), one move question per cell, context reset "
+              "before each so the whole prompt is evaluated; tokens counted with the model's own tokenizer for "
+              "the system prompt. Command: `.venv/bin/python benchmarks/llm_prompts.py`.\n\n")
+    write_block("llm-prompts", header + "\n".join(rows))
+
+
+if __name__ == "__main__":
+    main()
