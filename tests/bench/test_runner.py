@@ -81,8 +81,10 @@ def test_the_table_builder_on_a_small_known_results_file(tmp_path):
     rows = list(csv.DictReader(path.open()))
     table = size_table(rows, ["m1", "m2"], paper={"theirs": {"path_length": (9, 8)}})
     lines = table.splitlines()
-    assert lines[2] == ("| P | 2/3 / 1/1 | 11 ± 1.41 / 7 | 2 ± 1.41 / 0 | 120 ± 26.46 / 30 | 6 ± 2.00 / 0 "
+    assert lines[2] == ("| P | 3/4 | 11 ± 1.41 / 7 | 2 ± 1.41 / 0 | 120 ± 26.46 / 30 | 6 ± 2.00 / 0 "
                         "| 600 ± 200.00 / 0 | 60 ± 20.00 / 0 | 4 ± 2.00 / 0 |")
+    no_llm = size_table([{**r, "llm_calls": "0"} for r in rows], ["m1", "m2"]).splitlines()[2]
+    assert no_llm == "| P | 3/4 | 11 ± 1.41 / 7 | 2 ± 1.41 / 0 | 120 ± 26.46 / 30 | - | - | - | - |"
     assert lines[3] == "| paper: theirs | | 9 / 8 |  |  |  |  |  |  |"
 
 

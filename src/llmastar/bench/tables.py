@@ -62,7 +62,8 @@ LLM_METRICS = (("llm_calls", "LLM calls", False), ("prompt_tokens", "prompt toke
 
 def size_table(rows: Sequence[Row], maps: Sequence[str], labels: Sequence[str] | None = None,
                paper: dict[str, dict[str, tuple[float, ...]]] | None = None) -> str:
-    """One line per row label; each metric column lists the maps' values as 'a / b / c'."""
+    """One line per row label; each metric column lists the maps' values as 'a / b / c'. 'found' counts
+    runs that reached the goal over all the maps; LLM columns show '-' for rows that made no LLM call."""
     groups = group(rows)
     labels = labels or list(dict.fromkeys(r["row"] for r in rows))
     columns = [*METRICS, *LLM_METRICS]
@@ -71,10 +72,11 @@ def size_table(rows: Sequence[Row], maps: Sequence[str], labels: Sequence[str] |
     for label in labels:
         if not any((label, m) in groups for m in maps):
             continue
-        found = " / ".join(f"{sum(is_found(r) for r in groups.get((label, m), []))}/{len(groups.get((label, m), []))}"
-                           for m in maps)
+        members = [r for m in maps for r in groups.get((label, m), [])]
+        found = f"{sum(is_found(r) for r in members)}/{len(members)}"
+        uses_llm = any(number(r.get("llm_calls")) for r in members)
         cells = [" / ".join(metric(groups.get((label, m), []), key, only).text() for m in maps)
-                 for key, _, only in columns]
+                 if uses_llm or (key, title, only) in METRICS else "-" for key, title, only in columns]
         lines.append(f"| {label} | {found} | " + " | ".join(cells) + " |")
     for column, values in (paper or {}).items():
         cells = [" / ".join(f"{v:g}" for v in values[key]) if key in values else "" for key, _, _ in columns]
