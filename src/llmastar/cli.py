@@ -12,7 +12,7 @@ import sys
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import Annotated, NoReturn, Optional
 
 import typer
 
@@ -41,7 +41,7 @@ app.add_typer(bench_app, name="bench")
 app.add_typer(llm_app, name="llm")
 
 
-def _fail(message: str, code: int = EXIT_BAD_INPUT) -> None:
+def _fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:
     typer.echo(f"error: {message}", err=True)
     raise typer.Exit(code)
 
@@ -148,8 +148,9 @@ def plan_command(
     model: Annotated[Optional[Path], typer.Option(help="For ppo: a model from `llmastar train-ppo`.")] = None,
     ppo_episodes: Annotated[int, typer.Option(min=1, help="For ppo without --model: train on the fly for this "
                                                           "many episodes first.")] = 2000,
-    interactive: Annotated[bool, typer.Option(help="Steer llm-astar yourself: see each proposed sub-goal, "
-                                                   "accept, decline, edit, guide or stop (type 'help').")] = False,
+    interactive: Annotated[bool, typer.Option(help="Steer llm-astar (its sub-goals) or llm-astar-step (its "
+                                                   "moves) yourself: accept, decline, edit, guide or stop "
+                                                   "(type 'help').")] = False,
     mode: Annotated[str, typer.Option(help="With --interactive: approve-each, on-request or auto.")] = "approve-each",
     transcript: Annotated[Optional[Path], typer.Option(help="With --interactive: where to write the session "
                                                             "transcript (default results/transcripts/).")] = None,
@@ -206,13 +207,16 @@ def _interactive(problem: Problem, map_name: str, planner: str, mode: str, trans
     import time
 
     from llmastar.hitl.session import MODES, Session, SessionSettings
+    from llmastar.hitl.session import PLANNERS as SESSION_PLANNERS
     from llmastar.hitl.terminal import run_terminal
 
-    if planner != "llm-astar":
-        raise InputError("--interactive steers the sub-goals of --planner llm-astar; choose that planner.")
+    if planner not in SESSION_PLANNERS:
+        raise InputError("--interactive steers the sub-goals of --planner llm-astar or the moves of "
+                         "--planner llm-astar-step; choose one of them.")
     if mode not in MODES:
         raise InputError(f"--mode must be one of {', '.join(MODES)}, not '{mode}'.")
-    session = Session(problem, map_name, SessionSettings(advisor=advisor, llm=settings, mode=mode,  # type: ignore[arg-type]
+    session = Session(problem, map_name, SessionSettings(planner=planner, advisor=advisor, llm=settings,
+                                                         mode=mode,  # type: ignore[arg-type]
                                                          max_stages=max_stages, adaptive_value=adaptive_value,
                                                          seed=seed, obstacle_style=obstacles))
     try:
@@ -290,7 +294,7 @@ def replay_command(
     from llmastar.report import result_record
 
     again = outcome(result_record(session.result, session.problem, session.map_name))
-    if again != outcome(data.get("result")):
+    if again is None or again != outcome(data.get("result")):
         _fail("the replay arrived at a different result than the transcript records.")
     typer.echo(f"replayed {len(data.get('decisions', []))} decisions: the same result ({again['status']}, "
                f"path length {again['path_length']}, search complexity {again['search_complexity']}).")

@@ -123,6 +123,8 @@ def meng_command(
 def scale_command(
     out: Out = None, planners: Planners = "astar,wastar,gbfs,llm-waypoints",
     factors: Annotated[str, typer.Option(help="Comma-separated enlargement factors.")] = "2,4,6,8,10",
+    large: Annotated[Optional[list[Path]], typer.Option(help="A 512x512 MovingAI .map (its .scen beside it) to "
+                                                             "add; repeat for more.")] = None,
     advisor: Advisor = "llm", llm: cli_llm.LlmSpec = "embedded", llm_base_url: cli_llm.BaseUrl = None,
     llm_cache: cli_llm.Cache = None, llm_replay: cli_llm.Replay = False,
     executor: Executor = "local", address: Address = None, workers: Workers = None, progress: Progress = True,
@@ -142,9 +144,13 @@ def scale_command(
             raise InputError(f"--factors must be whole numbers separated by commas, not '{factors}'.") from None
         if any(not 1 <= f <= 22 for f in chosen):
             raise InputError("every --factors value must be between 1 and 22 (512 cells a side at most).")
-        jobs = scale_jobs(names, chosen, settings, advisor)
+        for path in large or []:
+            if not path.is_file() or not path.with_name(path.name + ".scen").is_file():
+                raise InputError(f"--large needs a .map file with its .scen beside it; {path} is not one.")
+        jobs = scale_jobs(names, chosen, settings, advisor, large=[p.resolve() for p in large or []])
         text, table = run_suite("scale", jobs, out or Path("results/scale"), scale_table,
-                                {"factors": chosen, "planners": names, "llm": settings},
+                                {"factors": chosen, "planners": names, "llm": settings,
+                                 "large": [str(p) for p in large or []]},
                                 executor, address, workers, False, progress)
     _finish(text, table)
 

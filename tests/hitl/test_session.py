@@ -157,3 +157,39 @@ def test_terminal_parse_errors_are_sentences():
     assert parse_line("g") == "guide needs some words, for example 'go through the lower door'."
     assert isinstance(parse_line("a"), Decision)
     assert io  # the module is used for stdin-like input elsewhere
+
+
+def step_session(mode: str = "approve-each") -> Session:
+    paper_map = PAPER_MAPS["aisle-24"]
+    problem = Problem(paper_map.grid(), paper_map.start, paper_map.goal)
+    return Session(problem, "aisle-24", SessionSettings(planner="llm-astar-step", advisor="oracle", mode=mode)).start()
+
+
+def test_move_proposals_can_be_accepted_declined_edited_and_refused():
+    s = step_session()
+    first = next_proposal(s)
+    assert first["kind"] == "moves" and first["cell"] == [1, 22]
+    assert first["moves"] == [[2, 22], [2, 21]] and first["costs"] == [1.0, 1.4142]
+    assert s.decide(Decision("edit", (9, 9), cells=((9, 9),))) == (
+        False, "(9, 9) is not a valid move from (1, 22); the proposal is unchanged.")
+    assert s.decide(Decision("edit", (2, 22), cells=((2, 22),)))[0]      # keep only the move south
+    second = next_proposal(s)
+    assert second["cell"] == [2, 22]
+    assert s.decide(Decision("decline"))[0]                               # every valid move instead
+    next_proposal(s)
+    s.decide(Decision("stop"))
+    s.wait(timeout=30, for_pending=False)
+    assert s.result.status is Status.STOPPED
+    assert [d["action"] for d in s.decisions] == ["edit", "decline", "stop"]
+    assert s.result.stats.open_size + s.result.stats.closed_size >= 8  # the decline opened all neighbours
+
+
+def test_a_step_session_in_auto_mode_finishes_like_the_planner_alone():
+    from llmastar.planners.llm_step import LlmStepAStar
+    from llmastar.planners.oracle import OracleAdvisor
+
+    s = step_session(mode="auto")
+    s.wait(timeout=60, for_pending=False)
+    alone = LlmStepAStar(OracleAdvisor).plan(s.problem)
+    assert s.result.path == alone.path and s.result.stats.expanded == alone.stats.expanded
+    assert sum(e["type"] == "proposal" for e in s.events) == alone.stats.expanded - 1

@@ -102,3 +102,15 @@ def test_bad_decisions_and_unknown_sessions(client):
     assert client.post(f"/api/sessions/{sid}/decision", content=b"{oops").status_code == 400
     assert client.get("/api/sessions/nope").status_code == 404
     client.post(f"/api/sessions/{sid}/decision", json={"action": "stop"})
+
+
+def test_a_step_session_takes_move_edits_and_refuses_other_planners(client):
+    sid = start(client, planner="llm-astar-step", map_name="aisle-24")["id"]
+    state = wait_pending(client, sid)
+    assert state["pending"]["kind"] == "moves" and state["pending"]["moves"] == [[2, 22], [2, 21]]
+    reply = client.post(f"/api/sessions/{sid}/decision", json={"action": "edit", "cells": [[2, 22]]}).json()
+    assert reply == {"ok": True, "message": "edit sent."}
+    assert wait_pending(client, sid)["pending"]["cell"] == [2, 22]
+    client.post(f"/api/sessions/{sid}/decision", json={"action": "stop"})
+    refused = client.post("/api/sessions", data={"map_name": "aisle-24", "planner": "astar"})
+    assert refused.status_code == 400 and "the page steers llm-astar or llm-astar-step" in refused.json()["error"]

@@ -9,6 +9,7 @@ from typing import Any
 
 from llmastar.bench.jobs import Job
 from llmastar.bench.maps import resolve
+from llmastar.errors import InputError
 from llmastar.llm.spec import LlmSettings
 from llmastar.planners.registry import PlannerOptions, make_planner
 from llmastar.report import result_record
@@ -36,8 +37,12 @@ def figure_name(job: Job) -> str:
 
 def run_job(job: Job, figure_dir: str | None = None) -> dict[str, Any]:
     grid, start, goal = resolve(job.map)
-    start = tuple(job.start) if job.start is not None else start
-    goal = tuple(job.goal) if job.goal is not None else goal
+    if job.start is not None:
+        start = (int(job.start[0]), int(job.start[1]))
+    if job.goal is not None:
+        goal = (int(job.goal[0]), int(job.goal[1]))
+    if start is None or goal is None:
+        raise InputError(f"the benchmark map {job.map} has no start and goal.")
     problem = Problem(grid, start, goal, MotionModel(corner_cutting=job.corner_cutting))
     options = PlannerOptions(ranking=job.ranking, advisor=job.advisor, llm=llm_settings(job),
                              adaptive_value=job.adaptive_value, seed=job.seed, ppo_episodes=job.ppo_episodes)

@@ -60,12 +60,21 @@ LLM_METRICS = (("llm_calls", "LLM calls", False), ("prompt_tokens", "prompt toke
                ("completion_tokens", "completion tokens", False), ("llm_seconds", "LLM s", False))
 
 
+PLANNER_ORDER = ("astar", "dijkstra", "wastar", "gbfs", "llm-astar-step", "llm-astar", "llm-greedy", "llm-waypoints",
+                 "ppo")
+
+
+def _rank(label: str) -> tuple[int, str]:
+    """Rows in a fixed order (classical first), whatever order the jobs finished in."""
+    return (PLANNER_ORDER.index(label) if label in PLANNER_ORDER else len(PLANNER_ORDER), label)
+
+
 def size_table(rows: Sequence[Row], maps: Sequence[str], labels: Sequence[str] | None = None,
                paper: dict[str, dict[str, tuple[float, ...]]] | None = None) -> str:
     """One line per row label; each metric column lists the maps' values as 'a / b / c'. 'found' counts
     runs that reached the goal over all the maps; LLM columns show '-' for rows that made no LLM call."""
     groups = group(rows)
-    labels = labels or list(dict.fromkeys(r["row"] for r in rows))
+    labels = labels or sorted(dict.fromkeys(r["row"] for r in rows), key=_rank)
     columns = [*METRICS, *LLM_METRICS]
     lines = ["| planner | found | " + " | ".join(title for _, title, _ in columns) + " |",
              "|---|---|" + "---|" * len(columns)]

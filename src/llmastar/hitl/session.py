@@ -21,7 +21,9 @@ from llmastar.grid.core import Cell
 from llmastar.hitl.decisions import Decision, edit_problem
 from llmastar.llm.spec import LlmSettings
 from llmastar.planners.advisor import Advisor, StageContext
-from llmastar.planners.hierarchical import Exploration, HierarchicalLlmAStar, StopPlanning, Verdict
+from llmastar.planners.hierarchical import Exploration, HierarchicalLlmAStar
+from llmastar.planners.llm_step import LlmStepAStar
+from llmastar.planners.review import StopPlanning, Verdict
 from llmastar.planners.registry import PlannerOptions, advisor_factory
 from llmastar.report import result_record
 from llmastar.search.problem import Problem
@@ -32,8 +34,13 @@ MODES: tuple[str, ...] = ("auto", "approve-each", "on-request")
 TRANSCRIPT_VERSION = 1
 
 
+PLANNERS: tuple[str, ...] = ("llm-astar", "llm-astar-step")
+
+
 @dataclasses.dataclass(frozen=True)
 class SessionSettings:
+    #: llm-astar proposes sub-goals; llm-astar-step proposes the moves worth taking at every expansion.
+    planner: str = "llm-astar"
     advisor: str = "llm"
     llm: LlmSettings = LlmSettings()
     mode: Mode = "approve-each"
@@ -48,6 +55,8 @@ class Session:
                  scripted: list[dict] | None = None, llm_records: list[str] | None = None) -> None:
         if settings.mode not in MODES:
             raise ValueError(f"unknown mode '{settings.mode}'; use one of {', '.join(MODES)}.")
+        if settings.planner not in PLANNERS:
+            raise ValueError(f"a session steers {' or '.join(PLANNERS)}, not '{settings.planner}'.")
         self.problem, self.map_name, self.settings = problem, map_name, settings
         self.events: list[dict[str, Any]] = []
         self.decisions: list[dict[str, Any]] = []
@@ -65,6 +74,7 @@ class Session:
         self._scripted = list(scripted) if scripted is not None else None
         self._snapshot: dict[str, Any] = {"stage": 0, "path": [list(problem.start)], "searched": [], "stages": 0}
         self._advisor: Advisor | None = None
+        self._expanded: list[Cell] = []
         self._record_dir = tempfile.TemporaryDirectory(prefix="llmastar-session-")
         self._record = Path(self._record_dir.name) / "llm.jsonl"
         if llm_records is not None:
@@ -104,14 +114,28 @@ class Session:
         return self._guidance
 
     def review(self, proposal: Cell, context: StageContext) -> Verdict:
+        """A proposed sub-goal (llm-astar)."""
+        return self._ask({"type": "proposal", "kind": "subgoal", "cell": list(proposal),
+                          "current": list(context.current), "declined_so_far": list(context.declined),
+                          "cost_to_here": round(self.problem.motion.heuristic(context.current, proposal), 4)})
+
+    def review_moves(self, cell: Cell, proposed: list[Cell], valid: list[Cell]) -> Verdict:
+        """The moves proposed at an expansion (llm-astar-step), each with its step cost."""
+        self._expanded.append(cell)
+        with self._lock:
+            self._snapshot = {**self._snapshot, "searched": [list(c) for c in self._expanded],
+                              "stages": len(self._expanded)}
+        costs = [round(self.problem.motion.step_cost((n[0] - cell[0], n[1] - cell[1])), 4) for n in proposed]
+        return self._ask({"type": "proposal", "kind": "moves", "cell": list(cell), "current": list(cell),
+                          "moves": [list(n) for n in proposed], "costs": costs, "valid": [list(n) for n in valid]})
+
+    def _ask(self, event: dict[str, Any]) -> Verdict:
         index = self._proposals
         self._proposals += 1
         usage = self._advisor.usage() if self._advisor else None
-        event = {"type": "proposal", "index": index, "kind": "subgoal", "cell": list(proposal),
-                 "current": list(context.current), "declined_so_far": list(context.declined),
-                 "cost_to_here": round(self.problem.motion.heuristic(context.current, proposal), 4),
-                 "llm_calls": usage.calls if usage else 0, "prompt_tokens": usage.prompt_tokens if usage else 0,
-                 "completion_tokens": usage.completion_tokens if usage else 0}
+        event.update(index=index, llm_calls=usage.calls if usage else 0,
+                     prompt_tokens=usage.prompt_tokens if usage else 0,
+                     completion_tokens=usage.completion_tokens if usage else 0)
         self._emit(event)
         if self._scripted is not None:
             return self._replay_verdict(index)
@@ -135,7 +159,7 @@ class Session:
     def _log(self, index: int, decision: Decision) -> Verdict:
         self.decisions.append({"proposal": index, **decision.to_json(), "guidance": list(self._guidance)})
         self._emit({"type": "decision", "proposal": index, **decision.to_json()})
-        return Verdict(decision.action, decision.cell, decision.text)  # type: ignore[arg-type]
+        return Verdict(decision.action, decision.cell, decision.text, decision.cells)  # type: ignore[arg-type]
 
     def _replay_verdict(self, index: int) -> Verdict:
         assert self._scripted is not None
@@ -176,9 +200,13 @@ class Session:
 
     def _run(self) -> None:
         try:
-            planner = HierarchicalLlmAStar(self._advisor_factory(), max_stages=self.settings.max_stages,
-                                           adaptive_value=self.settings.adaptive_value, seed=self.settings.seed,
-                                           reviewer=self)
+            planner: HierarchicalLlmAStar | LlmStepAStar
+            if self.settings.planner == "llm-astar-step":
+                planner = LlmStepAStar(self._advisor_factory(), reviewer=self)
+            else:
+                planner = HierarchicalLlmAStar(self._advisor_factory(), max_stages=self.settings.max_stages,
+                                               adaptive_value=self.settings.adaptive_value, seed=self.settings.seed,
+                                               reviewer=self)
             result = planner.plan(self.problem, trace=True)
             record = result_record(result, self.problem, self.map_name)
             searched = []
@@ -236,9 +264,10 @@ class Session:
             if waiting is not None:
                 self._inbox.put(decision)
             return True, "stopping."
-        if decision.action == "edit":
-            assert decision.cell is not None
-            problem = edit_problem(self.problem.grid, decision.cell)
+        with self._lock:
+            pending = self._pending
+        if decision.action == "edit" and pending is not None:
+            problem = self._edit_problem(pending, decision)
             if problem is not None:
                 return False, problem
         with self._lock:
@@ -247,6 +276,19 @@ class Session:
             self._pending = None  # taken: a second decision must wait for the next proposal
         self._inbox.put(decision)
         return True, f"{decision.action} sent."
+
+    def _edit_problem(self, pending: dict[str, Any], decision: Decision) -> str | None:
+        """Why an edit cannot apply to the pending proposal, or None when it can."""
+        if pending["kind"] == "moves":
+            valid = {tuple(c) for c in pending["valid"]}
+            here = tuple(pending["cell"])
+            for cell in decision.cells:
+                if cell not in valid:
+                    return (f"({cell[0]}, {cell[1]}) is not a valid move from ({here[0]}, {here[1]}); "
+                            "the proposal is unchanged.")
+            return None
+        assert decision.cell is not None
+        return edit_problem(self.problem.grid, decision.cell)
 
     def wait(self, timeout: float, for_pending: bool = True) -> bool:
         """Wait until a proposal is pending (or the run ends); True if that happened in time."""

@@ -13,7 +13,7 @@ import numpy as np
 from llmastar.hitl.decisions import Decision, parse_decision
 from llmastar.hitl.session import Session
 
-HELP = ("commands: accept (a) | decline [reason] (d) | edit I,J (e) | guide TEXT (g) | show (s) | "
+HELP = ("commands: accept (a) | decline [reason] (d) | edit I,J [I,J ...] (e) | guide TEXT (g) | show (s) | "
         "interrupt (i) | stop (q) | help (h)")
 ALIASES = {"a": "accept", "d": "decline", "e": "edit", "g": "guide", "s": "show", "q": "stop", "i": "interrupt",
            "h": "help", "?": "help"}
@@ -21,8 +21,9 @@ COLOURS = {"#": "\x1b[90m", "+": "\x1b[36m", "*": "\x1b[33m", "S": "\x1b[32;1m",
            "P": "\x1b[35;1m"}
 
 
-def draw(session: Session, proposal: list[int] | None, color: bool) -> str:
-    """'#' obstacle, '.' free, '+' searched, '*' path so far, 'S' start, 'G' goal, 'P' the proposal."""
+def draw(session: Session, proposal: list[list[int]] | None, color: bool) -> str:
+    """'#' obstacle, '.' free, '+' searched, '*' path so far, 'S' start, 'G' goal, 'P' the proposal
+    (the sub-goal, or the cells the proposed moves lead to)."""
     grid, snapshot = session.problem.grid, session.snapshot()
     chars = np.where(grid.free, ".", "#").astype("<U1")
     for i, j in snapshot.get("searched", []):
@@ -31,8 +32,8 @@ def draw(session: Session, proposal: list[int] | None, color: bool) -> str:
         chars[i, j] = "*"
     chars[session.problem.start] = "S"
     chars[session.problem.goal] = "G"
-    if proposal is not None:
-        chars[tuple(proposal)] = "P"
+    for cell in proposal or []:
+        chars[tuple(cell)] = "P"
     rows = ["".join(f"{COLOURS[c]}{c}\x1b[0m" if color and c in COLOURS else c for c in row) for row in chars]
     return "\n".join(rows)
 
@@ -45,8 +46,8 @@ def parse_line(line: str) -> Decision | str:
         return HELP
     data: dict = {"action": action, "text": rest}
     if action == "edit":
-        parts = rest.replace(" ", "").split(",")
-        data["cell"] = parts if len(parts) == 2 else None
+        pairs = [p.split(",") for p in rest.replace(", ", ",").split()]
+        data["cells"] = pairs if pairs and all(len(p) == 2 for p in pairs) else None
         data["text"] = ""
     try:
         return parse_decision(data)
@@ -99,13 +100,18 @@ def _show(message: str) -> str:
 
 def _report(session: Session, event: dict, say: Callable[[str], None], color: bool) -> None:
     kind = event["type"]
-    if kind == "proposal":
-        say(draw(session, event["cell"], color))
+    if kind == "proposal" and event["kind"] == "moves":
+        say(draw(session, event["moves"], color))
+        moves = ", ".join(f"({m[0]}, {m[1]}) cost {c}" for m, c in zip(event["moves"], event["costs"]))
+        say(f"proposal {event['index']}: from ({event['cell'][0]}, {event['cell'][1]}) take {moves}")
+    elif kind == "proposal":
+        say(draw(session, [event["cell"]], color))
         say(f"proposal {event['index']}: sub-goal ({event['cell'][0]}, {event['cell'][1]}) from "
             f"({event['current'][0]}, {event['current'][1]}), straight-line cost {event['cost_to_here']}")
     elif kind == "decision":
+        cells = " ".join(f"({c[0]}, {c[1]})" for c in event.get("cells") or [])
         say(f"decision on proposal {event['proposal']}: {event['action']}"
-            + (f" ({event['cell'][0]}, {event['cell'][1]})" if event.get("cell") else "")
+            + (f" {cells}" if cells else "")
             + (f" - {event['text']}" if event.get("text") else ""))
     elif kind == "stage":
         say(f"stage {event['stage']} done: path {event['path_length']} cells, search complexity "

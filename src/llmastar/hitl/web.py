@@ -22,6 +22,7 @@ from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.load import load_map
 from llmastar.hitl.decisions import parse_decision
 from llmastar.hitl.session import MODES, Session, SessionSettings
+from llmastar.hitl.session import PLANNERS as SESSION_PLANNERS
 from llmastar.llm.spec import LlmSettings, check_settings
 from llmastar.search.problem import Problem
 
@@ -93,11 +94,14 @@ def create_app() -> FastAPI:
 
     @app.post("/api/sessions")
     async def create(map_name: str = Form(""), start: str = Form(""), goal: str = Form(""),
+                     planner: str = Form("llm-astar"),
                      advisor: str = Form("llm"), llm: str = Form("embedded"), mode: str = Form("approve-each"),
                      adaptive_value: bool = Form(True), max_stages: int = Form(8),
                      file: UploadFile | None = File(None), image: UploadFile | None = File(None)) -> dict[str, Any]:
         if mode not in MODES:
             raise BadRequest(f"mode must be one of {', '.join(MODES)}.")
+        if planner not in SESSION_PLANNERS:
+            raise BadRequest(f"the page steers {' or '.join(SESSION_PLANNERS)}, not '{planner}'.")
         if advisor not in ("llm", "oracle"):
             raise BadRequest("advisor must be 'llm' or 'oracle'.")
         if not 1 <= max_stages <= 32:
@@ -138,7 +142,8 @@ def create_app() -> FastAPI:
         invalid = problem.invalid_status()
         if invalid is not None:
             raise BadRequest(f"cannot plan: {invalid.value.replace('_', ' ')}.")
-        session = Session(problem, name, SessionSettings(advisor=advisor, llm=settings, mode=mode,  # type: ignore[arg-type]
+        session = Session(problem, name, SessionSettings(planner=planner, advisor=advisor, llm=settings,
+                                                         mode=mode,  # type: ignore[arg-type]
                                                          max_stages=max_stages, adaptive_value=adaptive_value))
         with lock:
             sessions[session_id] = session

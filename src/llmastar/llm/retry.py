@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import email.utils
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import openai
@@ -43,7 +44,7 @@ def retry_after_seconds(error: BaseException | None) -> float | None:
     return min(max(seconds, 0.0), MAX_RETRY_AFTER_S)
 
 
-def wait_seconds(policy: RetryPolicy) -> "callable":
+def wait_seconds(policy: RetryPolicy) -> Callable[[RetryCallState], float]:
     """A tenacity wait: the server's Retry-After when given, else exponential backoff."""
 
     def wait(state: RetryCallState) -> float:

@@ -6,7 +6,7 @@ planner is complete whatever the advisor says."""
 from __future__ import annotations
 
 import time
-from typing import Literal, Protocol
+from typing import Protocol
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -17,6 +17,7 @@ from llmastar.planners.advisor import Advisor, AdvisorFactory, StageContext
 from llmastar.planners.env_value import ValueSettings, environment_cost
 from llmastar.planners.hooked_search import SearchRecord, all_valid, hooked_astar
 from llmastar.planners.outcome import advised_result
+from llmastar.planners.review import StopPlanning, Verdict
 from llmastar.search.budget import Budget
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result, Status
@@ -24,19 +25,6 @@ from llmastar.search.result import Result, Status
 DEFAULT_MAX_STAGES = 8
 #: Proposals a reviewer may decline in one stage before the goal itself is taken.
 MAX_DECLINES = 5
-
-
-@dataclass(frozen=True)
-class Verdict:
-    """A reviewer's answer to a proposed sub-goal."""
-
-    action: Literal["accept", "decline", "edit", "stop"]
-    cell: Cell | None = None
-    reason: str = ""
-
-
-class StopPlanning(Exception):
-    """The reviewer stopped the run; the planner returns what it has with status stopped."""
 
 
 class StageReviewer(Protocol):

@@ -4,6 +4,7 @@ a learning rate under 5e-4, 2,000 episodes by default, and an easy-to-difficult 
 from __future__ import annotations
 
 import json
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
@@ -137,7 +138,7 @@ def plot_convergence(log: TrainingLog, path: Path) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    def moving(values: list[float]) -> np.ndarray:
+    def moving(values: Sequence[float]) -> np.ndarray:
         window = max(1, min(50, len(values)))
         return np.convolve(values, np.ones(window) / window, mode="valid")
 

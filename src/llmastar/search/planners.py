@@ -15,7 +15,8 @@ from llmastar.search.result import Result
 
 
 class Planner(Protocol):
-    name: str
+    @property
+    def name(self) -> str: ...
 
     def plan(self, problem: Problem, budget: Budget = Budget(), trace: bool = False) -> Result: ...
 

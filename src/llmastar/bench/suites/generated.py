@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from pathlib import Path
 
 from llmastar.bench.jobs import Job
 from llmastar.bench.meng_maps import meng_map
 from llmastar.bench.tables import size_table
 from llmastar.grid.builtin import PAPER_MAPS
+from llmastar.grid.movingai import load_scen
 
 SCALE_FACTORS = (2, 4, 6, 8, 10)
 
@@ -24,9 +26,19 @@ def meng_jobs(seed: int, maps: int, planners: Sequence[str], llm: dict, advisor:
 
 
 def scale_jobs(planners: Sequence[str], factors: Sequence[int], llm: dict, advisor: str = "llm",
-               maps: Sequence[str] = ("aisle-24", "canyon-24", "double-door-24")) -> list[Job]:
-    return [Job(suite="scale", map=f"scale:{name}:{factor}", row=planner, planner=planner, advisor=advisor, llm=llm)
+               maps: Sequence[str] = ("aisle-24", "canyon-24", "double-door-24"),
+               large: Sequence[Path] = ()) -> list[Job]:
+    """The paper maps enlarged by each factor, plus each large MovingAI map with the longest query of
+    its scen file (the last line: the scen buckets grow with the optimal length)."""
+    jobs = [Job(suite="scale", map=f"scale:{name}:{factor}", row=planner, planner=planner, advisor=advisor, llm=llm)
             for name in maps if name in PAPER_MAPS for factor in factors for planner in planners]
+    for map_path in large:
+        scenarios = load_scen(map_path.with_name(map_path.name + ".scen"))
+        longest = scenarios[-1]
+        jobs.extend(Job(suite="scale", map=f"file:{map_path}", row=planner, planner=planner, advisor=advisor,
+                        start=longest.start, goal=longest.goal, optimum=longest.optimal_length,
+                        query=len(scenarios) - 1, llm=llm) for planner in planners)
+    return jobs
 
 
 def pooled_table(rows: list[dict]) -> str:
@@ -37,9 +49,17 @@ def pooled_table(rows: list[dict]) -> str:
 
 def scale_table(rows: list[dict]) -> str:
     parts = []
-    for factor in sorted({int(r["map"].rsplit(":", 1)[1]) for r in rows}):
-        maps = sorted({r["map"] for r in rows if r["map"].endswith(f":{factor}")})
-        parts.append(f"### x{factor}: {' / '.join(maps)}\n")
+    enlarged = [r for r in rows if r["map"].startswith("scale:")]
+    for factor in sorted({int(r["map"].rsplit(":", 1)[1]) for r in enlarged}):
+        maps = sorted({r["map"] for r in enlarged if r["map"].endswith(f":{factor}")})
+        side = 24 * factor
+        parts.append(f"### x{factor} ({side}x{side}): {' / '.join(m.split(':')[1] for m in maps)}\n")
         parts.append(size_table(rows, maps))
+        parts.append("")
+    large = sorted({r["map"] for r in rows if r["map"].startswith("file:")})
+    if large:
+        parts.append(f"### 512x512 MovingAI maps, longest scen query: "
+                     f"{' / '.join(Path(m.removeprefix('file:')).name for m in large)}\n")
+        parts.append(size_table(rows, large))
         parts.append("")
     return "\n".join(parts)

@@ -42,10 +42,12 @@ def movingai_table(rows: list[dict]) -> str:
              "|---|---|---|---|---|---|---|"]
     for (map_name, label), members in sorted(groups.items()):
         found = [r for r in members if is_found(r)]
-        ratios = [number(r["cost"]) / number(r["optimum"]) for r in found if number(r["optimum"])]
-        relative = [number(r["search_complexity"]) / astar[(r["map"], r["query"])] for r in members
-                    if astar.get((r["map"], r["query"]))]
-        ms = [1000 * number(r["wall_s"]) for r in members if number(r["wall_s"]) is not None]
+        ratios = [cost / optimum for r in found
+                  if (cost := number(r["cost"])) is not None and (optimum := number(r["optimum"]))]
+        relative = [cells / reference for r in members
+                    if (cells := number(r["search_complexity"])) is not None
+                    and (reference := astar.get((r["map"], r["query"])))]
+        ms = [1000 * seconds for r in members if (seconds := number(r["wall_s"])) is not None]
 
         def mean(values: list[float], digits: int = 3) -> str:
             return f"{sum(values) / len(values):.{digits}f}" if values else "-"
