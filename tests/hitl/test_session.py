@@ -20,10 +20,12 @@ from llmastar.search.validate import path_violation
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def session(name: str = "double-door-24", advisor: str = "oracle", mode: str = "approve-each") -> Session:
+def session(name: str = "double-door-24", advisor: str = "oracle", mode: str = "approve-each",
+            start: bool = True) -> Session:
     paper_map = PAPER_MAPS[name]
     problem = Problem(paper_map.grid(), paper_map.start, paper_map.goal)
-    return Session(problem, name, SessionSettings(advisor=advisor, mode=mode, adaptive_value=False)).start()
+    made = Session(problem, name, SessionSettings(advisor=advisor, mode=mode, adaptive_value=False))
+    return made.start() if start else made
 
 
 def next_proposal(s: Session) -> dict:
@@ -86,8 +88,9 @@ def test_show_gives_intermediate_results_at_any_time():
 
 
 def test_on_request_runs_alone_until_interrupted():
-    s = session(mode="on-request")
-    assert s.decide(Decision("interrupt"))[0]
+    s = session(mode="on-request", start=False)
+    assert s.decide(Decision("interrupt"))[0]  # before it starts: the oracle proposes faster than a test can type
+    s.start()
     proposal = next_proposal(s)
     assert proposal["index"] == 0
     s.decide(Decision("accept"))

@@ -16,9 +16,9 @@ from llmastar.search.problem import Problem
 
 #: map: (textbook A*, llm-astar-step, llm-astar without the value, llm-astar with it)
 MEASURED = {
-    "aisle-16": (84, 44, 68, 70), "canyon-16": (44, 19, 41, 43), "double-door-16": (85, 48, 65, 75),
-    "aisle-24": (181, 89, 106, 119), "canyon-24": (78, 37, 72, 81), "double-door-24": (157, 95, 103, 112),
-    "aisle-32": (314, 167, 149, 159), "canyon-32": (109, 82, 106, 101), "double-door-32": (259, 140, 146, 155),
+    "aisle-16": (84, 38, 68, 70), "canyon-16": (44, 19, 41, 41), "double-door-16": (85, 48, 65, 72),
+    "aisle-24": (181, 89, 105, 113), "canyon-24": (78, 37, 73, 81), "double-door-24": (157, 85, 102, 112),
+    "aisle-32": (314, 167, 149, 159), "canyon-32": (109, 52, 106, 101), "double-door-32": (259, 140, 146, 155),
 }
 
 
@@ -35,3 +35,16 @@ def test_oracle_advised_planners_search_fewer_cells_than_textbook_astar_at_optim
         assert result.extras["advisor"] == ORACLE_LABEL and result.stats.llm_calls == 0
     assert metrics.search_complexity(runs[1]) < metrics.search_complexity(astar)
     assert metrics.search_complexity(runs[2]) < metrics.search_complexity(astar)
+
+
+@pytest.mark.parametrize("name", list(PAPER_MAPS))
+def test_the_hooked_search_with_nothing_pruned_is_the_kernels_astar(name):
+    """So an LLM planner's row differs from textbook A*'s only by what its advisor did."""
+    from llmastar.planners.hooked_search import all_valid, hooked_astar
+
+    problem = Problem(PAPER_MAPS[name].grid(), PAPER_MAPS[name].start, PAPER_MAPS[name].goal)
+    astar = get_planner("astar").plan(problem)
+    hooked = hooked_astar(problem, problem.start, [problem.goal], all_valid(problem))
+    assert tuple(hooked.path) == astar.path
+    assert len(hooked.closed_cells) == astar.stats.closed_size
+    assert len(hooked.open_cells - hooked.closed_cells) == astar.stats.open_size

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import heapq
 import itertools
+import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -17,6 +18,7 @@ import numpy as np
 
 from llmastar.grid.core import Cell
 from llmastar.search.budget import Budget
+from llmastar.search.kernel import TIE_EPSILON
 from llmastar.search.problem import Problem
 from llmastar.search.result import Status
 
@@ -53,8 +55,8 @@ def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], success
     Open cells are ranked by g + h(target) + penalty[cell]; when the current target is expanded the
     next one not yet expanded takes over and the open list is re-ranked (Meng et al.'s target
     switching; one target is plain A*). The search ends when the last target is expanded, whichever
-    target is current, so a target that cannot be reached only costs expansions. Ties go to the
-    larger g, then first in. Pass `record` to keep what was done if a hook raises. A hook that prunes
+    target is current, so a target that cannot be reached only costs expansions. Ties are broken as
+    the compiled kernel breaks them. Pass `record` to keep what was done if a hook raises. A hook that prunes
     moves passes `reserve`, so the search stays complete: pruned moves are admitted when nothing else is
     left.
     """
@@ -64,31 +66,40 @@ def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], success
     counter = itertools.count()
     g: dict[Cell, float] = {start: 0.0}
     parent: dict[Cell, Cell | None] = {start: None}
+    # The compiled kernel's order, so that with nothing pruned this is the same search as `astar`:
+    # a heap on (f, h, first in), and a last-in first-out stack for cells whose f equals the f popped last.
+    heap: list[tuple[tuple[float, float, int], float, Cell]] = []
+    stack: list[tuple[float, Cell]] = []
+    f_now = -math.inf
 
-    def key(cell: Cell) -> tuple[float, float, int]:
-        extra = float(penalty[cell]) if penalty is not None else 0.0
-        return (g[cell] + motion.heuristic(cell, targets[target_index]) + extra, -g[cell], next(counter))
+    def push(cell: Cell) -> None:
+        h = motion.heuristic(cell, targets[target_index])
+        f = g[cell] + h + (float(penalty[cell]) if penalty is not None else 0.0)
+        if f <= f_now + TIE_EPSILON:
+            stack.append((g[cell], cell))
+        else:
+            heapq.heappush(heap, ((f, h, next(counter)), g[cell], cell))
 
-    heap: list[tuple[tuple[float, float, int], Cell]] = [(key(start), start)]
-    record.open_cells.add(start)
-    previous: Cell | None = None
-    started = clock_start if clock_start is not None else time.perf_counter()
     def relax(cell: Cell, neighbour: Cell) -> None:
         move = (neighbour[0] - cell[0], neighbour[1] - cell[1])
         if neighbour in record.closed_cells or not motion.is_valid_move(grid, cell, move):
             return
         tentative = g[cell] + motion.step_cost(move)
-        if tentative < g.get(neighbour, float("inf")):
+        if tentative < g.get(neighbour, math.inf):
             g[neighbour] = tentative
             parent[neighbour] = cell
             record.open_cells.add(neighbour)
-            heapq.heappush(heap, (key(neighbour), neighbour))
+            push(neighbour)
 
+    push(start)
+    record.open_cells.add(start)
+    previous: Cell | None = None
+    started = clock_start if clock_start is not None else time.perf_counter()
     while True:
-        if not heap and reserve is not None:
+        if not heap and not stack and reserve is not None:
             for cell, neighbour in reserve():
                 relax(cell, neighbour)
-        if not heap:
+        if not heap and not stack:
             break
         if budget.max_expansions is not None and len(record.closed_cells) >= budget.max_expansions:
             record.status = Status.BUDGET_EXPANSIONS
@@ -96,9 +107,12 @@ def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], success
         if budget.max_seconds is not None and time.perf_counter() - started >= budget.max_seconds:
             record.status = Status.BUDGET_SECONDS
             return record
-        (f_key, neg_g, _), cell = heapq.heappop(heap)
-        if cell in record.closed_cells or -neg_g > g[cell]:
-            continue
+        if stack:
+            g_pushed, cell = stack.pop()
+        else:
+            (f_now, _, _), g_pushed, cell = heapq.heappop(heap)
+        if cell in record.closed_cells or g_pushed > g[cell]:
+            continue  # a stale entry left behind by a cheaper push
         record.open_cells.discard(cell)
         record.closed_cells.add(cell)
         record.expansion_order.append(cell)
@@ -114,8 +128,11 @@ def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], success
             # Skip every target already expanded (reached early, on the way to another).
             while targets[target_index] in record.closed_cells:
                 target_index += 1
-            heap = [(key(c), c) for c in record.open_cells]
-            heapq.heapify(heap)
+            heap.clear()
+            stack.clear()
+            f_now = -math.inf
+            for open_cell in sorted(record.open_cells):
+                push(open_cell)
         for neighbour in successors(cell, parent[cell]):
             relax(cell, neighbour)
     record.status = Status.NO_PATH
