@@ -22,7 +22,7 @@ from llmastar.cli_llm import llm_app
 from llmastar.errors import InputError, LlmastarError, LlmError
 from llmastar.llm.spec import LlmSettings
 from llmastar.grid.builtin import PAPER_MAPS
-from llmastar.grid.core import Cell
+from llmastar.grid.core import parse_cell
 from llmastar.grid.load import load_map
 from llmastar.search.budget import Budget
 from llmastar.search.motion import MotionModel
@@ -55,13 +55,6 @@ def user_errors() -> Iterator[None]:
         _fail(str(error), EXIT_LLM)
     except LlmastarError as error:
         _fail(str(error))
-
-
-def parse_cell(text: str, what: str) -> Cell:
-    parts = text.replace(" ", "").split(",")
-    if len(parts) != 2 or not all(p.lstrip("-").isdigit() for p in parts):
-        raise InputError(f"{what} must be 'I,J' (row, column), for example 3,4; got '{text}'.")
-    return int(parts[0]), int(parts[1])
 
 
 def exit_code(status: Status) -> int:

@@ -6,13 +6,21 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from llmastar.errors import MapFormatError
+from llmastar.errors import InputError, MapFormatError
 
 Cell = tuple[int, int]
 
 #: Larger maps are refused before any allocation: a hostile header must not exhaust memory.
 MAX_SIDE = 16384
 MAX_CELLS = 1 << 26
+
+
+def parse_cell(text: str, what: str) -> Cell:
+    """'I,J' (row, column) as a cell; `what` names the value in the error sentence."""
+    parts = text.replace(" ", "").split(",")
+    if len(parts) != 2 or not all(p.lstrip("-").isdigit() for p in parts):
+        raise InputError(f"{what} must be 'I,J' (row, column), for example 3,4; got '{text}'.")
+    return int(parts[0]), int(parts[1])
 
 
 def check_size(height: int, width: int, source: str) -> None:

@@ -6,10 +6,9 @@ import json
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from llmastar.errors import InputError
 from llmastar.grid.core import Grid
+from llmastar.grid.text import parse_text
 from llmastar.hitl.session import TRANSCRIPT_VERSION, Session, SessionSettings
 from llmastar.llm.spec import LlmSettings
 from llmastar.search.problem import Problem
@@ -32,8 +31,8 @@ def load_transcript(path: Path) -> dict[str, Any]:
 
 def replay(data: dict[str, Any]) -> Session:
     try:
-        rows = data["map"]["rows"]
-        grid = Grid(np.array([[c == "." for c in row] for row in rows], dtype=bool), data["map"]["name"])
+        name = str(data["map"]["name"])
+        grid = Grid(parse_text("\n".join(data["map"]["rows"]), name), name)
         problem = Problem(grid, tuple(data["start"]), tuple(data["goal"]))
         saved = data["settings"]
         llm = LlmSettings(**saved["llm"])

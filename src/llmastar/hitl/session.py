@@ -18,6 +18,7 @@ from typing import Any, Literal
 
 from llmastar import metrics
 from llmastar.grid.core import Cell
+from llmastar.grid.text import format_text
 from llmastar.hitl.decisions import Decision, edit_problem
 from llmastar.llm.spec import LlmSettings
 from llmastar.planners.advisor import Advisor, StageContext
@@ -317,8 +318,7 @@ class Session:
         settings["llm"] = {k: v for k, v in settings["llm"].items() if k in ("spec", "base_url", "temperature",
                                                                                "seed", "max_tokens")}
         return {
-            "version": TRANSCRIPT_VERSION, "map": {"name": self.map_name, "rows": [
-                "".join("." if f else "#" for f in row) for row in grid.free]},
+            "version": TRANSCRIPT_VERSION, "map": {"name": self.map_name, "rows": format_text(grid).splitlines()},
             "start": list(self.problem.start), "goal": list(self.problem.goal), "settings": settings,
             "events": list(self.events), "decisions": list(self.decisions),
             "result": result_record(self.result, self.problem, self.map_name) if self.result else None,

@@ -19,6 +19,8 @@ from fastapi.responses import HTMLResponse, JSONResponse, Response
 
 from llmastar.errors import LlmastarError
 from llmastar.grid.builtin import PAPER_MAPS
+from llmastar.grid.core import parse_cell
+from llmastar.grid.text import format_text
 from llmastar.grid.load import load_map
 from llmastar.hitl.decisions import parse_decision
 from llmastar.hitl.session import MODES, Session, SessionSettings
@@ -34,15 +36,6 @@ UPLOAD_SUFFIXES = (".txt", ".map", ".yaml", ".yml", ".pgm", ".png", ".bmp")
 
 class BadRequest(Exception):
     """A request the person can fix; its message is shown on the page."""
-
-
-def _cell(text: str | None, what: str) -> tuple[int, int] | None:
-    if not text:
-        return None
-    parts = text.replace(" ", "").split(",")
-    if len(parts) != 2 or not all(p.lstrip("-").isdigit() for p in parts):
-        raise BadRequest(f"{what} must be 'row,column', not '{text}'.")
-    return int(parts[0]), int(parts[1])
 
 
 async def _save_upload(upload: UploadFile, folder: Path, stem: str) -> Path:
@@ -134,8 +127,8 @@ def create_app() -> FastAPI:
         if grid.height > MAX_SIDE or grid.width > MAX_SIDE:
             raise BadRequest(f"the page plans on maps up to {MAX_SIDE}x{MAX_SIDE}; this one is "
                              f"{grid.height}x{grid.width}.")
-        start_cell = _cell(start, "start") or spec.start
-        goal_cell = _cell(goal, "goal") or spec.goal
+        start_cell = parse_cell(start, "start") if start else spec.start
+        goal_cell = parse_cell(goal, "goal") if goal else spec.goal
         if start_cell is None or goal_cell is None:
             raise BadRequest("click the map to place the start and the goal.")
         problem = Problem(grid, start_cell, goal_cell)
@@ -148,7 +141,7 @@ def create_app() -> FastAPI:
         with lock:
             sessions[session_id] = session
         session.start()
-        return {"id": session_id, "map": name, "rows": ["".join("." if f else "#" for f in row) for row in grid.free],
+        return {"id": session_id, "map": name, "rows": format_text(grid).splitlines(),
                 "start": list(start_cell), "goal": list(goal_cell)}
 
     @app.get("/api/sessions/{session_id}")

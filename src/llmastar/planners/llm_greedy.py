@@ -67,7 +67,7 @@ class LlmGreedy:
                 walk.append(min(options, key=lambda n: motion.heuristic(n, problem.goal)))
         except LlmBudgetSpent:
             status = Status.BUDGET_LLM
-        cost = sum(motion.step_cost((b[0] - a[0], b[1] - a[1])) for a, b in zip(walk, walk[1:]))
+        cost = motion.path_cost(walk)
         result = advised_result(self.name, problem, advisor, status, walk, cost, walk, set(), set(walk), started,
                                 fallbacks, trace, accessed=len(accessed),
                                 extras={"walk_steps": len(walk) - 1})

@@ -59,7 +59,7 @@ class PpoPlanner:
             if terminated:
                 status = Status.FOUND
                 break
-        cost = sum(problem.motion.step_cost((b[0] - a[0], b[1] - a[1])) for a, b in zip(path, path[1:]))
+        cost = problem.motion.path_cost(path)
         wall = time.perf_counter() - started
         stats = SearchStats(expanded=len(path), closed_size=len(env.visited), search_s=wall, wall_s=wall,
                             accessed=len(env.visited))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Literal
 
@@ -52,6 +53,10 @@ class MotionModel:
 
     def step_cost(self, move: Cell) -> float:
         return self.diagonal_cost if move[0] and move[1] else 1.0
+
+    def path_cost(self, path: Sequence[Cell]) -> float:
+        """Sum of the step costs along consecutive cells."""
+        return sum(self.step_cost((b[0] - a[0], b[1] - a[1])) for a, b in zip(path, path[1:]))
 
     def heuristic(self, cell: Cell, goal: Cell) -> float:
         di, dj = abs(cell[0] - goal[0]), abs(cell[1] - goal[1])
