@@ -3,9 +3,15 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PYTHON="${PYTHON:-python3}"
-# The browser test drives Debian's Chromium; install it when it is missing and we may.
-if ! command -v chromium >/dev/null 2>&1 && command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium >/dev/null
+# System packages a bare Debian lacks: a C/C++ compiler (llama-cpp-python builds from source) and the
+# Chromium the browser test drives. Installed with apt when missing and we may.
+missing=()
+command -v g++ >/dev/null 2>&1 || missing+=(build-essential)
+command -v chromium >/dev/null 2>&1 || missing+=(chromium)
+if [ ${#missing[@]} -gt 0 ] && command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q >/dev/null
+  apt-get install -y -q "${missing[@]}" >/dev/null
 fi
 if [ ! -x .venv/bin/python ]; then
   "$PYTHON" -m venv .venv
