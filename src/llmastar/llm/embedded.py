@@ -62,8 +62,8 @@ class LlamaBackend:
         started = time.perf_counter()
         with self._lock:
             try:
-                # llama.cpp reuses the evaluated prefix (the system prompt) of the previous call: about
-                # five times faster here, and the same replies as a reset context in our checks.
+                # llama.cpp reuses the evaluated prefix (the system prompt) of the previous call: much
+                # faster (DEVELOPERS.md has the timings), with the same replies as a reset context.
                 reply = self._llama.create_chat_completion(messages=list(request.messages), **options)
             except ValueError as error:  # e.g. the prompt is longer than the context
                 raise LlmError(f"the embedded model refused the request ({error}).") from error
