@@ -15,7 +15,7 @@ from llmastar.search.problem import Problem
 
 ORACLE_LABEL = "oracle (upper bound, not an LLM)"
 #: How far along the optimal path the oracle puts the next sub-goal, in cells: of 6, 8, 10, 12, 16 and 20,
-#: 6 searched the fewest cells on the nine paper maps (adaptive value off).
+#: 6 searched the fewest cells in total on the nine paper maps (benchmarks/oracle_stride.py).
 SUBGOAL_STRIDE = 6
 #: Cost differences below this count as equal (sums of sqrt(2) steps).
 EPSILON = 1e-9
