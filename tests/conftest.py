@@ -8,7 +8,10 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-SHARED = Path(os.environ.get("LLMASTAR_SHARED", ROOT.parent / "shared"))
+#: The project's shared data beside the checkout when it is there; else the copy of the paper maps and
+#: MovingAI samples kept in tests/data/shared, so a clone anywhere runs the whole suite.
+SHARED = Path(os.environ.get("LLMASTAR_SHARED") or (ROOT.parent / "shared" if (ROOT.parent / "shared").is_dir()
+                                                    else ROOT / "tests" / "data" / "shared"))
 PAPER_MAPS_DIR = SHARED / "paper-maps"
 MOVINGAI_DIR = SHARED / "benchmarks" / "movingai"
 
