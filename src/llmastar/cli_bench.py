@@ -55,7 +55,7 @@ def paper_command(
 ) -> None:
     """The paper's Table I and its size ablation, every planner row, beside the paper's numbers."""
     from llmastar.bench.suite_run import run_suite
-    from llmastar.bench.suites.paper import paper_jobs, paper_tables
+    from llmastar.bench.suites.paper import map_table, paper_jobs, paper_tables
     from llmastar.cli import user_errors
 
     with user_errors():
@@ -67,7 +67,7 @@ def paper_command(
         text, table = run_suite("paper", jobs, out or Path("results/paper"), paper_tables,
                                 {"llm": settings, "runs": runs, "quick": quick, "ppo_episodes": ppo_episodes,
                                  "groups": _groups(only)},
-                                executor, address, workers, figures, progress)
+                                executor, address, workers, figures, progress, map_table=map_table)
     _finish(text, table)
 
 

@@ -12,7 +12,8 @@ from pathlib import Path
 from typing import Any
 
 from llmastar.bench.jobs import Job
-from llmastar.bench.runner import run_jobs
+from llmastar.bench.live import MapsAsTheyFinish, MapTable
+from llmastar.bench.runner import read_rows, run_jobs
 from llmastar.errors import InputError
 
 
@@ -28,15 +29,20 @@ def versions() -> dict[str, str]:
 
 def run_suite(name: str, jobs: list[Job], out: Path, table: Callable[[list[dict]], str], settings: dict[str, Any],
               executor: str = "local", address: str | None = None, workers: int | None = None,
-              figures: bool = False, progress: bool = True) -> tuple[str, Path]:
-    """Run (or resume) the suite; returns the Markdown table and where it was written."""
+              figures: bool = False, progress: bool = True, map_table: MapTable | None = None) -> tuple[str, Path]:
+    """Run (or resume) the suite; returns the Markdown table and where it was written. With `map_table`,
+    each map's rows are printed as soon as that map's last job finishes."""
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as error:
         raise InputError(f"cannot create the output folder {out} ({error.strerror}).") from None
     started = time.perf_counter()
-    rows = run_jobs(jobs, out / "results.csv", executor=executor, address=address, workers=workers,
-                    figure_dir=out / "figures" if figures else None, progress=progress)
+    results = out / "results.csv"
+    on_row = None
+    if map_table is not None:
+        on_row = MapsAsTheyFinish(jobs, {row["key"] for row in read_rows(results)}, map_table)
+    rows = run_jobs(jobs, results, executor=executor, address=address, workers=workers,
+                    figure_dir=out / "figures" if figures else None, progress=progress, on_row=on_row)
     wanted = {job.key() for job in jobs}
     rows = [row for row in rows if row["key"] in wanted]
     text = table(rows)

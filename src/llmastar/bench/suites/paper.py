@@ -83,6 +83,11 @@ PAPER_DIFFERENCES = [
 ]
 
 
+def map_table(rows: Sequence[dict], name: str) -> str:
+    """One map's rows, printed while the suite runs."""
+    return size_table(rows, [name], [r.label for r in ROWS])
+
+
 def paper_tables(rows: list[dict]) -> str:
     labels = [r.label for r in ROWS]
     parts = []
