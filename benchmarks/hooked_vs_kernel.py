@@ -12,7 +12,7 @@ import numpy as np
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.core import Grid
 from llmastar.planners.hooked_search import all_valid, hooked_astar
-from llmastar.search.planners import get_planner
+from llmastar import get_planner
 from llmastar.search.problem import Problem
 
 

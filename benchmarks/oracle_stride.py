@@ -10,7 +10,7 @@ from llmastar import metrics
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.planners import oracle
 from llmastar.planners.hierarchical import HierarchicalLlmAStar
-from llmastar.search.planners import get_planner
+from llmastar import get_planner
 from llmastar.search.problem import Problem
 
 

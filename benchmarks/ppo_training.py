@@ -20,7 +20,7 @@ from llmastar import metrics  # noqa: E402
 from llmastar.grid.builtin import PAPER_MAPS  # noqa: E402
 from llmastar.rl.planner import PpoPlanner  # noqa: E402
 from llmastar.rl.train import save, train_ppo  # noqa: E402
-from llmastar.search.planners import get_planner  # noqa: E402
+from llmastar import get_planner  # noqa: E402
 from llmastar.search.problem import Problem  # noqa: E402
 
 DOCS = Path(__file__).resolve().parents[1] / "docs" / "ppo"

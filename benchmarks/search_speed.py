@@ -23,7 +23,8 @@ import numpy as np
 from llmastar.grid.core import Grid
 from llmastar.grid.movingai import Scenario, load_movingai, load_scen
 from llmastar.metrics import octile_cost
-from llmastar.search import Problem, get_planner
+from llmastar.search import Problem
+from llmastar import get_planner
 
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_MOVINGAI = ROOT.parent / "shared" / "benchmarks" / "movingai"

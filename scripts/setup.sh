@@ -15,6 +15,7 @@ esac
 
 say() { printf 'setup: %s\n' "$*"; }
 elapsed() { local s=$(( $(date +%s) - $1 )); printf '%d min %02d s' $((s / 60)) $((s % 60)); }
+# -qq below: quiet and without warnings (pip here warns about every configured package index); errors still show.
 pip() { .venv/bin/python -m pip --disable-pip-version-check "$@"; }
 
 # System packages a bare Debian lacks: a C/C++ compiler (llama-cpp-python builds from source) and, for the
@@ -50,7 +51,7 @@ fi
 # torch 2.13.0 is the CPU build this machine serves from disk; any other version downloads gigabytes.
 if ! .venv/bin/python -c "import torch" 2>/dev/null; then
   say "installing PyTorch 2.13.0, the CPU build (for the PPO baseline)"
-  pip install --quiet "torch==2.13.0"
+  pip install -qq "torch==2.13.0"
 fi
 
 # llama-cpp-python has no binary wheel here and builds from source. A native build crashed on this
@@ -61,7 +62,7 @@ llama="llama-cpp-python>=0.3.2"
 if ! .venv/bin/python -c "import llama_cpp" 2>/dev/null; then
   if [ -n "$(pip cache list 'llama_cpp_python*' --format abspath 2>/dev/null)" ]; then
     say "installing llama-cpp-python from the wheel pip built on an earlier run"
-    pip install --quiet "$llama"
+    pip install -qq "$llama"
   else
     say "building llama-cpp-python from source, once: about 5 minutes on 2 cores (pip keeps the wheel)"
     log=.venv/llama-cpp-python-build.log
@@ -87,6 +88,6 @@ else
   say "installing llmastar and what the main job needs (numpy, numba, stable-baselines3, ...)"
 fi
 began=$(date +%s)
-pip install --quiet -e ".[$extras]"
+pip install -qq -e ".[$extras]"
 say "installed in $(elapsed "$began")"
 echo "$want" > "$stamp"

@@ -9,7 +9,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from llmastar.grid.core import Grid
-from llmastar.search import Budget, MotionModel, Problem, Status, get_planner
+from llmastar.search import Budget, MotionModel, Problem, Status
+from llmastar import get_planner
 from llmastar.search.validate import path_violation
 
 motions = st.builds(MotionModel, connectivity=st.sampled_from([4, 8]), corner_cutting=st.booleans(),

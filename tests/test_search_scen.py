@@ -5,7 +5,8 @@ import json
 import pytest
 
 from llmastar.grid.movingai import load_movingai, load_scen
-from llmastar.search import Problem, get_planner
+from llmastar.search import Problem
+from llmastar import get_planner
 
 SCEN_FILES = {
     "arena.map": "arena.map.scen",

@@ -6,7 +6,8 @@ import pytest
 
 from llmastar import metrics
 from llmastar.grid.builtin import PAPER_MAPS
-from llmastar.search import MotionModel, Problem, get_planner
+from llmastar.search import MotionModel, Problem
+from llmastar import get_planner
 
 REFERENCE_NAMES = {"aisle": "Aisle", "canyon": "Canyon", "double-door": "Double_door"}
 

@@ -2,7 +2,8 @@
 
 from llmastar.errors import LlmastarError, MapFormatError
 from llmastar.grid import Grid, MapSpec, load_map
-from llmastar.search import Budget, MotionModel, Problem, Result, Status, get_planner
+from llmastar.registry import PlannerOptions, get_planner
+from llmastar.search import Budget, MotionModel, Problem, Result, Status
 
 __all__ = [
     "Budget",
@@ -11,6 +12,7 @@ __all__ = [
     "MapFormatError",
     "MapSpec",
     "MotionModel",
+    "PlannerOptions",
     "Problem",
     "Result",
     "Status",

@@ -113,4 +113,11 @@ def test_a_step_session_takes_move_edits_and_refuses_other_planners(client):
     assert wait_pending(client, sid)["pending"]["cell"] == [2, 22]
     client.post(f"/api/sessions/{sid}/decision", json={"action": "stop"})
     refused = client.post("/api/sessions", data={"map_name": "aisle-24", "planner": "astar"})
-    assert refused.status_code == 400 and "the page steers llm-astar or llm-astar-step" in refused.json()["error"]
+    assert refused.status_code == 400
+    assert refused.json()["error"] == ("the page steers llm-astar-step, llm-greedy, llm-astar, llm-waypoints, "
+                                       "not 'astar'.")
+
+
+def test_the_page_lists_every_steerable_planner_from_the_registry(client):
+    names = [p["name"] for p in client.get("/api/planners").json()]
+    assert names == ["llm-astar-step", "llm-greedy", "llm-astar", "llm-waypoints"]

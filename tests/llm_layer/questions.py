@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.llm import prompts, schemas
+from llmastar.planners.advisor import MoveQuestion, RewardQuestion, SubgoalQuestion, WaypointQuestion
 from llmastar.search.problem import Problem
 
 
@@ -15,9 +16,9 @@ def paper_problem(name: str = "aisle-24") -> Problem:
 def questions(problem: Problem) -> dict[type[schemas.Reply], list[dict[str, str]]]:
     initial = prompts.initial_messages(problem)
     asked = {
-        schemas.MoveChoice: prompts.move_question(problem.start, None, problem.goal),
-        schemas.SubgoalChoice: prompts.subgoal_question(problem.start, problem.goal, [], "nothing yet", []),
-        schemas.WaypointList: prompts.waypoints_question(problem.start, problem.goal),
-        schemas.RewardLayout: prompts.reward_question(problem.start, problem.goal, (18, 11)),
+        schemas.MoveChoice: prompts.move_question(MoveQuestion(problem.start, None, problem.goal, ())),
+        schemas.SubgoalChoice: prompts.subgoal_question(SubgoalQuestion(problem.start, problem.goal)),
+        schemas.WaypointList: prompts.waypoints_question(WaypointQuestion(problem.start, problem.goal)),
+        schemas.RewardLayout: prompts.reward_question(RewardQuestion(problem.start, (18, 11), problem.goal)),
     }
     return {kind: [*initial, {"role": "user", "content": text}] for kind, text in asked.items()}

@@ -7,11 +7,12 @@ import random
 from collections.abc import Sequence
 
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import AdvisorUsage, Region, StageContext
+from llmastar.planners.advisor import (MoveQuestion, QuietAdvisor, Region, RewardQuestion, SubgoalQuestion,
+                                       WaypointQuestion)
 from llmastar.search.problem import Problem
 
 
-class Scripted:
+class Scripted(QuietAdvisor):
     label = "adversary"
 
     def __init__(self, problem: Problem, kind: str, seed: int = 0) -> None:
@@ -38,23 +39,20 @@ class Scripted:
             return [(near[0] - (self.problem.goal[0] - near[0]) // 4, near[1] - (self.problem.goal[1] - near[1]) // 4)]
         raise ValueError(self.kind)
 
-    def moves(self, cell: Cell, parent: Cell | None) -> Sequence[Cell] | None:
-        return self._cells(cell)
+    def moves(self, question: MoveQuestion) -> Sequence[Cell] | None:
+        return self._cells(question.cell)
 
-    def subgoal(self, context: StageContext) -> Cell | None:
-        cells = self._cells(context.current)
+    def subgoal(self, question: SubgoalQuestion) -> Cell | None:
+        cells = self._cells(question.current)
         return cells[0] if cells else None
 
-    def waypoints(self) -> Sequence[Cell] | None:
+    def waypoints(self, question: WaypointQuestion) -> Sequence[Cell] | None:
         return self._cells(self.problem.start)
 
-    def reward_layout(self, current: Cell, subgoal: Cell) -> Sequence[Region] | None:
+    def reward_layout(self, question: RewardQuestion) -> Sequence[Region] | None:
         if self.kind == "nothing":
             return None
         return [Region(-50, -50, 10**6, 3, 1.0), Region(5, 5, 2, 2, -1.0)]
-
-    def usage(self) -> AdvisorUsage:
-        return AdvisorUsage()
 
 
 KINDS = ("nothing", "empty", "start", "off-map", "obstacles", "random", "backwards")

@@ -14,7 +14,7 @@ from llmastar.planners.hierarchical import HierarchicalLlmAStar
 from llmastar.planners.llm_greedy import LlmGreedy
 from llmastar.planners.llm_step import LlmStepAStar
 from llmastar.planners.waypoints import LlmWaypoints
-from llmastar.search.planners import get_planner
+from llmastar import get_planner
 from llmastar.search.problem import Problem
 from llmastar.search.result import Status
 from llmastar.search.validate import path_violation

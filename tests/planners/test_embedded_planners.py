@@ -9,7 +9,7 @@ import pytest
 
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.llm.spec import LlmSettings
-from llmastar.planners.registry import PlannerOptions, make_planner
+from llmastar.registry import PlannerOptions, build_planner
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result, Status
 from llmastar.search.validate import path_violation
@@ -30,7 +30,7 @@ def options(record, replay: bool = False) -> PlannerOptions:
 @pytest.fixture(scope="module")
 def live(tmp_path_factory):
     record = tmp_path_factory.mktemp("llm") / "embedded.jsonl"
-    results = {(m, p): make_planner(p, options(record)).plan(problem(m)) for m, p in RUNS}
+    results = {(m, p): build_planner(p, options(record)).plan(problem(m)) for m, p in RUNS}
     return record, results
 
 
@@ -62,5 +62,5 @@ def comparable(result: Result) -> tuple:
 def test_a_replayed_run_gives_the_same_results_bit_for_bit(live):
     record, results = live
     for (m, p), result in results.items():
-        replayed = make_planner(p, options(record, replay=True)).plan(problem(m))
+        replayed = build_planner(p, options(record, replay=True)).plan(problem(m))
         assert comparable(replayed) == comparable(result), (m, p)

@@ -11,7 +11,7 @@ from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.planners.hierarchical import HierarchicalLlmAStar
 from llmastar.planners.llm_step import LlmStepAStar
 from llmastar.planners.oracle import ORACLE_LABEL, OracleAdvisor
-from llmastar.search.planners import get_planner
+from llmastar import get_planner
 from llmastar.search.problem import Problem
 
 #: map: (textbook A*, llm-astar-step, llm-astar without the value, llm-astar with it)

@@ -8,6 +8,9 @@ import json
 from dataclasses import asdict, dataclass, field
 
 
+LLM_OPTIONS_IN_KEY = ("max_calls", "max_tokens", "max_seconds", "obstacles", "history")
+
+
 @dataclass(frozen=True)
 class Job:
     suite: str
@@ -31,10 +34,18 @@ class Job:
 
     @property
     def uses_llm(self) -> bool:
-        return self.planner.startswith("llm-") and self.advisor == "llm"
+        from llmastar.registry import planner_entry
+
+        return planner_entry(self.planner).needs_advisor and self.advisor == "llm"
 
     def key(self) -> str:
-        """What identifies a job in a results file; the LLM's identity is part of it when used."""
+        """What identifies a job in a results file; the LLM's identity is part of it when used (and any
+        budget or prompt option that is not the default, so older results files keep their keys)."""
         fields = asdict(self)
-        fields["llm"] = {k: fields["llm"].get(k) for k in ("spec", "base_url", "temperature")} if self.uses_llm else {}
+        if self.uses_llm:
+            keyed = {k: self.llm.get(k) for k in ("spec", "base_url", "temperature")}
+            keyed.update({k: self.llm[k] for k in LLM_OPTIONS_IN_KEY if self.llm.get(k) not in (None, "auto", 0)})
+            fields["llm"] = keyed
+        else:
+            fields["llm"] = {}
         return hashlib.sha1(json.dumps(fields, sort_keys=True, default=str).encode()).hexdigest()[:16]

@@ -8,7 +8,7 @@ import functools
 import numpy as np
 
 from llmastar.grid.core import Cell, Grid
-from llmastar.search.planners import get_planner
+from llmastar.search.planners import classical_planner
 from llmastar.search.problem import Problem
 
 WIDTH, HEIGHT = 50, 30
@@ -43,7 +43,7 @@ def meng_map(seed: int, index: int) -> tuple[Grid, tuple[tuple[Cell, Cell], ...]
             b = (int(rng.integers(HEIGHT)), int(rng.integers(WIDTH)))
             if a == b or not (free[a] and free[b]) or not _line_blocked(free, a, b):
                 continue
-            if get_planner("astar").plan(Problem(grid, a, b)).found:
+            if classical_planner("astar").plan(Problem(grid, a, b)).found:
                 pairs.append((a, b))
                 if len(pairs) == PAIRS_PER_MAP:
                     return grid, tuple(pairs)

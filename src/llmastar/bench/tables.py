@@ -26,7 +26,7 @@ def is_found(row: Row) -> bool:
 
 
 @dataclass(frozen=True)
-class Cell:
+class Spread:
     """Mean and spread (sample standard deviation) of one metric over runs."""
 
     values: tuple[float, ...]
@@ -43,9 +43,9 @@ class Cell:
         return shown
 
 
-def metric(rows: Sequence[Row], key: str, found_only: bool) -> Cell:
+def metric(rows: Sequence[Row], key: str, found_only: bool) -> Spread:
     picked = [number(r[key]) for r in rows if is_found(r) or not found_only]
-    return Cell(tuple(v for v in picked if v is not None))
+    return Spread(tuple(v for v in picked if v is not None))
 
 
 def group(rows: Sequence[Row]) -> dict[tuple[str, str], list[Row]]:

@@ -2,39 +2,15 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Literal
-
 from llmastar.grid.core import Cell, Grid
+from llmastar.planners.steering import ACTIONS, Decision
 
-Action = Literal["accept", "decline", "edit", "guide", "show", "stop", "interrupt"]
-ACTIONS: tuple[str, ...] = ("accept", "decline", "edit", "guide", "show", "stop", "interrupt")
 #: Longest guidance or reason kept, so a pasted essay cannot flood the prompts.
 MAX_TEXT = 300
 
 
-@dataclass(frozen=True)
-class Decision:
-    """`cell` moves a sub-goal; `cells` are the moves kept from a set of proposed moves."""
-
-    action: Action
-    cell: Cell | None = None
-    text: str = ""
-    cells: tuple[Cell, ...] = ()
-
-    def to_json(self) -> dict:
-        return {"action": self.action, "cell": list(self.cell) if self.cell else None, "text": self.text,
-                "cells": [list(c) for c in self.cells]}
-
-    @staticmethod
-    def from_json(data: dict) -> Decision:
-        cell = data.get("cell")
-        cells = tuple((int(c[0]), int(c[1])) for c in data.get("cells") or [])
-        return Decision(data["action"], (int(cell[0]), int(cell[1])) if cell else None, data.get("text", ""), cells)
-
-
 def edit_problem(grid: Grid, cell: Cell) -> str | None:
-    """Why a sub-goal cannot be moved to `cell`, or None when it can."""
+    """Why a sub-goal or waypoint cannot be moved to `cell`, or None when it can."""
     if not grid.in_bounds(cell):
         return f"({cell[0]}, {cell[1]}) is off the {grid.height}x{grid.width} map; the proposal is unchanged."
     if not grid.is_free(cell):

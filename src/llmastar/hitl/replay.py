@@ -6,15 +6,18 @@ import json
 from pathlib import Path
 from typing import Any
 
-from llmastar.errors import InputError
+from llmastar.errors import InputError, LlmastarError
 from llmastar.grid.core import Grid
 from llmastar.grid.text import parse_text
+from llmastar.hitl.script import Script
 from llmastar.hitl.session import TRANSCRIPT_VERSION, Session, SessionSettings
 from llmastar.llm.spec import LlmSettings
 from llmastar.search.problem import Problem
 
 #: Keys of a result record that are clock readings, not outcomes.
 TIMING_KEYS = ("search_s", "wall_s", "llm_seconds")
+#: How long a replay may take; it answers from records, so this is only a guard against a hang.
+REPLAY_TIMEOUT_S = 3600
 
 
 def load_transcript(path: Path) -> dict[str, Any]:
@@ -36,13 +39,14 @@ def replay(data: dict[str, Any]) -> Session:
         problem = Problem(grid, tuple(data["start"]), tuple(data["goal"]))
         saved = data["settings"]
         llm = LlmSettings(**saved["llm"])
-        settings = SessionSettings(**{**saved, "llm": llm, "mode": "auto"})
+        settings = SessionSettings(**{**saved, "llm": llm, "mode": "approve-each"})
+        script = Script.from_transcript(data)
     except (KeyError, TypeError, ValueError) as error:
         raise InputError(f"the transcript is incomplete ({error}).") from None
-    session = Session(problem, grid.name, settings, scripted=data.get("decisions", []),
-                      llm_records=data.get("llm_records", []))
+    session = Session(problem, grid.name, settings, script=script, llm_records=data.get("llm_records", []))
     session.start()
-    session.wait(timeout=3600, for_pending=False)
+    if not session.wait(timeout=REPLAY_TIMEOUT_S, for_pending=False):
+        raise LlmastarError("the replay did not finish within an hour.")
     return session
 
 

@@ -1,14 +1,18 @@
 """The session engine: a planning run as a stream of events and a person's decisions.
 
-The planner (the hierarchical LLM A*) runs in its own thread and calls back at every proposed
-sub-goal; the session turns that into events, waits for decisions as the mode says, and records
-everything in a transcript that replays to the same result (the LLM's replies are recorded too).
+Any steerable planner from the registry runs in its own thread with the session as the person in the
+`Reviewed` advisor wrapper. Decisions reach the planner through one queue; a stop is always delivered
+(it is queued when a proposal waits, and otherwise seen under the same lock that posts the next one);
+when input ends nobody is left to answer, so a proposal that needs an answer stops the run. Everything
+is recorded in a transcript that replays to the same result: a replay is a scripted person feeding the
+same queue, with the LLM's replies answered from the record.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import json
+import logging
 import queue
 import tempfile
 import threading
@@ -16,32 +20,30 @@ import time
 from pathlib import Path
 from typing import Any, Literal
 
-from llmastar import metrics
-from llmastar.grid.core import Cell
+from llmastar.errors import InputError, LlmastarError
 from llmastar.grid.text import format_text
-from llmastar.hitl.decisions import Decision, edit_problem
+from llmastar.hitl.decisions import edit_problem
+from llmastar.hitl.events import finished_event, proposal_event
+from llmastar.hitl.script import Script
 from llmastar.llm.spec import LlmSettings
-from llmastar.planners.advisor import Advisor, StageContext
-from llmastar.planners.hierarchical import Exploration, HierarchicalLlmAStar
-from llmastar.planners.llm_step import LlmStepAStar
-from llmastar.planners.review import StopPlanning, Verdict
-from llmastar.planners.registry import PlannerOptions, advisor_factory
+from llmastar.planners.advisor import Expanded, Progress, StageDone
+from llmastar.planners.steering import Decision, Proposal, StopPlanning
+from llmastar.registry import PlannerOptions, build_planner, planner_entry
 from llmastar.report import result_record
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result
 
 Mode = Literal["auto", "approve-each", "on-request"]
 MODES: tuple[str, ...] = ("auto", "approve-each", "on-request")
-TRANSCRIPT_VERSION = 1
-
-
-PLANNERS: tuple[str, ...] = ("llm-astar", "llm-astar-step")
+TRANSCRIPT_VERSION = 2
+log = logging.getLogger("llmastar.session")
 
 
 @dataclasses.dataclass(frozen=True)
 class SessionSettings:
-    #: llm-astar proposes sub-goals; llm-astar-step proposes the moves worth taking at every expansion.
+    #: Any steerable planner of the registry (llm-astar, llm-astar-step, llm-greedy, llm-waypoints).
     planner: str = "llm-astar"
+    #: "llm", "oracle", or "person" (the person answers every question alone).
     advisor: str = "llm"
     llm: LlmSettings = LlmSettings()
     mode: Mode = "approve-each"
@@ -49,185 +51,145 @@ class SessionSettings:
     adaptive_value: bool = True
     seed: int = 0
     obstacle_style: str = "auto"
+    history: int = 0
+    max_steps: int | None = None
 
 
 class Session:
-    def __init__(self, problem: Problem, map_name: str, settings: SessionSettings,
-                 scripted: list[dict] | None = None, llm_records: list[str] | None = None) -> None:
+    """Both sides of a run: the person's (decide, wait, snapshot) and, as a Person, the planner's."""
+
+    def __init__(self, problem: Problem, map_name: str, settings: SessionSettings, script: Script | None = None,
+                 llm_records: list[str] | None = None) -> None:
         if settings.mode not in MODES:
-            raise ValueError(f"unknown mode '{settings.mode}'; use one of {', '.join(MODES)}.")
-        if settings.planner not in PLANNERS:
-            raise ValueError(f"a session steers {' or '.join(PLANNERS)}, not '{settings.planner}'.")
+            raise InputError(f"unknown mode '{settings.mode}'; use one of {', '.join(MODES)}.")
+        if not planner_entry(settings.planner).steerable:
+            raise InputError(f"{settings.planner} cannot be steered by a person.")
         self.problem, self.map_name, self.settings = problem, map_name, settings
         self.events: list[dict[str, Any]] = []
         self.decisions: list[dict[str, Any]] = []
+        self.guidance_log: list[dict[str, Any]] = []
         self.result: Result | None = None
-        self.error: str | None = None
+        #: What ended the run if not a result: a domain error (its type says which) or a bug.
+        self.failure: BaseException | None = None
         self._lock = threading.Lock()
         self._changed = threading.Condition(self._lock)
         self._inbox: queue.Queue[Decision] = queue.Queue()
-        self._guidance: list[str] = []
-        self._pending_guidance: list[str] = []
+        self._new_guidance: list[str] = []
         self._pending: dict[str, Any] | None = None
-        self._interrupted = False
-        self._stop = False
-        self._proposals = 0
-        self._scripted = list(scripted) if scripted is not None else None
-        self._snapshot: dict[str, Any] = {"stage": 0, "path": [list(problem.start)], "searched": [], "stages": 0}
-        self._advisor: Advisor | None = None
-        self._expanded: list[Cell] = []
+        self._stop_requested = self._interrupted = self._input_closed = False
+        self._proposals = self._asks = self._observed = 0
+        self._script = script
+        self._usage: dict[str, int] = {"llm_calls": 0, "prompt_tokens": 0, "completion_tokens": 0}
+        self._expanded: list[list[int]] = []
+        self._snapshot: dict[str, Any] = {"stages": 0, "path": [list(problem.start)], "searched": [], "expanded": 0}
         self._record_dir = tempfile.TemporaryDirectory(prefix="llmastar-session-")
         self._record = Path(self._record_dir.name) / "llm.jsonl"
         if llm_records is not None:
             self._record.write_text("".join(line + "\n" for line in llm_records))
         llm = dataclasses.replace(settings.llm, cache=self._record, replay=llm_records is not None)
-        self._options = PlannerOptions(advisor=settings.advisor, llm=llm, obstacle_style=settings.obstacle_style,
-                                       max_stages=settings.max_stages, adaptive_value=settings.adaptive_value,
-                                       seed=settings.seed)
+        self._planner = build_planner(settings.planner, PlannerOptions(
+            advisor=settings.advisor, llm=llm, obstacle_style=settings.obstacle_style, history=settings.history,
+            max_stages=settings.max_stages, adaptive_value=settings.adaptive_value, seed=settings.seed,
+            max_steps=settings.max_steps, person=self))
         self._thread: threading.Thread | None = None
         self._started = time.time()
 
-    # ----- the planner's side (its own thread) -----
-    def _advisor_factory(self):
-        make = advisor_factory(self._options)
-
-        def build(problem: Problem) -> Advisor:
-            advisor = make(problem)
-            if hasattr(advisor, "guidance"):
-                advisor.guidance = self._guidance  # type: ignore[attr-defined]
-            self._advisor = advisor
-            return advisor
-
-        return build
-
+    # ----- the planner's side (its own thread): the Person protocol -----
     def guidance(self) -> list[str]:
-        """The guidance for the proposal about to be made: what arrived since the last one is added now,
-        so a replay can give the same guidance to the same proposal."""
-        if self._scripted is not None:
-            upcoming = next((d for d in self._scripted if d["proposal"] == self._proposals
-                             and not d.get("at_stage")), None)
-            if upcoming is not None:
-                self._guidance[:] = upcoming.get("guidance", [])
-            return self._guidance
         with self._lock:
-            self._guidance.extend(self._pending_guidance)
-            self._pending_guidance.clear()
-        return self._guidance
+            index, self._asks = self._asks, self._asks + 1
+            if self._script is not None:
+                new = self._script.guidance_at(index)
+            else:
+                new, self._new_guidance = self._new_guidance, []
+            if new:
+                self.guidance_log.append({"ask": index, "text": list(new)})
+        return new
 
-    def review(self, proposal: Cell, context: StageContext) -> Verdict:
-        """A proposed sub-goal (llm-astar)."""
-        return self._ask({"type": "proposal", "kind": "subgoal", "cell": list(proposal),
-                          "current": list(context.current), "declined_so_far": list(context.declined),
-                          "cost_to_here": round(self.problem.motion.heuristic(context.current, proposal), 4)})
-
-    def review_moves(self, cell: Cell, proposed: list[Cell], valid: list[Cell]) -> Verdict:
-        """The moves proposed at an expansion (llm-astar-step), each with its step cost."""
-        self._expanded.append(cell)
+    def review(self, proposal: Proposal) -> Decision:
         with self._lock:
-            self._snapshot = {**self._snapshot, "searched": [list(c) for c in self._expanded],
-                              "stages": len(self._expanded)}
-        costs = [round(self.problem.motion.step_cost((n[0] - cell[0], n[1] - cell[1])), 4) for n in proposed]
-        return self._ask({"type": "proposal", "kind": "moves", "cell": list(cell), "current": list(cell),
-                          "moves": [list(n) for n in proposed], "costs": costs, "valid": [list(n) for n in valid]})
-
-    def _ask(self, event: dict[str, Any]) -> Verdict:
-        index = self._proposals
-        self._proposals += 1
-        usage = self._advisor.usage() if self._advisor else None
-        event.update(index=index, llm_calls=usage.calls if usage else 0,
-                     prompt_tokens=usage.prompt_tokens if usage else 0,
-                     completion_tokens=usage.completion_tokens if usage else 0)
-        self._emit(event)
-        if self._scripted is not None:
-            return self._replay_verdict(index)
-        while True:
-            if self._stop:
-                return self._log(index, Decision("stop"))
-            must_wait = self.settings.mode == "approve-each" or (self.settings.mode == "on-request"
-                                                                 and self._interrupted)
-            if not must_wait:
-                return self._log(index, Decision("accept"))
-            with self._lock:
-                self._pending = event
-                self._changed.notify_all()
-            decision = self._inbox.get()
-            if decision.action == "stop":
-                return self._log(index, decision)
-            if decision.action in ("accept", "decline", "edit"):
+            index, self._proposals = self._proposals, self._proposals + 1
+            event = proposal_event(proposal, index, self.problem)
+            self._usage = {k: event[k] for k in self._usage}
+            self._emit_locked(event)
+            if self._stop_requested:
+                return self._log_locked(index, Decision("stop"))
+            if self._script is not None:
+                self._inbox.put(self._script.decision_at(index))
+            elif not (self.settings.mode == "approve-each" or (self.settings.mode == "on-request"
+                                                               and self._interrupted)):
+                return self._log_locked(index, Decision("accept"))
+            elif self._input_closed:
+                return self._log_locked(index, Decision("stop", text="end of input"))
+            self._pending = event
+            self._changed.notify_all()
+        decision = self._inbox.get()
+        with self._lock:
+            self._pending = None
+            if decision.action != "stop":
                 self._interrupted = False
-                return self._log(index, decision)
+            return self._log_locked(index, decision)
 
-    def _log(self, index: int, decision: Decision) -> Verdict:
-        self.decisions.append({"proposal": index, **decision.to_json(), "guidance": list(self._guidance)})
-        self._emit({"type": "decision", "proposal": index, **decision.to_json()})
-        return Verdict(decision.action, decision.cell, decision.text, decision.cells)  # type: ignore[arg-type]
-
-    def _replay_verdict(self, index: int) -> Verdict:
-        assert self._scripted is not None
-        recorded = next((d for d in self._scripted if d["proposal"] == index and not d.get("at_stage")), None)
-        if recorded is None:
-            return self._log(index, Decision("accept"))
-        self._scripted.remove(recorded)
-        return self._log(index, Decision.from_json(recorded))
-
-    def stage_done(self, run: Exploration) -> None:
-        searched = sorted(run.closed_cells | run.open_cells)
-        usage = self._advisor.usage() if self._advisor else None
-        snapshot = {"stage": len(run.stages), "path": [list(c) for c in run.path],
-                    "searched": [list(c) for c in searched], "stages": len(run.stages),
-                    "subgoals": [list(c) for c in run.subgoals],
-                    "path_length": metrics.path_length(run.path), "search_complexity": len(searched),
-                    "llm_calls": usage.calls if usage else 0,
-                    "prompt_tokens": usage.prompt_tokens if usage else 0,
-                    "completion_tokens": usage.completion_tokens if usage else 0}
+    def observe(self, progress: Progress) -> None:
         with self._lock:
-            self._snapshot = snapshot
-        self._emit({"type": "stage", **{k: v for k, v in snapshot.items() if k != "searched"}})
-        if self._scripted is not None:
-            stop = next((d for d in self._scripted if d.get("at_stage") and d["proposal"] == self._proposals), None)
-            if stop is not None:
-                raise StopPlanning()
-        elif self._stop:
-            self.decisions.append({"proposal": self._proposals, **Decision("stop").to_json(), "at_stage": True,
-                                   "guidance": list(self._guidance)})
+            self._observed += 1
+            if isinstance(progress, Expanded):
+                self._expanded.append(list(progress.cell))
+                self._snapshot = {**self._snapshot, "searched": list(self._expanded), "expanded": len(self._expanded)}
+            elif isinstance(progress, StageDone):
+                self._stage_done_locked(progress)
+            if self._script is not None:
+                stop = self._script.stops_at(self._observed)
+            else:
+                stop = self._stop_requested
+                if stop:
+                    self.decisions.append({"at_observe": self._observed, **Decision("stop").to_json()})
+        if stop:
             raise StopPlanning()
+
+    def _stage_done_locked(self, progress: StageDone) -> None:
+        self._snapshot = {**self._snapshot, "stages": progress.stage, "path": [list(c) for c in progress.path],
+                          "searched": sorted(list(c) for c in progress.searched),
+                          "subgoals": [list(c) for c in progress.subgoals], "path_length": len(progress.path),
+                          "search_complexity": len(progress.searched)}
+        self._emit_locked({"type": "stage", "stage": progress.stage, "path": self._snapshot["path"],
+                           "subgoals": self._snapshot["subgoals"], "path_length": len(progress.path),
+                           "search_complexity": len(progress.searched), **self._usage})
+
+    def _log_locked(self, index: int, decision: Decision) -> Decision:
+        self.decisions.append({"proposal": index, **decision.to_json()})
+        self._emit_locked({"type": "decision", "proposal": index, **decision.to_json()})
+        return decision
+
+    def _emit_locked(self, event: dict[str, Any]) -> None:
+        event["t"] = round(time.time() - self._started, 3)
+        event["seq"] = len(self.events)
+        self.events.append(event)
+        self._changed.notify_all()
 
     def _emit(self, event: dict[str, Any]) -> None:
         with self._lock:
-            event["t"] = round(time.time() - self._started, 3)
-            event["seq"] = len(self.events)
-            self.events.append(event)
-            self._changed.notify_all()
+            self._emit_locked(event)
 
     def _run(self) -> None:
         try:
-            planner: HierarchicalLlmAStar | LlmStepAStar
-            if self.settings.planner == "llm-astar-step":
-                planner = LlmStepAStar(self._advisor_factory(), reviewer=self)
-            else:
-                planner = HierarchicalLlmAStar(self._advisor_factory(), max_stages=self.settings.max_stages,
-                                               adaptive_value=self.settings.adaptive_value, seed=self.settings.seed,
-                                               reviewer=self)
-            result = planner.plan(self.problem, trace=True)
+            result = self._planner.plan(self.problem, trace=True)
             record = result_record(result, self.problem, self.map_name)
-            searched = []
-            if result.trace is not None:
-                import numpy as np
-
-                mask = result.trace.open_mask | result.trace.closed_mask
-                searched = [[int(i), int(j)] for i, j in np.argwhere(mask)]
             with self._lock:
-                self._snapshot = {**self._snapshot, "path": record["path"], "searched": searched,
-                                  "stages": record.get("stages", 0), "path_length": record["path_length"],
-                                  "search_complexity": record["search_complexity"]}
+                self._snapshot = {**self._snapshot, "path": record["path"], "searched": _searched(result),
+                                  "stages": record.get("stages", self._snapshot["stages"]),
+                                  "path_length": record["path_length"],
+                                  "search_complexity": record["search_complexity"],
+                                  "llm_calls": record["llm_calls"], "prompt_tokens": record["prompt_tokens"],
+                                  "completion_tokens": record["completion_tokens"]}
                 self.result = result
-            self._emit({"type": "finished", **{k: record[k] for k in (
-                "status", "found", "path", "path_length", "mdt", "search_complexity", "cost", "llm_calls",
-                "prompt_tokens", "completion_tokens", "fallbacks")}})
+                self._emit_locked(finished_event(record))
         except Exception as error:  # noqa: BLE001 - a session must end with a message, never a dead thread
+            if not isinstance(error, LlmastarError):
+                log.exception("the planner failed in a session")
             with self._lock:
-                self.error = str(error) or type(error).__name__
-            self._emit({"type": "error", "message": self.error})
+                self.failure = error
+                self._emit_locked({"type": "error", "message": self.error})
 
     # ----- the person's side -----
     def start(self) -> Session:
@@ -236,8 +198,17 @@ class Session:
         return self
 
     @property
+    def error(self) -> str | None:
+        """The failure as one sentence for the person."""
+        if self.failure is None:
+            return None
+        if isinstance(self.failure, LlmastarError):
+            return str(self.failure)
+        return "the planner failed unexpectedly; the details are in the log."
+
+    @property
     def done(self) -> bool:
-        return self.result is not None or self.error is not None
+        return self.result is not None or self.failure is not None
 
     @property
     def pending(self) -> dict[str, Any] | None:
@@ -250,33 +221,41 @@ class Session:
             return False, "the run has finished."
         if decision.action == "show":
             return True, json.dumps(self.snapshot())
-        if decision.action == "guide":
-            with self._lock:
-                self._pending_guidance.append(decision.text)
-            self._emit({"type": "guidance", "text": decision.text})
-            return True, "guidance noted; the next proposal will take it into account."
-        if decision.action == "interrupt":
-            self._interrupted = True
-            return True, "the run will wait at the next proposal."
-        if decision.action == "stop":
-            self._stop = True
-            with self._lock:
-                waiting, self._pending = self._pending, None
-            if waiting is not None:
-                self._inbox.put(decision)
-            return True, "stopping."
         with self._lock:
-            pending = self._pending
-        if decision.action == "edit" and pending is not None:
-            problem = self._edit_problem(pending, decision)
-            if problem is not None:
-                return False, problem
-        with self._lock:
+            if decision.action == "guide":
+                self._new_guidance.append(decision.text)
+                self._emit_locked({"type": "guidance", "text": decision.text})
+                return True, "guidance noted; the next proposal will take it into account."
+            if decision.action == "interrupt":
+                self._interrupted = True
+                return True, "the run will wait at the next proposal."
+            if decision.action == "stop":
+                self._stop_requested = True
+                if self._pending is not None:
+                    self._pending = None
+                    self._inbox.put(decision)
+                return True, "stopping."
             if self._pending is None:
                 return False, f"there is no proposal waiting to {decision.action}."
+            if decision.action == "edit":
+                problem = self._edit_problem(self._pending, decision)
+                if problem is not None:
+                    return False, problem
             self._pending = None  # taken: a second decision must wait for the next proposal
-        self._inbox.put(decision)
+            self._inbox.put(decision)
         return True, f"{decision.action} sent."
+
+    def close_input(self) -> None:
+        """Nobody is left to answer: a proposal waiting now, or one that needs an answer later, stops."""
+        with self._lock:
+            self._input_closed = True
+            if self._pending is not None:
+                self._pending = None
+                self._inbox.put(Decision("stop", text="end of input"))
+
+    def note(self, text: str) -> None:
+        """A message for the person, placed in the event stream so it shows in order."""
+        self._emit({"type": "note", "text": text})
 
     def _edit_problem(self, pending: dict[str, Any], decision: Decision) -> str | None:
         """Why an edit cannot apply to the pending proposal, or None when it can."""
@@ -288,8 +267,11 @@ class Session:
                     return (f"({cell[0]}, {cell[1]}) is not a valid move from ({here[0]}, {here[1]}); "
                             "the proposal is unchanged.")
             return None
-        assert decision.cell is not None
-        return edit_problem(self.problem.grid, decision.cell)
+        for cell in decision.cells or ((decision.cell,) if decision.cell else ()):
+            problem = edit_problem(self.problem.grid, cell)
+            if problem is not None:
+                return problem
+        return None
 
     def wait(self, timeout: float, for_pending: bool = True) -> bool:
         """Wait until a proposal is pending (or the run ends); True if that happened in time."""
@@ -302,14 +284,20 @@ class Session:
                 self._changed.wait(left)
         return True
 
+    def wait_for_event(self, seen: int, timeout: float) -> bool:
+        """Wait until there are more than `seen` events (or the run ends); True if so in time."""
+        deadline = time.monotonic() + timeout
+        with self._changed:
+            while len(self.events) <= seen and not self.done:
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    return False
+                self._changed.wait(left)
+        return True
+
     def snapshot(self) -> dict[str, Any]:
         with self._lock:
-            snapshot = dict(self._snapshot)
-        usage = self._advisor.usage() if self._advisor else None
-        if usage:
-            snapshot.update(llm_calls=usage.calls, prompt_tokens=usage.prompt_tokens,
-                            completion_tokens=usage.completion_tokens)
-        return snapshot
+            return {**self._snapshot, **({} if self.result is not None else self._usage)}
 
     def transcript(self) -> dict[str, Any]:
         grid = self.problem.grid
@@ -317,10 +305,20 @@ class Session:
         settings = dataclasses.asdict(self.settings)
         settings["llm"] = {k: v for k, v in settings["llm"].items() if k in ("spec", "base_url", "temperature",
                                                                                "seed", "max_tokens")}
-        return {
-            "version": TRANSCRIPT_VERSION, "map": {"name": self.map_name, "rows": format_text(grid).splitlines()},
-            "start": list(self.problem.start), "goal": list(self.problem.goal), "settings": settings,
-            "events": list(self.events), "decisions": list(self.decisions),
-            "result": result_record(self.result, self.problem, self.map_name) if self.result else None,
-            "error": self.error, "llm_records": records,
-        }
+        with self._lock:
+            return {
+                "version": TRANSCRIPT_VERSION, "map": {"name": self.map_name, "rows": format_text(grid).splitlines()},
+                "start": list(self.problem.start), "goal": list(self.problem.goal), "settings": settings,
+                "events": list(self.events), "decisions": list(self.decisions), "guidance": list(self.guidance_log),
+                "result": result_record(self.result, self.problem, self.map_name) if self.result else None,
+                "error": self.error, "llm_records": records,
+            }
+
+
+def _searched(result: Result) -> list[list[int]]:
+    if result.trace is None:
+        return []
+    import numpy as np
+
+    mask = result.trace.open_mask | result.trace.closed_mask
+    return [[int(i), int(j)] for i, j in np.argwhere(mask)]

@@ -10,8 +10,9 @@ from typing import IO
 
 import numpy as np
 
-from llmastar.hitl.decisions import Decision, parse_decision
+from llmastar.hitl.decisions import parse_decision
 from llmastar.hitl.session import Session
+from llmastar.planners.steering import Decision
 
 HELP = ("commands: accept (a) | decline [reason] (d) | edit I,J [I,J ...] (e) | guide TEXT (g) | show (s) | "
         "interrupt (i) | stop (q) | help (h)")
@@ -33,7 +34,8 @@ def draw(session: Session, proposal: list[list[int]] | None, color: bool) -> str
     chars[session.problem.start] = "S"
     chars[session.problem.goal] = "G"
     for cell in proposal or []:
-        chars[tuple(cell)] = "P"
+        if grid.in_bounds((cell[0], cell[1])):
+            chars[cell[0], cell[1]] = "P"
     rows = ["".join(f"{COLOURS[c]}{c}\x1b[0m" if color and c in COLOURS else c for c in row) for row in chars]
     return "\n".join(rows)
 
@@ -56,63 +58,85 @@ def parse_line(line: str) -> Decision | str:
 
 
 def run_terminal(session: Session, lines: IO[str], say: Callable[[str], None], color: bool = False) -> None:
-    """Drive a session from `lines` until it finishes; in approve-each mode end of input stops the run."""
+    """Drive a session from `lines` until it finishes. Everything shown goes through the session's event
+    stream, so the screen keeps the order of events; end of input means nobody is left to answer."""
     say(f"planning on {session.map_name} in {session.settings.mode} mode; {HELP}")
-    shown = 0
-    reader_done = threading.Event()
 
     def read() -> None:
         for line in lines:
-            if not line.strip():
-                continue
-            parsed = parse_line(line)
-            if isinstance(parsed, str):
-                say(parsed)
-                continue
-            if parsed.action in ("accept", "decline", "edit"):
-                # A scripted line may arrive before its proposal: wait for one (or the end of the run).
-                session.wait(timeout=3600, for_pending=True)
-            ok, message = session.decide(parsed)
-            say(_show(message) if parsed.action == "show" and ok else message)
-        reader_done.set()
-        if not session.done and session.settings.mode == "approve-each":
-            say("end of input: nobody is left to approve, so the run stops here.")
-            session.decide(Decision("stop"))
+            if session.done:
+                break
+            if line.strip():
+                _take(session, line)
+        if not session.done:
+            if session.settings.mode == "approve-each":
+                session.note("end of input: nobody is left to approve, so the run stops here.")
+            else:
+                session.note("end of input: the run goes on alone, and stops if it needs an answer.")
+        session.close_input()
 
     session.start()
-    threading.Thread(target=read, daemon=True).start()
+    threading.Thread(target=read, daemon=True, name="llmastar-terminal-input").start()
+    shown = 0
     while True:
-        session.wait(timeout=0.2, for_pending=False)
+        session.wait_for_event(shown, timeout=0.5)
         while shown < len(session.events):
-            event = session.events[shown]
+            _report(session, session.events[shown], say, color)
             shown += 1
-            _report(session, event, say, color)
         if session.done and shown >= len(session.events):
             return
 
 
+def _take(session: Session, line: str) -> None:
+    """One typed line: a decision for the session, or a sentence saying what is wrong with it."""
+    parsed = parse_line(line)
+    if isinstance(parsed, str):
+        session.note(parsed)
+        return
+    if parsed.action in ("accept", "decline", "edit"):
+        # A scripted line may arrive before its proposal: wait for one (or the end of the run).
+        while not session.wait(timeout=1.0, for_pending=True):
+            pass
+    ok, message = session.decide(parsed)
+    if parsed.action == "show" and ok:
+        session.note(_show(message))
+    elif not ok or parsed.action in ("interrupt", "stop"):
+        session.note(message)
+
+
 def _show(message: str) -> str:
     snapshot = json.loads(message)
-    return (f"so far: stage {snapshot['stages']}, path {len(snapshot['path'])} cells, "
+    return (f"so far: stage {snapshot.get('stages', 0)}, path {len(snapshot['path'])} cells, "
             f"{len(snapshot.get('searched', []))} cells searched, {snapshot.get('llm_calls', 0)} LLM calls, "
             f"{snapshot.get('prompt_tokens', 0)} prompt + {snapshot.get('completion_tokens', 0)} completion tokens")
 
 
+def _cells(cells: list[list[int]]) -> str:
+    return " ".join(f"({c[0]}, {c[1]})" for c in cells) or "none"
+
+
 def _report(session: Session, event: dict, say: Callable[[str], None], color: bool) -> None:
     kind = event["type"]
-    if kind == "proposal" and event["kind"] == "moves":
-        say(draw(session, event["moves"], color))
-        moves = ", ".join(f"({m[0]}, {m[1]}) cost {c}" for m, c in zip(event["moves"], event["costs"]))
-        say(f"proposal {event['index']}: from ({event['cell'][0]}, {event['cell'][1]}) take {moves}")
-    elif kind == "proposal":
-        say(draw(session, [event["cell"]], color))
-        say(f"proposal {event['index']}: sub-goal ({event['cell'][0]}, {event['cell'][1]}) from "
-            f"({event['current'][0]}, {event['current'][1]}), straight-line cost {event['cost_to_here']}")
+    if kind == "proposal":
+        say(draw(session, event["cells"], color))
+        origin = "" if event["from_advisor"] else " (the advisor gave nothing usable: the planner's own choice)"
+        if event["kind"] == "moves":
+            moves = ", ".join(f"({m[0]}, {m[1]}) cost {c}" for m, c in zip(event["moves"], event["costs"]))
+            say(f"proposal {event['index']}: from ({event['cell'][0]}, {event['cell'][1]}) take {moves}{origin}")
+        elif event["kind"] == "subgoal":
+            say(f"proposal {event['index']}: sub-goal ({event['cell'][0]}, {event['cell'][1]}) from "
+                f"({event['current'][0]}, {event['current'][1]}), straight-line distance {event['distance']}{origin}")
+        else:
+            say(f"proposal {event['index']}: waypoints {_cells(event['cells'])}{origin}")
     elif kind == "decision":
         cells = " ".join(f"({c[0]}, {c[1]})" for c in event.get("cells") or [])
         say(f"decision on proposal {event['proposal']}: {event['action']}"
-            + (f" {cells}" if cells else "")
+            + (f" {cells}" if cells and event["action"] == "edit" else "")
             + (f" - {event['text']}" if event.get("text") else ""))
+    elif kind == "guidance":
+        say(f"guidance noted: {event['text']}")
+    elif kind == "note":
+        say(event["text"])
     elif kind == "stage":
         say(f"stage {event['stage']} done: path {event['path_length']} cells, search complexity "
             f"{event['search_complexity']}")

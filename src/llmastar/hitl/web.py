@@ -24,14 +24,16 @@ from llmastar.grid.text import format_text
 from llmastar.grid.load import load_map
 from llmastar.hitl.decisions import parse_decision
 from llmastar.hitl.session import MODES, Session, SessionSettings
-from llmastar.hitl.session import PLANNERS as SESSION_PLANNERS
 from llmastar.llm.spec import LlmSettings, check_settings
+from llmastar.registry import REGISTRY
 from llmastar.search.problem import Problem
 
 MAX_UPLOAD_BYTES = 4 * 1024 * 1024
 MAX_SESSIONS = 16
 MAX_SIDE = 256
 UPLOAD_SUFFIXES = (".txt", ".map", ".yaml", ".yml", ".pgm", ".png", ".bmp")
+STEERABLE = tuple(name for name, entry in REGISTRY.items() if entry.steerable)
+ADVISORS = ("llm", "oracle", "person")
 
 
 class BadRequest(Exception):
@@ -85,6 +87,10 @@ def create_app() -> FastAPI:
     def maps() -> list[dict[str, Any]]:
         return [{"name": name, "start": list(m.start), "goal": list(m.goal)} for name, m in PAPER_MAPS.items()]
 
+    @app.get("/api/planners")
+    def planners() -> list[dict[str, str]]:
+        return [{"name": name, "help": REGISTRY[name].help} for name in STEERABLE]
+
     @app.post("/api/sessions")
     async def create(map_name: str = Form(""), start: str = Form(""), goal: str = Form(""),
                      planner: str = Form("llm-astar"),
@@ -93,10 +99,10 @@ def create_app() -> FastAPI:
                      file: UploadFile | None = File(None), image: UploadFile | None = File(None)) -> dict[str, Any]:
         if mode not in MODES:
             raise BadRequest(f"mode must be one of {', '.join(MODES)}.")
-        if planner not in SESSION_PLANNERS:
-            raise BadRequest(f"the page steers {' or '.join(SESSION_PLANNERS)}, not '{planner}'.")
-        if advisor not in ("llm", "oracle"):
-            raise BadRequest("advisor must be 'llm' or 'oracle'.")
+        if planner not in STEERABLE:
+            raise BadRequest(f"the page steers {', '.join(STEERABLE)}, not '{planner}'.")
+        if advisor not in ADVISORS:
+            raise BadRequest(f"advisor must be one of {', '.join(ADVISORS)}.")
         if not 1 <= max_stages <= 32:
             raise BadRequest("max stages must be between 1 and 32.")
         settings = LlmSettings(spec=llm or "embedded")
@@ -184,7 +190,7 @@ def create_app() -> FastAPI:
 
         buffer = io.BytesIO()
         drawn = draw(session.problem.grid, session.problem.start, session.problem.goal, session.result,
-                     f"llm-astar on {session.map_name}: {session.result.status.value}")
+                     f"{session.settings.planner} on {session.map_name}: {session.result.status.value}")
         drawn.savefig(buffer, format="png")
         plt.close(drawn)
         return Response(buffer.getvalue(), media_type="image/png",

@@ -5,11 +5,10 @@ Coordinates in every prompt are (row, column), as everywhere in the code.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-
 from llmastar.grid.core import Cell
 from llmastar.llm.obstacles import describe_obstacles
 from llmastar.llm.schemas import DIRECTION_DELTAS
+from llmastar.planners.advisor import MoveQuestion, RewardQuestion, Steering, SubgoalQuestion, WaypointQuestion
 from llmastar.search.problem import Problem
 
 Message = dict[str, str]
@@ -43,43 +42,46 @@ def _cell(cell: Cell) -> str:
     return f"({cell[0]}, {cell[1]})"
 
 
-def _guidance(guidance: Sequence[str]) -> str:
-    if not guidance:
-        return ""
-    return "\nThe person guiding you said: " + " / ".join(g.strip()[:300] for g in guidance)
+def _steering(steering: Steering) -> str:
+    """What the person said, in the words of every question (nothing when they said nothing)."""
+    parts = ""
+    if steering.declined:
+        parts += "\nProposals the person declined: " + "; ".join(d[:200] for d in steering.declined[-8:])
+    if steering.edits:
+        parts += "\nProposals the person changed: " + "; ".join(e[:200] for e in steering.edits[-8:])
+    if steering.guidance:
+        parts += "\nThe person guiding you said: " + " / ".join(g.strip()[:300] for g in steering.guidance)
+    return parts
 
 
-def move_question(cell: Cell, parent: Cell | None, goal: Cell, guidance: Sequence[str] = ()) -> str:
-    came = f", arrived from {_cell(parent)}" if parent is not None else ""
-    return (f"The robot is at {_cell(cell)}{came}. The goal is {_cell(goal)}. Which moves are worth taking "
-            f"from here? Reply as {{\"moves\": [...]}} with names from N, S, W, E, NW, NE, SW, SE."
-            f"{_guidance(guidance)}")
+def move_question(question: MoveQuestion) -> str:
+    came = f", arrived from {_cell(question.parent)}" if question.parent is not None else ""
+    return (f"The robot is at {_cell(question.cell)}{came}. The goal is {_cell(question.goal)}. Which moves are "
+            f"worth taking from here? Reply as {{\"moves\": [...]}} with names from N, S, W, E, NW, NE, SW, SE."
+            f"{_steering(question.steering)}")
 
 
-def subgoal_question(current: Cell, goal: Cell, subgoals: Sequence[Cell], explored: str,
-                     key_points: Sequence[Cell], guidance: Sequence[str] = (),
-                     declined: Sequence[str] = ()) -> str:
-    history = ", ".join(_cell(c) for c in subgoals) or "none yet"
-    keys = ", ".join(_cell(c) for c in key_points[-12:]) or "none yet"
-    refused = ("\nProposals the person declined: " + "; ".join(d[:200] for d in declined)) if declined else ""
-    return (f"The robot is at {_cell(current)}; the goal is {_cell(goal)}.\n"
-            f"Sub-goals reached so far: {history}.\nExplored so far: {explored}.\n"
-            f"Key points where the search changed branch: {keys}.{refused}{_guidance(guidance)}\n"
+def subgoal_question(question: SubgoalQuestion) -> str:
+    history = ", ".join(_cell(c) for c in question.subgoals) or "none yet"
+    keys = ", ".join(_cell(c) for c in question.key_points[-12:]) or "none yet"
+    return (f"The robot is at {_cell(question.current)}; the goal is {_cell(question.goal)}.\n"
+            f"Sub-goals reached so far: {history}.\nExplored so far: {question.explored}.\n"
+            f"Key points where the search changed branch: {keys}.{_steering(question.steering)}\n"
             "Pick the next sub-goal: a free cell between here and the goal that the robot can reach, "
             "or the goal itself when it is near. Reply as {\"row\": R, \"col\": C, \"reason\": \"...\"}.")
 
 
-def waypoints_question(start: Cell, goal: Cell, guidance: Sequence[str] = ()) -> str:
-    return (f"List waypoints (free cells) for a path from {_cell(start)} to {_cell(goal)} that goes around "
-            "the obstacles, in order, without the start and goal. Reply as "
-            "{\"waypoints\": [{\"row\": R, \"col\": C}, ...]}." + _guidance(guidance))
+def waypoints_question(question: WaypointQuestion) -> str:
+    return (f"List waypoints (free cells) for a path from {_cell(question.start)} to {_cell(question.goal)} that "
+            "goes around the obstacles, in order, without the start and goal. Reply as "
+            "{\"waypoints\": [{\"row\": R, \"col\": C}, ...]}." + _steering(question.steering))
 
 
-def reward_question(current: Cell, goal: Cell, subgoal: Cell, guidance: Sequence[str] = ()) -> str:
-    return (f"The robot at {_cell(current)} is heading for the sub-goal {_cell(subgoal)} on the way to "
-            f"{_cell(goal)}. Mark up to 6 rectangles of cells to prefer or to avoid. Reply as "
+def reward_question(question: RewardQuestion) -> str:
+    return (f"The robot at {_cell(question.current)} is heading for the sub-goal {_cell(question.subgoal)} on the "
+            f"way to {_cell(question.goal)}. Mark up to 6 rectangles of cells to prefer or to avoid. Reply as "
             "{\"regions\": [{\"top\": R, \"left\": C, \"bottom\": R, \"right\": C, "
-            "\"kind\": \"prefer\" or \"avoid\"}, ...]}." + _guidance(guidance))
+            "\"kind\": \"prefer\" or \"avoid\"}, ...]}." + _steering(question.steering))
 
 
 def initial_messages(problem: Problem, obstacle_style: str = "auto") -> list[Message]:

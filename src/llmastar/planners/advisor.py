@@ -1,4 +1,5 @@
-"""The Advisor contract: what an LLM planner may ask, and what it is told back.
+"""The Advisor contract: the questions an advised planner may ask, each carrying its whole context
+(what the person said included), and what it is told back.
 
 Answers are suggestions. Planners validate every one against the grid and fall back when an answer
 is unusable, so an advisor can be wrong, hostile or silent without breaking a path.
@@ -7,10 +8,10 @@ is unusable, so an advisor can be wrong, hostile or silent without breaking a pa
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, replace
 from typing import Protocol
 
-from llmastar.grid.core import Cell
+from llmastar.grid.core import Cell, Grid
 from llmastar.search.problem import Problem
 
 
@@ -25,20 +26,91 @@ class Region:
     value: float
 
 
-@dataclass
-class StageContext:
-    """The exploration history given to the advisor when it picks the next sub-goal."""
+@dataclass(frozen=True)
+class Steering:
+    """What a person said so far: it travels with every question, so every kind of advisor can use it."""
+
+    guidance: tuple[str, ...] = ()
+    #: Proposals the person declined, each written with its reason ("(3, 4): too close to the wall").
+    declined: tuple[str, ...] = ()
+    #: Proposals the person replaced, each as "proposed -> chosen".
+    edits: tuple[str, ...] = ()
+
+    @property
+    def empty(self) -> bool:
+        return not (self.guidance or self.declined or self.edits)
+
+
+@dataclass(frozen=True)
+class MoveQuestion:
+    """Which moves from `cell` are worth taking? `valid` are the moves the map allows."""
+
+    cell: Cell
+    parent: Cell | None
+    goal: Cell
+    valid: tuple[Cell, ...]
+    steering: Steering = Steering()
+
+
+@dataclass(frozen=True)
+class SubgoalQuestion:
+    """The next sub-goal, chosen from the exploration history (the paper's hierarchical planner)."""
 
     current: Cell
     goal: Cell
-    subgoals: list[Cell] = field(default_factory=list)
+    subgoals: tuple[Cell, ...] = ()
     explored: str = "nothing yet"
-    key_points: list[Cell] = field(default_factory=list)
-    guidance: list[str] = field(default_factory=list)
-    declined: list[str] = field(default_factory=list)
+    key_points: tuple[Cell, ...] = ()
+    steering: Steering = Steering()
 
 
-@dataclass
+@dataclass(frozen=True)
+class WaypointQuestion:
+    """Waypoints for the whole path, in order, start and goal excluded (Meng et al.)."""
+
+    start: Cell
+    goal: Cell
+    steering: Steering = Steering()
+
+
+@dataclass(frozen=True)
+class RewardQuestion:
+    """Rectangles to prefer or avoid on the way from `current` to `subgoal` (the environment value)."""
+
+    current: Cell
+    subgoal: Cell
+    goal: Cell
+    steering: Steering = Steering()
+
+
+Question = MoveQuestion | SubgoalQuestion | WaypointQuestion | RewardQuestion
+
+
+def with_steering(question: Question, steering: Steering) -> Question:
+    return replace(question, steering=steering)
+
+
+@dataclass(frozen=True)
+class Expanded:
+    """Progress: the search expanded (or the walk stepped onto) `cell`."""
+
+    cell: Cell
+
+
+@dataclass(frozen=True)
+class StageDone:
+    """Progress: a stage of the hierarchical planner reached its sub-goal."""
+
+    stage: int
+    path: tuple[Cell, ...]
+    searched: frozenset[Cell]
+    subgoals: tuple[Cell, ...]
+
+
+Progress = Expanded | StageDone
+
+
+@dataclass(frozen=True)
 class AdvisorUsage:
     calls: int = 0
     prompt_tokens: int = 0
@@ -50,18 +122,38 @@ class Advisor(Protocol):
     #: How the advisor is named in every output (an LLM's model, or "oracle (upper bound, not an LLM)").
     label: str
 
-    def moves(self, cell: Cell, parent: Cell | None) -> Sequence[Cell] | None:
-        """Neighbour cells worth entering from `cell`; None when no usable answer came back."""
+    def moves(self, question: MoveQuestion) -> Sequence[Cell] | None:
+        """Neighbour cells worth entering; None when no usable answer came back."""
         ...
 
-    def subgoal(self, context: StageContext) -> Cell | None: ...
+    def subgoal(self, question: SubgoalQuestion) -> Cell | None: ...
 
-    def waypoints(self) -> Sequence[Cell] | None: ...
+    def waypoints(self, question: WaypointQuestion) -> Sequence[Cell] | None: ...
 
-    def reward_layout(self, current: Cell, subgoal: Cell) -> Sequence[Region] | None: ...
+    def reward_layout(self, question: RewardQuestion) -> Sequence[Region] | None: ...
+
+    def observe(self, progress: Progress) -> None:
+        """Told what the planner did since the last question; most advisors ignore it."""
+        ...
 
     def usage(self) -> AdvisorUsage: ...
 
 
+class QuietAdvisor:
+    """Defaults for advisors that need no progress reports and cost nothing."""
+
+    def observe(self, progress: Progress) -> None:
+        return None
+
+    def usage(self) -> AdvisorUsage:
+        return AdvisorUsage()
+
+
 #: Advisors are made per problem, because an LLM's initial prompt describes the map.
 AdvisorFactory = Callable[[Problem], Advisor]
+
+
+
+def usable_subgoal(grid: Grid, question: SubgoalQuestion, cell: Cell | None) -> bool:
+    """A sub-goal the planner can use: a free cell, not where the robot is, not one reached before."""
+    return cell is not None and grid.is_free(cell) and cell != question.current and cell not in question.subgoals

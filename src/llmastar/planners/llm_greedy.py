@@ -6,13 +6,12 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-from llmastar.errors import LlmBudgetSpent
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import AdvisorFactory
-from llmastar.planners.outcome import advised_result
+from llmastar.planners.advisor import Advisor, Expanded, MoveQuestion
+from llmastar.planners.base import AdvisedPlanner, Run
 from llmastar.search.budget import Budget
 from llmastar.search.problem import Problem
-from llmastar.search.result import Result, Status
+from llmastar.search.result import Status
 
 
 def default_step_limit(problem: Problem) -> int:
@@ -21,54 +20,47 @@ def default_step_limit(problem: Problem) -> int:
 
 
 @dataclass(frozen=True)
-class LlmGreedy:
-    advisor_factory: AdvisorFactory
+class LlmGreedy(AdvisedPlanner):
     max_steps: int | None = None
     name: str = "llm-greedy"
 
-    def plan(self, problem: Problem, budget: Budget = Budget(), trace: bool = False) -> Result:
-        started = time.perf_counter()
-        invalid = problem.invalid_status()
-        if invalid is not None:
-            return Result(self.name, invalid)
-        advisor = self.advisor_factory(problem)
+    def search(self, problem: Problem, advisor: Advisor, budget: Budget, run: Run, started: float) -> None:
         grid, motion = problem.grid, problem.motion
         limit = self.max_steps or default_step_limit(problem)
         if budget.max_expansions is not None:
             limit = min(limit, budget.max_expansions)
-        walk: list[Cell] = [problem.start]
+        walk = run.path = [problem.start]
+        run.expansion_order = walk  # the walk is what a walker "expands"; every cell on it is closed
         accessed: set[Cell] = {problem.start}
         seen_states: set[tuple[Cell, Cell | None]] = set()
-        fallbacks = 0
-        status = Status.STALLED
         parent: Cell | None = None
+        run.status = Status.STALLED
         try:
             while True:
                 cell = walk[-1]
                 if cell == problem.goal:
-                    status = Status.FOUND
+                    run.status = Status.FOUND
                     break
                 if len(walk) > limit or (cell, parent) in seen_states:
                     break  # a repeated (cell, came-from) state would repeat the same choices forever
                 if budget.max_seconds is not None and time.perf_counter() - started >= budget.max_seconds:
-                    status = Status.BUDGET_SECONDS
+                    run.status = Status.BUDGET_SECONDS
                     break
                 seen_states.add((cell, parent))
                 valid = motion.neighbours(grid, cell)
-                proposed = set(advisor.moves(cell, parent) or [])
+                advisor.observe(Expanded(cell))
+                proposed = set(advisor.moves(MoveQuestion(cell, parent, problem.goal, tuple(valid))) or [])
                 options = [n for n in valid if n in proposed]
                 if not options:
-                    fallbacks += 1
+                    run.fallbacks += 1
                     options = valid
                 if not options:
                     break  # boxed in: no move at all
                 accessed.update(options)
                 parent = cell
                 walk.append(min(options, key=lambda n: motion.heuristic(n, problem.goal)))
-        except LlmBudgetSpent:
-            status = Status.BUDGET_LLM
-        cost = motion.path_cost(walk)
-        result = advised_result(self.name, problem, advisor, status, walk, cost, walk, set(), set(walk), started,
-                                fallbacks, trace, accessed=len(accessed),
-                                extras={"walk_steps": len(walk) - 1})
-        return result
+        finally:
+            run.closed_cells = set(walk)
+            run.accessed = len(accessed)
+            run.cost = motion.path_cost(walk)
+            run.extras["walk_steps"] = len(walk) - 1

@@ -3,50 +3,22 @@ do, labelled as such in every output and never called an LLM."""
 
 from __future__ import annotations
 
-import heapq
 import math
 from collections.abc import Sequence
 
-import numpy as np
-
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import AdvisorUsage, Region, StageContext
+from llmastar.planners.advisor import (MoveQuestion, QuietAdvisor, Region, RewardQuestion, SubgoalQuestion,
+                                       WaypointQuestion)
+from llmastar.search.distance import cost_to_goal
 from llmastar.search.problem import Problem
 
 ORACLE_LABEL = "oracle (upper bound, not an LLM)"
 #: How far along the optimal path the oracle puts the next sub-goal, in cells: of 6, 8, 10, 12, 16 and 20,
 #: 6 searched the fewest cells in total on the nine paper maps (benchmarks/oracle_stride.py).
 SUBGOAL_STRIDE = 6
-#: Cost differences below this count as equal (sums of sqrt(2) steps).
-EPSILON = 1e-9
 
 
-def cost_to_goal(problem: Problem) -> np.ndarray:
-    """Optimal cost from every cell to the goal (inf where unreachable): Dijkstra from the goal.
-
-    Moves are symmetric under every motion model here, so searching from the goal gives costs to it.
-    """
-    grid, motion = problem.grid, problem.motion
-    dist = np.full(grid.shape, math.inf)
-    if not grid.is_free(problem.goal):
-        return dist
-    dist[problem.goal] = 0.0
-    heap = [(0.0, problem.goal)]
-    while heap:
-        d, cell = heapq.heappop(heap)
-        if d > dist[cell]:
-            continue
-        for move in motion.moves:
-            if motion.is_valid_move(grid, cell, move):
-                n = (cell[0] + move[0], cell[1] + move[1])
-                nd = d + motion.step_cost(move)
-                if nd < dist[n] - EPSILON:
-                    dist[n] = nd
-                    heapq.heappush(heap, (nd, n))
-    return dist
-
-
-class OracleAdvisor:
+class OracleAdvisor(QuietAdvisor):
     label = ORACLE_LABEL
 
     def __init__(self, problem: Problem) -> None:
@@ -69,14 +41,14 @@ class OracleAdvisor:
             path.append(self._optimal_moves(path[-1])[0])
         return path
 
-    def moves(self, cell: Cell, parent: Cell | None) -> Sequence[Cell] | None:
-        return self._optimal_moves(cell)
+    def moves(self, question: MoveQuestion) -> Sequence[Cell] | None:
+        return self._optimal_moves(question.cell)
 
-    def subgoal(self, context: StageContext) -> Cell | None:
-        path = self.optimal_path(context.current)
+    def subgoal(self, question: SubgoalQuestion) -> Cell | None:
+        path = self.optimal_path(question.current)
         return path[min(SUBGOAL_STRIDE, len(path) - 1)] if path else None
 
-    def waypoints(self) -> Sequence[Cell] | None:
+    def waypoints(self, question: WaypointQuestion) -> Sequence[Cell] | None:
         """The turning points of an optimal path, at most 8."""
         path = self.optimal_path(self.problem.start)
         turns = [b for a, b, c in zip(path, path[1:], path[2:])
@@ -84,15 +56,13 @@ class OracleAdvisor:
         step = max(1, math.ceil(len(turns) / 8))
         return turns[::step][:8]
 
-    def reward_layout(self, current: Cell, subgoal: Cell) -> Sequence[Region] | None:
+    def reward_layout(self, question: RewardQuestion) -> Sequence[Region] | None:
         """Prefer the bounding box of the optimal path to the sub-goal."""
-        path = self.optimal_path(current)
+        subgoal = question.subgoal
+        path = self.optimal_path(question.current)
         if subgoal in path:
             path = path[:path.index(subgoal) + 1]
         if not path:
             return []
         rows, cols = [c[0] for c in path], [c[1] for c in path]
         return [Region(min(rows), min(cols), max(rows), max(cols), 1.0)]
-
-    def usage(self) -> AdvisorUsage:
-        return AdvisorUsage()

@@ -3,36 +3,33 @@ other planner. Search complexity is the paper's RL definition: distinct cells ac
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass
 from pathlib import Path
 
 from llmastar.errors import InputError
 from llmastar.grid.core import Cell
+from llmastar.planners.advisor import Advisor
+from llmastar.planners.base import PlannerBase, Run
 from llmastar.rl.train import DEFAULT_EPISODES, load_log, require_torch, train_ppo
 from llmastar.search.budget import Budget
 from llmastar.search.problem import Problem
-from llmastar.search.result import Result, SearchStats, Status
+from llmastar.search.result import Status
 
 
 @dataclass(frozen=True)
-class PpoPlanner:
+class PpoPlanner(PlannerBase):
     model_path: Path | None = None
     #: When no model is given, train one on the fly for this many episodes (a stated budget).
     train_episodes: int = DEFAULT_EPISODES
     seed: int = 0
     name: str = "ppo"
 
-    def plan(self, problem: Problem, budget: Budget = Budget(), trace: bool = False) -> Result:
+    def search(self, problem: Problem, advisor: Advisor | None, budget: Budget, run: Run, started: float) -> None:
         require_torch()
         from stable_baselines3 import PPO
 
         from llmastar.rl.env import GridNavEnv
 
-        started = time.perf_counter()
-        invalid = problem.invalid_status()
-        if invalid is not None:
-            return Result(self.name, invalid)
         if self.model_path is not None:
             try:
                 model = PPO.load(self.model_path, device="cpu")
@@ -46,26 +43,27 @@ class PpoPlanner:
         if model.observation_space.shape != expected:
             raise InputError(f"the PPO model was trained on a map of another size (observation "
                              f"{model.observation_space.shape}, this map needs {expected}).")
+        run.extras.update(trained_on=log.map if log else None,
+                          training_cells_visited=log.distinct_cells_visited if log else None,
+                          training_episodes=log.episodes if log else None,
+                          training_seconds=round(log.seconds, 3) if log else None)
         observation, _ = env.reset(options={"start": problem.start})
         env.visited = {problem.start}
         path: list[Cell] = [problem.start]
-        status = Status.STALLED
+        run.path = path
+        run.expansion_order = path  # a roll-out "expands" the cells it stands on
+        run.status = Status.STALLED
         limit = budget.max_expansions or env.max_steps
-        for _ in range(limit):
-            action, _ = model.predict(observation, deterministic=True)
-            observation, _, terminated, _, info = env.step(int(action))
-            if tuple(info["position"]) != path[-1]:
-                path.append(tuple(info["position"]))
-            if terminated:
-                status = Status.FOUND
-                break
-        cost = problem.motion.path_cost(path)
-        wall = time.perf_counter() - started
-        stats = SearchStats(expanded=len(path), closed_size=len(env.visited), search_s=wall, wall_s=wall,
-                            accessed=len(env.visited))
-        extras = {"trained_on": log.map if log else None,
-                  "training_cells_visited": log.distinct_cells_visited if log else None,
-                  "training_episodes": log.episodes if log else None,
-                  "training_seconds": round(log.seconds, 3) if log else None}
-        return Result(self.name, status, tuple(path), cost if status is Status.FOUND else float("inf"), stats,
-                      None, extras)
+        try:
+            for _ in range(limit):
+                action, _ = model.predict(observation, deterministic=True)
+                observation, _, terminated, _, info = env.step(int(action))
+                if tuple(info["position"]) != path[-1]:
+                    path.append(tuple(info["position"]))
+                if terminated:
+                    run.status = Status.FOUND
+                    break
+        finally:
+            run.closed_cells = set(env.visited)
+            run.accessed = len(env.visited)
+            run.cost = problem.motion.path_cost(path)

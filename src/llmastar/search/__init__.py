@@ -2,12 +2,12 @@
 
 from llmastar.search.budget import Budget
 from llmastar.search.motion import MotionModel
-from llmastar.search.planners import PLANNERS, Planner, get_planner
+from llmastar.search.planners import CLASSICAL, Planner, classical_planner
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result, SearchStats, Status, Trace
 
 __all__ = [
-    "PLANNERS",
+    "CLASSICAL",
     "Budget",
     "MotionModel",
     "Planner",
@@ -16,5 +16,5 @@ __all__ = [
     "SearchStats",
     "Status",
     "Trace",
-    "get_planner",
+    "classical_planner",
 ]

@@ -1,4 +1,5 @@
-"""The Planner protocol and the registry of planners selectable by name."""
+"""The Planner protocol and the classical planners on the shared kernel (the full registry, advised
+planners and PPO included, is llmastar.registry)."""
 
 from __future__ import annotations
 
@@ -49,7 +50,7 @@ def _wastar(weight: float = 2.0, **_: object) -> Planner:
     return BestFirstPlanner("wastar", Ranking(h_weight=weight))
 
 
-PLANNERS: dict[str, PlannerFactory] = {
+CLASSICAL: dict[str, PlannerFactory] = {
     "astar": _astar,
     "dijkstra": lambda **_: BestFirstPlanner("dijkstra", Ranking(h_weight=0.0)),
     "wastar": _wastar,
@@ -64,11 +65,11 @@ PLANNER_HELP: dict[str, str] = {
 }
 
 
-def get_planner(name: str, **options: object) -> Planner:
-    """Build a planner by name; unknown names get a 'did you mean' hint."""
-    factory = PLANNERS.get(name)
+def classical_planner(name: str, **options: object) -> Planner:
+    """A classical planner by name; unknown names get a 'did you mean' hint."""
+    factory = CLASSICAL.get(name)
     if factory is None:
-        close = difflib.get_close_matches(name, list(PLANNERS), n=1)
-        hint = f"did you mean '{close[0]}'?" if close else f"choose one of {', '.join(PLANNERS)}."
-        raise InputError(f"unknown planner '{name}'; {hint}")
+        close = difflib.get_close_matches(name, list(CLASSICAL), n=1)
+        hint = f"did you mean '{close[0]}'?" if close else f"choose one of {', '.join(CLASSICAL)}."
+        raise InputError(f"unknown classical planner '{name}'; {hint}")
     return factory(**options)

@@ -34,8 +34,9 @@ class Status(str, Enum):
         return self in (Status.START_OFF_MAP, Status.GOAL_OFF_MAP, Status.START_BLOCKED, Status.GOAL_BLOCKED)
 
     @property
-    def is_budget(self) -> bool:
-        """Ended early without a path: a budget ran out, a walk stalled or a person stopped it."""
+    def ended_early(self) -> bool:
+        """Ended without a path before the search was done: a budget ran out, a walk stalled or a person
+        stopped it."""
         return self in (Status.BUDGET_EXPANSIONS, Status.BUDGET_SECONDS, Status.BUDGET_LLM, Status.STALLED,
                         Status.STOPPED)
 

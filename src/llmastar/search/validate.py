@@ -23,3 +23,15 @@ def path_violation(problem: Problem, path: Sequence[Cell]) -> str | None:
         if not problem.motion.is_valid_move(problem.grid, tuple(a), move):
             return f"step {k} from {tuple(a)} to {tuple(b)} is not a legal move"
     return None
+
+
+def walk_violation(problem: Problem, walk: Sequence[Cell]) -> str | None:
+    """None when `walk` starts at the start and every step is a legal move (it need not reach the goal)."""
+    if not walk:
+        return "the walk is empty"
+    if tuple(walk[0]) != problem.start:
+        return f"the walk starts at {tuple(walk[0])}, not at the start {problem.start}"
+    for k, (a, b) in enumerate(zip(walk, walk[1:])):
+        if not problem.motion.is_valid_move(problem.grid, tuple(a), (b[0] - a[0], b[1] - a[1])):
+            return f"step {k} from {tuple(a)} to {tuple(b)} is not a legal move"
+    return None

@@ -24,9 +24,11 @@ class RowSpec:
 
     @property
     def group(self) -> str:
+        from llmastar.registry import planner_entry
+
         if self.planner == "ppo":
             return "ppo"
-        if self.planner.startswith("llm-"):
+        if planner_entry(self.planner).needs_advisor:
             return "oracle" if self.advisor == "oracle" else "llm"
         return "classical"
 
@@ -59,8 +61,7 @@ def paper_jobs(runs: int, llm: dict, ppo_episodes: int, llm_maps: Sequence[str] 
         for spec in ROWS:
             if spec.group not in groups:
                 continue
-            if spec.advisor == "llm" and spec.planner.startswith("llm-") and llm_maps is not None \
-                    and name not in llm_maps:
+            if spec.group == "llm" and llm_maps is not None and name not in llm_maps:
                 continue
             if spec.planner == "ppo" and ppo_maps is not None and name not in ppo_maps:
                 continue

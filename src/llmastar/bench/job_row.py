@@ -10,8 +10,9 @@ from typing import Any
 from llmastar.bench.jobs import Job
 from llmastar.bench.maps import resolve
 from llmastar.errors import InputError
+from llmastar.llm.client import LlmBudget
 from llmastar.llm.spec import LlmSettings
-from llmastar.planners.registry import PlannerOptions, make_planner
+from llmastar.registry import PlannerOptions, build_planner
 from llmastar.report import result_record
 from llmastar.search.motion import MotionModel
 from llmastar.search.problem import Problem
@@ -24,10 +25,12 @@ EXTRA_KEYS = ("stages", "subgoals", "jump_points", "waypoints", "walk_steps", "t
 
 
 def llm_settings(job: Job) -> LlmSettings:
-    values = dict(job.llm)
-    if values.get("cache"):
-        values["cache"] = Path(values["cache"])
-    return LlmSettings(**values, seed=job.seed)
+    v = job.llm
+    return LlmSettings(spec=v.get("spec", "embedded"), base_url=v.get("base_url"),
+                       temperature=v.get("temperature", 0.0), seed=job.seed, timeout_s=v.get("timeout_s", 60.0),
+                       cache=Path(v["cache"]) if v.get("cache") else None, replay=bool(v.get("replay")),
+                       budget=LlmBudget(max_calls=v.get("max_calls"), max_tokens=v.get("max_tokens"),
+                                        max_seconds=v.get("max_seconds")))
 
 
 def figure_name(job: Job) -> str:
@@ -45,8 +48,9 @@ def run_job(job: Job, figure_dir: str | None = None) -> dict[str, Any]:
         raise InputError(f"the benchmark map {job.map} has no start and goal.")
     problem = Problem(grid, start, goal, MotionModel(corner_cutting=job.corner_cutting))
     options = PlannerOptions(ranking=job.ranking, advisor=job.advisor, llm=llm_settings(job),
+                             obstacle_style=job.llm.get("obstacles", "auto"), history=job.llm.get("history", 0),
                              adaptive_value=job.adaptive_value, seed=job.seed, ppo_episodes=job.ppo_episodes)
-    result = make_planner(job.planner, options).plan(problem, trace=figure_dir is not None)
+    result = build_planner(job.planner, options).plan(problem, trace=figure_dir is not None)
     record = result_record(result, problem, grid.name)
     if figure_dir is not None:
         from llmastar.viz import draw, save_figure

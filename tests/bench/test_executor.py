@@ -11,7 +11,7 @@ import time
 from pathlib import Path
 
 from llmastar.bench.jobs import Job
-from llmastar.bench.runner import read_rows, run_jobs
+from llmastar.bench.executor import read_rows, run_jobs
 from llmastar.bench.suites.generated import meng_jobs, scale_jobs
 from llmastar.bench.tables import size_table
 

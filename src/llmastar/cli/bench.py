@@ -7,7 +7,8 @@ from typing import Annotated, Optional
 
 import typer
 
-from llmastar import cli_llm
+from llmastar.cli.errors import user_errors
+from llmastar.cli.llm_options import LlmChoice, llm_options
 
 bench_app = typer.Typer(help="Benchmark suites; a rerun with the same --out skips finished jobs.",
                         no_args_is_help=True)
@@ -19,19 +20,21 @@ Workers = Annotated[Optional[int], typer.Option(min=1, help="Local processes (de
                                                             "LLM, else one per core).")]
 Planners = Annotated[str, typer.Option(help="Comma-separated planner names.")]
 Advisor = Annotated[str, typer.Option(help="For llm-* planners: 'llm' or 'oracle' (the upper bound).")]
+#: Benchmarks have no --seed: the seed of each job is its run's index (0, 1, ...), in results.csv.
+bench_llm_options = llm_options(with_seed=False)
 Progress = Annotated[bool, typer.Option(help="Show a progress bar.")]
 QUICK_PPO_EPISODES = 300
 QUICK_MAPS = ("aisle-24", "canyon-24", "double-door-24")
 
 
-def _llm(spec: str, base_url: str | None, temperature: float, timeout: float, cache: Path | None,
-         replay: bool) -> dict:
-    settings = cli_llm.llm_settings(spec, base_url, temperature, 0, timeout, cache, replay)
-    from llmastar.llm.spec import check_settings
-
-    check_settings(settings)
-    return {"spec": spec, "base_url": base_url, "temperature": temperature, "timeout_s": timeout,
-            "cache": str(cache) if cache else None, "replay": replay}
+def _llm(llm: LlmChoice) -> dict:
+    """The LLM as a job carries it (plain values, so jobs can travel to worker processes and Ray)."""
+    settings = llm.settings()
+    return {"spec": settings.spec, "base_url": settings.base_url, "temperature": settings.temperature,
+            "timeout_s": settings.timeout_s, "cache": str(settings.cache) if settings.cache else None,
+            "replay": settings.replay, "max_calls": settings.budget.max_calls,
+            "max_tokens": settings.budget.max_tokens, "max_seconds": settings.budget.max_seconds,
+            "obstacles": llm.obstacles, "history": llm.history}
 
 
 def _finish(text: str, table: Path) -> None:
@@ -40,26 +43,23 @@ def _finish(text: str, table: Path) -> None:
 
 
 @bench_app.command("paper")
+@bench_llm_options
 def paper_command(
-    out: Out = None, runs: Annotated[int, typer.Option(min=1, help="Runs of each seeded row.")] = 3,
+    llm: LlmChoice, out: Out = None, runs: Annotated[int, typer.Option(min=1, help="Runs of each seeded row.")] = 3,
     quick: Annotated[bool, typer.Option(help=f"One run; LLM and PPO rows on the 24x24 maps only; PPO "
                                              f"{QUICK_PPO_EPISODES} episodes.")] = False,
     ppo_episodes: Annotated[int, typer.Option(min=1, help="PPO training episodes per map and run.")] = 2000,
     figures: Annotated[bool, typer.Option(help="A path figure per map and row, like the paper's Fig. 2.")] = True,
     only: Annotated[str, typer.Option(help="Row groups to run, comma-separated: classical, llm, oracle, ppo.")]
     = "classical,llm,oracle,ppo",
-    llm: cli_llm.LlmSpec = "embedded", llm_base_url: cli_llm.BaseUrl = None,
-    llm_temperature: cli_llm.Temperature = 0.0, llm_timeout: cli_llm.Timeout = 60.0,
-    llm_cache: cli_llm.Cache = None, llm_replay: cli_llm.Replay = False,
     executor: Executor = "local", address: Address = None, workers: Workers = None, progress: Progress = True,
 ) -> None:
     """The paper's Table I and its size ablation, every planner row, beside the paper's numbers."""
-    from llmastar.bench.suite_run import run_suite
+    from llmastar.bench.suite_folder import run_suite
     from llmastar.bench.suites.paper import map_table, paper_jobs, paper_tables
-    from llmastar.cli import user_errors
 
     with user_errors():
-        settings = _llm(llm, llm_base_url, llm_temperature, llm_timeout, llm_cache, llm_replay)
+        settings = _llm(llm)
         if quick:
             runs, ppo_episodes = 1, QUICK_PPO_EPISODES
         jobs = paper_jobs(runs, settings, ppo_episodes, llm_maps=QUICK_MAPS if quick else None,
@@ -72,21 +72,20 @@ def paper_command(
 
 
 @bench_app.command("movingai")
+@bench_llm_options
 def movingai_command(
+    llm: LlmChoice,
     folder: Annotated[Path, typer.Argument(help="A folder of MovingAI .map files and their .scen files.")],
     out: Out = None, planners: Planners = "astar,wastar,gbfs",
     every: Annotated[int, typer.Option(min=1, help="Use every Nth scen line.")] = 10,
-    advisor: Advisor = "llm", llm: cli_llm.LlmSpec = "embedded", llm_base_url: cli_llm.BaseUrl = None,
-    llm_cache: cli_llm.Cache = None, llm_replay: cli_llm.Replay = False,
+    advisor: Advisor = "llm",
     executor: Executor = "local", address: Address = None, workers: Workers = None, progress: Progress = True,
 ) -> None:
     """MovingAI scenarios: cost relative to optimal, search complexity relative to A*, time."""
-    from llmastar.bench.suite_run import run_suite
+    from llmastar.bench.suite_folder import run_suite
     from llmastar.bench.suites.movingai import movingai_jobs, movingai_table
-    from llmastar.cli import user_errors
-
     with user_errors():
-        settings = _llm(llm, llm_base_url, 0.0, 60.0, llm_cache, llm_replay)
+        settings = _llm(llm)
         names = _planners(planners)
         jobs = movingai_jobs(folder, names, every, settings, advisor)
         text, table = run_suite("movingai", jobs, out or Path("results/movingai"), movingai_table,
@@ -96,21 +95,19 @@ def movingai_command(
 
 
 @bench_app.command("meng")
+@bench_llm_options
 def meng_command(
-    out: Out = None, planners: Planners = "astar,wastar,gbfs,llm-waypoints",
+    llm: LlmChoice, out: Out = None, planners: Planners = "astar,wastar,gbfs,llm-waypoints",
     maps: Annotated[int, typer.Option(min=1, help="Maps to generate (ten queries each).")] = 10,
     seed: Annotated[int, typer.Option(help="Seed of the generated maps.")] = 0,
-    advisor: Advisor = "llm", llm: cli_llm.LlmSpec = "embedded", llm_base_url: cli_llm.BaseUrl = None,
-    llm_cache: cli_llm.Cache = None, llm_replay: cli_llm.Replay = False,
+    advisor: Advisor = "llm",
     executor: Executor = "local", address: Address = None, workers: Workers = None, progress: Progress = True,
 ) -> None:
     """Maps made as Meng et al. made theirs (50x30, wall segments, blocked straight lines), from a seed."""
-    from llmastar.bench.suite_run import run_suite
+    from llmastar.bench.suite_folder import run_suite
     from llmastar.bench.suites.generated import meng_jobs, pooled_table
-    from llmastar.cli import user_errors
-
     with user_errors():
-        settings = _llm(llm, llm_base_url, 0.0, 60.0, llm_cache, llm_replay)
+        settings = _llm(llm)
         names = _planners(planners)
         jobs = meng_jobs(seed, maps, names, settings, advisor)
         text, table = run_suite("meng", jobs, out or Path("results/meng"), pooled_table,
@@ -120,23 +117,22 @@ def meng_command(
 
 
 @bench_app.command("scale")
+@bench_llm_options
 def scale_command(
-    out: Out = None, planners: Planners = "astar,wastar,gbfs,llm-waypoints",
+    llm: LlmChoice, out: Out = None, planners: Planners = "astar,wastar,gbfs,llm-waypoints",
     factors: Annotated[str, typer.Option(help="Comma-separated enlargement factors.")] = "2,4,6,8,10",
     large: Annotated[Optional[list[Path]], typer.Option(help="A 512x512 MovingAI .map (its .scen beside it) to "
                                                              "add; repeat for more.")] = None,
-    advisor: Advisor = "llm", llm: cli_llm.LlmSpec = "embedded", llm_base_url: cli_llm.BaseUrl = None,
-    llm_cache: cli_llm.Cache = None, llm_replay: cli_llm.Replay = False,
+    advisor: Advisor = "llm",
     executor: Executor = "local", address: Address = None, workers: Workers = None, progress: Progress = True,
 ) -> None:
     """The 24x24 paper maps enlarged: how search, prompt tokens and time grow with size."""
-    from llmastar.bench.suite_run import run_suite
+    from llmastar.bench.suite_folder import run_suite
     from llmastar.bench.suites.generated import scale_jobs, scale_table
-    from llmastar.cli import user_errors
     from llmastar.errors import InputError
 
     with user_errors():
-        settings = _llm(llm, llm_base_url, 0.0, 60.0, llm_cache, llm_replay)
+        settings = _llm(llm)
         names = _planners(planners)
         try:
             chosen = [int(f) for f in factors.split(",")]
@@ -156,11 +152,11 @@ def scale_command(
 
 
 def _planners(text: str) -> list[str]:
-    from llmastar.planners.registry import check_planner_name
+    from llmastar.registry import planner_entry
 
     names = [n.strip() for n in text.split(",") if n.strip()]
     for name in names:
-        check_planner_name(name)
+        planner_entry(name)
     return names
 
 

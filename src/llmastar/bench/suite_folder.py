@@ -13,7 +13,7 @@ from typing import Any
 
 from llmastar.bench.jobs import Job
 from llmastar.bench.live import MapsAsTheyFinish, MapTable
-from llmastar.bench.runner import read_rows, run_jobs
+from llmastar.bench.executor import read_rows, run_jobs
 from llmastar.errors import InputError
 
 

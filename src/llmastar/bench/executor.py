@@ -12,7 +12,7 @@ from typing import Any
 
 from tqdm import tqdm
 
-from llmastar.bench.execute import COLUMNS, run_job
+from llmastar.bench.job_row import COLUMNS, run_job
 from llmastar.bench.jobs import Job
 from llmastar.errors import InputError
 

@@ -1,0 +1,3 @@
+from llmastar.cli import main
+
+main()

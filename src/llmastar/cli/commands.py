@@ -1,0 +1,107 @@
+"""The smaller commands: maps, serve, replay and train-ppo."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from llmastar.cli.errors import STATUS_SENTENCES, error_exit_code, fail, user_errors
+from llmastar.errors import InputError, LlmastarError
+from llmastar.grid.builtin import PAPER_MAPS
+from llmastar.grid.core import parse_cell
+from llmastar.grid.load import load_map
+from llmastar.search.problem import Problem
+
+
+def maps_command(as_json: Annotated[bool, typer.Option("--json", help="One JSON list on stdout.")] = False) -> None:
+    """List the built-in maps with their size, start and goal (row, column)."""
+    rows = []
+    for name, paper_map in PAPER_MAPS.items():
+        grid = paper_map.grid()
+        rows.append({"name": name, "height": grid.height, "width": grid.width,
+                     "start": list(paper_map.start), "goal": list(paper_map.goal),
+                     "free_cells": grid.free_count()})
+    if as_json:
+        typer.echo(json.dumps(rows))
+        return
+    typer.echo(f"{'name':<16} {'size':>7}  {'start':>9}  {'goal':>9}  {'free':>5}")
+    for row in rows:
+        size = f"{row['height']}x{row['width']}"
+        start, goal = ",".join(map(str, row["start"])), ",".join(map(str, row["goal"]))
+        typer.echo(f"{row['name']:<16} {size:>7}  {start:>9}  {goal:>9}  {row['free_cells']:>5}")
+
+
+def serve_command(
+    host: Annotated[str, typer.Option(help="Address to bind; 127.0.0.1 keeps it on this machine.")] = "127.0.0.1",
+    port: Annotated[int, typer.Option(min=1, max=65535, help="Port.")] = 8000,
+) -> None:
+    """The browser front end: pick a map, place start and goal, run and steer the planner."""
+    import uvicorn
+
+    from llmastar.hitl.web import create_app
+
+    typer.echo(f"llmastar is serving on http://{host}:{port}/ (Ctrl-C stops it)")
+    try:
+        uvicorn.run(create_app(), host=host, port=port, log_level="warning")
+    except OSError as error:
+        fail(f"cannot serve on {host}:{port} ({error.strerror or error}).")
+
+
+def replay_command(
+    transcript: Annotated[Path, typer.Argument(help="A transcript written by `plan --interactive` or `serve`.")],
+) -> None:
+    """Re-run a session from its transcript and check that it arrives at the same result."""
+    from llmastar.hitl.replay import load_transcript, outcome, replay
+
+    with user_errors():
+        data = load_transcript(transcript)
+        session = replay(data)
+    if session.failure is not None:
+        code = error_exit_code(session.failure) if isinstance(session.failure, LlmastarError) else 1
+        fail(f"the replay failed: {session.error}", code)
+    assert session.result is not None
+    from llmastar.report import result_record
+
+    again = outcome(result_record(session.result, session.problem, session.map_name))
+    if again is None or again != outcome(data.get("result")):
+        fail("the replay arrived at a different result than the transcript records.")
+    typer.echo(f"replayed {len(data.get('decisions', []))} decisions: the same result ({again['status']}, "
+               f"path length {again['path_length']}, search complexity {again['search_complexity']}).")
+
+
+def train_ppo_command(
+    map_spec: Annotated[str, typer.Option("--map", help="A built-in map name or a map file.")],
+    out: Annotated[Path, typer.Option(help="Where to save the model (.zip); the log (.json) and the "
+                                           "convergence plots (.png) go beside it.")],
+    start: Annotated[Optional[str], typer.Option(help="Start cell 'I,J'; built-in maps have one.")] = None,
+    goal: Annotated[Optional[str], typer.Option(help="Goal cell 'I,J'; built-in maps have one.")] = None,
+    episodes: Annotated[int, typer.Option(min=1, help="Training episodes (at most 200 steps each).")] = 2000,
+    seed: Annotated[int, typer.Option(help="Seed: the same seed repeats a run on this machine.")] = 0,
+    progress: Annotated[bool, typer.Option(help="Show a progress bar.")] = True,
+) -> None:
+    """Train the paper's PPO baseline on one map, with its easy-to-difficult curriculum."""
+    from llmastar.rl.train import save, train_ppo
+
+    with user_errors():
+        if out.suffix != ".zip":
+            raise InputError(f"--out must end in .zip, not '{out.name}'.")
+        spec = load_map(map_spec)
+        start_cell = parse_cell(start, "--start") if start else spec.start
+        goal_cell = parse_cell(goal, "--goal") if goal else spec.goal
+        if start_cell is None or goal_cell is None:
+            raise InputError(f"{map_spec} has no built-in start and goal; give --start I,J and --goal I,J.")
+        problem = Problem(spec.grid, start_cell, goal_cell)
+        invalid = problem.invalid_status()
+        if invalid is not None:
+            raise InputError(STATUS_SENTENCES[invalid](problem))
+        model, log = train_ppo(problem, spec.grid.name, episodes, seed, progress=progress)
+        written = save(model, log, out)
+    reached = sum(log.successes[-50:])
+    typer.echo(f"trained {log.episodes} episodes in {log.seconds:.1f} s; {reached} of the last "
+               f"{min(50, log.episodes)} reached the goal; {log.distinct_cells_visited} distinct cells visited.")
+    typer.echo("wrote " + ", ".join(str(p) for p in written))
+
+

@@ -1,0 +1,203 @@
+"""`llmastar plan`: one path on one map, by any registered planner, alone or steered by a person."""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Annotated, Optional
+
+import typer
+
+from llmastar.cli.errors import STATUS_SENTENCES, exit_code, fail, user_errors
+from llmastar.cli.llm_options import LlmChoice, llm_options
+from llmastar.errors import InputError, LlmastarError
+from llmastar.grid.core import parse_cell
+from llmastar.grid.load import load_map
+from llmastar.registry import DEFAULT_MAX_STAGES, REGISTRY, PlannerEntry, PlannerOptions, build_planner, planner_entry
+from llmastar.search.budget import Budget
+from llmastar.search.motion import MotionModel
+from llmastar.search.problem import Problem
+from llmastar.search.result import Result
+
+FIGURE_SUFFIXES = (".png", ".svg", ".pdf")
+RANKING_HELP = "For astar: 'textbook' or 'seed' (the authors' ranking; turns --corner-cutting on, as their code had)."
+ADVISOR_HELP = ("For llm-* planners: 'llm', 'oracle' (answers from the true optimal path: an upper bound, not an "
+                "LLM), or 'person' (with --interactive: you answer every question).")
+DEFAULT_PPO_EPISODES = 2000
+
+
+def plan_command(
+    llm: LlmChoice,
+    map_spec: Annotated[str, typer.Option("--map", help="A built-in map name or a file (.txt, .map, .yaml, image).")],
+    start: Annotated[Optional[str], typer.Option(help="Start cell 'I,J' (row, column); built-in maps have one.")] = None,
+    goal: Annotated[Optional[str], typer.Option(help="Goal cell 'I,J' (row, column); built-in maps have one.")] = None,
+    planner: Annotated[str, typer.Option(help="; ".join(f"{e.name}: {e.help}" for e in REGISTRY.values()))] = "astar",
+    ranking: Annotated[str, typer.Option(help=RANKING_HELP)] = "textbook",
+    weight: Annotated[float, typer.Option(help="For wastar: the heuristic weight.")] = 2.0,
+    connectivity: Annotated[int, typer.Option(help="8 or 4 neighbours.")] = 8,
+    corner_cutting: Annotated[bool, typer.Option(help="Let a diagonal pass a blocked corner.")] = False,
+    cost: Annotated[str, typer.Option(help="'octile' (diagonal sqrt 2) or 'manhattan' (diagonal 2).")] = "octile",
+    max_expansions: Annotated[Optional[int], typer.Option(min=1, help="Stop after this many expansions.")] = None,
+    max_seconds: Annotated[Optional[float], typer.Option(min=0.0, help="Stop after this many seconds.")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object on stdout (all else on stderr).")]
+    = False,
+    figure: Annotated[Optional[Path], typer.Option(help="Write a figure (.png, .svg or .pdf).")] = None,
+    show: Annotated[bool, typer.Option(help="Draw the map, search and path as text.")] = False,
+    unknown_free: Annotated[bool, typer.Option(help="ROS maps: plan through unknown cells.")] = False,
+    image_threshold: Annotated[int, typer.Option(help="Image maps: gray level (0-255) from which a pixel is free.")] = 128,
+    advisor: Annotated[str, typer.Option(help=ADVISOR_HELP)] = "llm",
+    max_stages: Annotated[int, typer.Option(help="For llm-astar: stages at most; the last one targets the goal.")]
+    = DEFAULT_MAX_STAGES,
+    adaptive_value: Annotated[bool, typer.Option(help="For llm-astar: the learned environment value.")] = True,
+    max_steps: Annotated[Optional[int], typer.Option(min=1, help="For llm-greedy: steps before it stops as "
+                                                                 "stalled (default 4x the perimeter).")] = None,
+    model: Annotated[Optional[Path], typer.Option(help="For ppo: a model from `llmastar train-ppo`.")] = None,
+    ppo_episodes: Annotated[int, typer.Option(min=1, help="For ppo without --model: train on the fly for this "
+                                                          "many episodes first.")] = DEFAULT_PPO_EPISODES,
+    interactive: Annotated[bool, typer.Option(help="Steer an llm-* planner yourself: accept, decline, edit, "
+                                                   "guide or stop each proposal (type 'help').")] = False,
+    mode: Annotated[str, typer.Option(help="With --interactive: approve-each, on-request or auto.")] = "approve-each",
+    transcript: Annotated[Optional[Path], typer.Option(help="With --interactive: where to write the session "
+                                                            "transcript (default results/transcripts/).")] = None,
+) -> None:
+    """Plan one path and report the paper's metrics."""
+    from llmastar.report import result_record
+
+    def echo(text: str) -> None:
+        typer.echo(text, err=as_json)  # with --json, stdout holds the JSON object alone
+
+    with user_errors():
+        if figure is not None and figure.suffix.lower() not in FIGURE_SUFFIXES:
+            raise InputError(f"the figure must end in {', '.join(FIGURE_SUFFIXES)}, not '{figure.suffix}'.")
+        if connectivity not in (4, 8):
+            raise InputError(f"--connectivity must be 4 or 8, not {connectivity}.")
+        if cost not in ("octile", "manhattan"):
+            raise InputError(f"--cost must be 'octile' or 'manhattan', not '{cost}'.")
+        entry = planner_entry(planner)
+        given = {"ranking": ranking != "textbook", "weight": weight != 2.0, "advisor": advisor != "llm",
+                 "max_stages": max_stages != DEFAULT_MAX_STAGES, "adaptive_value": not adaptive_value,
+                 "max_steps": max_steps is not None, "model": model is not None,
+                 "ppo_episodes": ppo_episodes != DEFAULT_PPO_EPISODES}
+        _refuse_unused(entry, [name for name, changed in given.items() if changed], llm, advisor, interactive,
+                       mode, transcript)
+        spec = load_map(map_spec, unknown_is_free=unknown_free, image_threshold=image_threshold)
+        start_cell = parse_cell(start, "--start") if start else spec.start
+        goal_cell = parse_cell(goal, "--goal") if goal else spec.goal
+        if start_cell is None or goal_cell is None:
+            raise InputError(f"{map_spec} has no built-in start and goal; give --start I,J and --goal I,J.")
+        settings = llm.settings()
+        options = PlannerOptions(ranking=ranking, weight=weight, advisor=advisor, llm=settings,
+                                 obstacle_style=llm.obstacles, history=llm.history, max_stages=max_stages,
+                                 adaptive_value=adaptive_value, max_steps=max_steps, seed=llm.seed, model=model,
+                                 ppo_episodes=ppo_episodes)
+        motion = MotionModel(connectivity=connectivity, corner_cutting=corner_cutting or ranking == "seed",  # type: ignore[arg-type]
+                             cost=cost)  # type: ignore[arg-type]
+        problem = Problem(spec.grid, start_cell, goal_cell, motion)
+        budget = Budget(max_expansions, max_seconds)
+        if interactive:
+            result = _interactive(problem, spec.grid.name, planner, mode, transcript, options, budget, echo)
+        else:
+            result = build_planner(planner, options).plan(problem, budget, trace=figure is not None or show)
+    record = result_record(result, problem, spec.grid.name)
+    if as_json:
+        typer.echo(json.dumps(record))
+    else:
+        _print_summary(record)
+    if show:
+        from llmastar.viz import render_text
+
+        echo(render_text(problem.grid, problem.start, problem.goal, result, color=sys.stdout.isatty() and not as_json))
+    if figure is not None:
+        _write_figure(problem, result, spec.grid.name, figure)
+    if not result.found:
+        fail(STATUS_SENTENCES[result.status](problem), exit_code(result.status))
+
+
+def _users(option: str) -> str:
+    return ", ".join(e.name for e in REGISTRY.values() if option in e.options) or "no planner"
+
+
+def _refuse_unused(entry: PlannerEntry, changed: list[str], llm: LlmChoice, advisor: str, interactive: bool,
+                   mode: str, transcript: Path | None) -> None:
+    """An option the chosen planner would ignore is refused in one sentence, never accepted in silence."""
+    for option in changed:
+        if option not in entry.options:
+            flag = "--no-adaptive-value" if option == "adaptive_value" else f"--{option.replace('_', '-')}"
+            raise InputError(f"{flag} has no effect on {entry.name}; it is for {_users(option)}.")
+    llm_flags = llm.changed()
+    if llm.seed != 0 and not (entry.seeded or entry.needs_advisor):
+        raise InputError(f"--seed has no effect on {entry.name}; it is for the seeded and advised planners.")
+    if llm_flags and ("llm" not in entry.options or advisor not in ("llm",)):
+        reason = f"{entry.name} asks no LLM" if "llm" not in entry.options else f"the advisor is '{advisor}'"
+        raise InputError(f"{llm_flags[0]} has no effect here: {reason}.")
+    if not interactive and (mode != "approve-each" or transcript is not None):
+        raise InputError("--mode and --transcript are for --interactive sessions.")
+    if interactive and not entry.steerable:
+        steerable = ", ".join(e.name for e in REGISTRY.values() if e.steerable)
+        raise InputError(f"--interactive steers one of {steerable}, not {entry.name}.")
+    if advisor == "person" and not interactive:
+        raise InputError("--advisor person needs --interactive: you answer the planner's questions yourself.")
+
+
+def _interactive(problem: Problem, map_name: str, planner: str, mode: str, transcript: Path | None,
+                 options: PlannerOptions, budget: Budget, echo: Callable[[str], None]) -> Result:
+    from llmastar.hitl.session import MODES, Session, SessionSettings
+    from llmastar.hitl.terminal import run_terminal
+
+    if mode not in MODES:
+        raise InputError(f"--mode must be one of {', '.join(MODES)}, not '{mode}'.")
+    if budget != Budget():
+        raise InputError("--max-expansions and --max-seconds are not used in an interactive session; "
+                         "stop it yourself with 'stop'.")
+    session = Session(problem, map_name, SessionSettings(
+        planner=planner, advisor=str(options.advisor), llm=options.llm, mode=mode,  # type: ignore[arg-type]
+        max_stages=options.max_stages, adaptive_value=options.adaptive_value, seed=options.seed,
+        obstacle_style=options.obstacle_style, history=options.history, max_steps=options.max_steps))
+    try:
+        run_terminal(session, sys.stdin, echo, color=sys.stdout.isatty())
+    finally:
+        path = transcript or Path("results/transcripts") / f"session-{time.strftime('%Y%m%d-%H%M%S')}.json"
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(json.dumps(session.transcript(), indent=1))
+            echo(f"transcript written to {path}")
+        except OSError as error:
+            typer.echo(f"error: cannot write the transcript {path} ({error.strerror}).", err=True)
+    if isinstance(session.failure, LlmastarError):
+        raise session.failure
+    if session.failure is not None:
+        fail(session.error or "the planner failed.", 1)
+    assert session.result is not None
+    return session.result
+
+
+def _print_summary(record: dict) -> None:
+    typer.echo(f"{record['planner']} on {record['map']}: {record['status']}")
+    if record["found"]:
+        typer.echo(f"  path length {record['path_length']} cells, {record['moves']} moves, cost {record['cost']:.4f}, "
+                   f"MDT {record['mdt']}")
+    typer.echo(f"  search complexity {record['search_complexity']} (open {record['open_size']} + closed "
+               f"{record['closed_size']}), {record['expanded']} expanded, {record['search_s'] * 1e3:.3f} ms search")
+    if "advisor" in record:
+        typer.echo(f"  advisor {record['advisor']}: {record['llm_calls']} calls, {record['prompt_tokens']} prompt + "
+                   f"{record['completion_tokens']} completion tokens, {record['llm_seconds']:.2f} s, "
+                   f"{record['fallbacks']} fallbacks")
+
+
+def _write_figure(problem: Problem, result: Result, map_name: str, figure: Path) -> None:
+    from llmastar import metrics
+    from llmastar.viz import draw, save_figure
+
+    title = (f"{result.planner} on {map_name}: {metrics.path_length(result.path)} cells, "
+             f"MDT {metrics.mdt(result.path, problem.start, problem.goal)}, "
+             f"search complexity {metrics.search_complexity(result)}")
+    try:
+        save_figure(draw(problem.grid, problem.start, problem.goal, result, title), figure)
+    except OSError as error:
+        fail(f"cannot write the figure {figure} ({error.strerror or error}).")
+
+
+plan_command = llm_options()(plan_command)
