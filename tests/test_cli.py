@@ -158,6 +158,7 @@ def test_an_llm_server_that_is_down_is_one_sentence_and_exit_5():
         "error: the LLM server at http://127.0.0.1:9/v1 could not be reached (is the server running?)."]
 
 
+@pytest.mark.slow
 def test_an_llm_call_budget_ends_the_run_with_exit_4(tmp_path):
     result = run("plan", "--map", "aisle-16", "--planner", "llm-astar-step", "--max-llm-calls", "2", "--json")
     assert result.exit_code == 4

@@ -78,6 +78,16 @@ def draw(grid: Grid, start: Cell, goal: Cell, result: Result | None = None, titl
     return fig
 
 
+def figure_title(label: str, map_name: str, result: Result, start: Cell, goal: Cell) -> str:
+    """The title every figure carries: who planned (the advisor named, so the oracle is never taken for
+    an LLM), where, and the paper's metrics."""
+    from llmastar import metrics
+
+    advisor = f" [{result.extras['advisor']}]" if result.extras.get("advisor") else ""
+    return (f"{label}{advisor} on {map_name}: {metrics.path_length(result.path)} cells, "
+            f"MDT {metrics.mdt(result.path, start, goal)}, search complexity {metrics.search_complexity(result)}")
+
+
 def save_figure(fig: plt.Figure, path: Path) -> None:
     """PNG, SVG or PDF, chosen by the file's suffix."""
     fig.savefig(path, bbox_inches="tight")

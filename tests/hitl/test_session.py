@@ -130,6 +130,7 @@ def test_on_request_runs_alone_until_interrupted():
     assert s.result.found and s.pending is None
 
 
+@pytest.mark.slow
 def test_decline_reasons_and_guidance_reach_the_llms_next_prompt():
     s = session("aisle-16", advisor="llm")
     first = next_proposal(s)
@@ -144,6 +145,7 @@ def test_decline_reasons_and_guidance_reach_the_llms_next_prompt():
     assert "stay in the lower half" in asked_again[0]
 
 
+@pytest.mark.slow
 def test_in_move_mode_declines_and_edits_reach_the_llms_next_question():
     s = session("aisle-16", advisor="llm", planner="llm-astar-step")
     first = next_proposal(s)
@@ -160,6 +162,7 @@ def test_in_move_mode_declines_and_edits_reach_the_llms_next_question():
     assert any("Proposals the person changed:" in p for p in prompts[2:])
 
 
+@pytest.mark.slow
 def test_a_transcript_replays_to_the_same_result_with_the_llm():
     s = session("canyon-16", advisor="llm")
     next_proposal(s)

@@ -12,6 +12,9 @@ from llmastar.llm import schemas
 from llmastar.llm.embedded import embedded_model_path
 from tests.llm_layer.questions import paper_problem, questions
 
+#: Every test here loads the embedded model.
+pytestmark = pytest.mark.slow
+
 runner = CliRunner()
 
 

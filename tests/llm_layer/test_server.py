@@ -10,6 +10,9 @@ from llmastar.llm.spec import LlmSettings, build_client
 from tests.llm_layer.conftest import SERVER_MODEL
 from tests.llm_layer.questions import paper_problem, questions
 
+#: Every test here talks to a llama.cpp server running the embedded model.
+pytestmark = pytest.mark.slow
+
 KINDS = [schemas.MoveChoice, schemas.SubgoalChoice, schemas.WaypointList, schemas.RewardLayout]
 
 

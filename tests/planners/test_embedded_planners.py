@@ -14,6 +14,9 @@ from llmastar.search.problem import Problem
 from llmastar.search.result import Result, Status
 from llmastar.search.validate import path_violation
 
+#: Every test here plans with the embedded model.
+pytestmark = pytest.mark.slow
+
 #: llm-astar-step asks once per expansion (about 0.9 s each here), so it runs live on one map only.
 RUNS = [("canyon-24", "llm-astar-step")] + [(m, p) for m in ("aisle-24", "canyon-24", "double-door-24")
                                             for p in ("llm-greedy", "llm-astar", "llm-waypoints")]

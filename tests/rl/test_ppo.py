@@ -21,6 +21,9 @@ from llmastar.search.problem import Problem
 from llmastar.search.result import Status
 from llmastar.search.validate import path_violation
 
+#: Every test here trains PPO.
+pytestmark = pytest.mark.slow
+
 runner = CliRunner()
 
 

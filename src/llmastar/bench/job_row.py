@@ -9,13 +9,14 @@ from typing import Any
 
 from llmastar.bench.jobs import Job
 from llmastar.bench.maps import resolve
-from llmastar.errors import InputError
+from llmastar.errors import InputError, LlmError
 from llmastar.llm.client import LlmBudget
 from llmastar.llm.spec import LlmSettings
 from llmastar.registry import PlannerOptions, build_planner
 from llmastar.report import result_record
 from llmastar.search.motion import MotionModel
 from llmastar.search.problem import Problem
+from llmastar.search.result import Status
 
 COLUMNS = ("key", "suite", "map", "query", "row", "planner", "advisor", "seed", "status", "found", "path_length",
            "moves", "cost", "optimum", "mdt", "search_complexity", "expanded", "llm_calls", "prompt_tokens",
@@ -51,12 +52,14 @@ def run_job(job: Job, figure_dir: str | None = None) -> dict[str, Any]:
                              obstacle_style=job.llm.get("obstacles", "auto"), history=job.llm.get("history", 0),
                              adaptive_value=job.adaptive_value, seed=job.seed, ppo_episodes=job.ppo_episodes)
     result = build_planner(job.planner, options).plan(problem, trace=figure_dir is not None)
+    if result.status is Status.LLM_FAILED:
+        # Not a row: the suite stops here, and a rerun (the server back, the record complete) does this job again.
+        raise LlmError(str(result.extras.get("llm_error", "the LLM failed.")))
     record = result_record(result, problem, grid.name)
     if figure_dir is not None:
-        from llmastar.viz import draw, save_figure
+        from llmastar.viz import draw, figure_title, save_figure
 
-        title = (f"{job.row} on {grid.name}: {record['path_length']} cells, MDT {record['mdt']}, "
-                 f"search complexity {record['search_complexity']}")
+        title = figure_title(job.row, grid.name, result, problem.start, problem.goal)
         save_figure(draw(grid, problem.start, problem.goal, result, title), Path(figure_dir) / figure_name(job))
     row = {column: record.get(column) for column in COLUMNS}
     row.update(key=job.key(), suite=job.suite, map=job.map, query=job.query, row=job.row, planner=job.planner,

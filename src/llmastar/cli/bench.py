@@ -84,6 +84,7 @@ def movingai_command(
     """MovingAI scenarios: cost relative to optimal, search complexity relative to A*, time."""
     from llmastar.bench.suite_folder import run_suite
     from llmastar.bench.suites.movingai import movingai_jobs, movingai_table
+
     with user_errors():
         settings = _llm(llm)
         names = _planners(planners)
@@ -106,6 +107,7 @@ def meng_command(
     """Maps made as Meng et al. made theirs (50x30, wall segments, blocked straight lines), from a seed."""
     from llmastar.bench.suite_folder import run_suite
     from llmastar.bench.suites.generated import meng_jobs, pooled_table
+
     with user_errors():
         settings = _llm(llm)
         names = _planners(planners)

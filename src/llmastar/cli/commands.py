@@ -8,12 +8,13 @@ from typing import Annotated, Optional
 
 import typer
 
-from llmastar.cli.errors import STATUS_SENTENCES, error_exit_code, fail, user_errors
+from llmastar.cli.errors import EXIT_LLM, STATUS_SENTENCES, error_exit_code, fail, user_errors
 from llmastar.errors import InputError, LlmastarError
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.core import parse_cell
 from llmastar.grid.load import load_map
 from llmastar.search.problem import Problem
+from llmastar.search.result import Status
 
 
 def maps_command(as_json: Annotated[bool, typer.Option("--json", help="One JSON list on stdout.")] = False) -> None:
@@ -63,13 +64,24 @@ def replay_command(
         code = error_exit_code(session.failure) if isinstance(session.failure, LlmastarError) else 1
         fail(f"the replay failed: {session.error}", code)
     assert session.result is not None
+    if session.result.status is Status.LLM_FAILED:
+        fail(f"the replay failed: {session.result.extras.get('llm_error', 'the LLM failed.')}", EXIT_LLM)
     from llmastar.report import result_record
 
-    again = outcome(result_record(session.result, session.problem, session.map_name))
-    if again is None or again != outcome(data.get("result")):
-        fail("the replay arrived at a different result than the transcript records.")
+    again = outcome(result_record(session.result, session.problem, session.map_name)) or {}
+    recorded = outcome(data.get("result")) or {}
+    if again != recorded:
+        differences = [f"{key} {_short(again.get(key))} where the transcript has {_short(recorded.get(key))}"
+                       for key in sorted(set(again) | set(recorded)) if again.get(key) != recorded.get(key)]
+        fail("the replay arrived at a different result than the transcript records: " + "; ".join(differences[:4])
+             + ".")
     typer.echo(f"replayed {len(data.get('decisions', []))} decisions: the same result ({again['status']}, "
                f"path length {again['path_length']}, search complexity {again['search_complexity']}).")
+
+
+def _short(value: object) -> str:
+    text = json.dumps(value)
+    return text if len(text) <= 40 else text[:37] + "..."
 
 
 def train_ppo_command(

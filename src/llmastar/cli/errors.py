@@ -44,6 +44,8 @@ def exit_code(status: Status) -> int:
         return EXIT_FOUND
     if status is Status.NO_PATH:
         return EXIT_NO_PATH
+    if status is Status.LLM_FAILED:
+        return EXIT_LLM
     if status.ended_early:
         return EXIT_ENDED_EARLY
     return EXIT_BAD_INPUT
@@ -60,4 +62,12 @@ STATUS_SENTENCES: dict[Status, Callable[[Problem], str]] = {
     Status.BUDGET_LLM: lambda p: "the LLM budget ran out before a path was found.",
     Status.STALLED: lambda p: "the walk looped or ran out of steps before reaching the goal.",
     Status.STOPPED: lambda p: "the run was stopped before reaching the goal.",
+    Status.LLM_FAILED: lambda p: "the LLM failed before a path was found.",
 }
+
+
+def status_sentence(status: Status, problem: Problem, extras: dict) -> str:
+    """The sentence for a run that found no path; an LLM failure says what failed."""
+    if status is Status.LLM_FAILED and extras.get("llm_error"):
+        return str(extras["llm_error"])
+    return STATUS_SENTENCES[status](problem)

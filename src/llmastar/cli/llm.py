@@ -8,8 +8,9 @@ from typing import Annotated
 
 import typer
 
-from llmastar.cli.errors import user_errors
+from llmastar.cli.errors import error_exit_code, fail
 from llmastar.cli.llm_options import LlmChoice, llm_options
+from llmastar.errors import LlmastarError
 
 llm_app = typer.Typer(help="The LLM backends.", no_args_is_help=True)
 
@@ -22,15 +23,19 @@ def check_command(llm: LlmChoice,
     from llmastar.llm.schemas import MoveChoice
     from llmastar.llm.spec import build_client
 
-    with user_errors():
+    question = [{"role": "system", "content": "You answer with JSON only."},
+                {"role": "user", "content": "A robot at (5, 5) must reach (0, 0) on an empty grid. Which "
+                                            "moves are worth taking? Reply as {\"moves\": [...]} using N, S, "
+                                            "W, E, NW, NE, SW, SE."}]
+    try:
         started = time.perf_counter()
         client = build_client(llm.settings())
         load_s = time.perf_counter() - started
-        question = [{"role": "system", "content": "You answer with JSON only."},
-                    {"role": "user", "content": "A robot at (5, 5) must reach (0, 0) on an empty grid. Which "
-                                                "moves are worth taking? Reply as {\"moves\": [...]} using N, S, "
-                                                "W, E, NW, NE, SW, SE."}]
         answer = client.ask(question, MoveChoice)
+    except LlmastarError as error:
+        if as_json:  # the promise of --json holds when the check fails too
+            typer.echo(json.dumps({"llm": llm.llm, "answers": False, "error": str(error)}))
+        fail(str(error), error_exit_code(error))
     usage = client.usage
     record = {"llm": llm.llm, "model": client.backend.model, "answers": True, "valid_reply": answer.value is not None,
               "reply": answer.value.model_dump() if answer.value else None, "load_s": round(load_s, 3),

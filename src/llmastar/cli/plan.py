@@ -11,9 +11,10 @@ from typing import Annotated, Optional
 
 import typer
 
-from llmastar.cli.errors import STATUS_SENTENCES, exit_code, fail, user_errors
+from llmastar.cli.errors import exit_code, fail, status_sentence, user_errors
 from llmastar.cli.llm_options import LlmChoice, llm_options
 from llmastar.errors import InputError, LlmastarError
+from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.core import parse_cell
 from llmastar.grid.load import load_map
 from llmastar.registry import DEFAULT_MAX_STAGES, REGISTRY, PlannerEntry, PlannerOptions, build_planner, planner_entry
@@ -101,7 +102,8 @@ def plan_command(
             result = _interactive(problem, spec.grid.name, planner, mode, transcript, options, budget, echo)
         else:
             result = build_planner(planner, options).plan(problem, budget, trace=figure is not None or show)
-    record = result_record(result, problem, spec.grid.name)
+    map_label = map_spec if map_spec.lower() in PAPER_MAPS else Path(map_spec).name
+    record = result_record(result, problem, map_label)
     if as_json:
         typer.echo(json.dumps(record))
     else:
@@ -111,9 +113,9 @@ def plan_command(
 
         echo(render_text(problem.grid, problem.start, problem.goal, result, color=sys.stdout.isatty() and not as_json))
     if figure is not None:
-        _write_figure(problem, result, spec.grid.name, figure)
+        _write_figure(problem, result, map_label, figure)
     if not result.found:
-        fail(STATUS_SENTENCES[result.status](problem), exit_code(result.status))
+        fail(status_sentence(result.status, problem, result.extras), exit_code(result.status))
 
 
 def _users(option: str) -> str:
@@ -179,8 +181,16 @@ def _print_summary(record: dict) -> None:
     if record["found"]:
         typer.echo(f"  path length {record['path_length']} cells, {record['moves']} moves, cost {record['cost']:.4f}, "
                    f"MDT {record['mdt']}")
-    typer.echo(f"  search complexity {record['search_complexity']} (open {record['open_size']} + closed "
-               f"{record['closed_size']}), {record['expanded']} expanded, {record['search_s'] * 1e3:.3f} ms search")
+    elif record["path"]:
+        typer.echo(f"  partial path {record['path_length']} cells, from {tuple(record['path'][0])} to "
+                   f"{tuple(record['path'][-1])} (in the JSON with --json)")
+    entry = REGISTRY.get(record["planner"])
+    if entry is not None and entry.walker:
+        searched = f"{record['search_complexity']} cells accessed"
+    else:
+        searched = f"{record['search_complexity']} (open {record['open_size']} + closed {record['closed_size']})"
+    typer.echo(f"  search complexity {searched}, {record['expanded']} expanded, {record['search_s'] * 1e3:.3f} ms "
+               "search")
     if "advisor" in record:
         typer.echo(f"  advisor {record['advisor']}: {record['llm_calls']} calls, {record['prompt_tokens']} prompt + "
                    f"{record['completion_tokens']} completion tokens, {record['llm_seconds']:.2f} s, "
@@ -188,12 +198,9 @@ def _print_summary(record: dict) -> None:
 
 
 def _write_figure(problem: Problem, result: Result, map_name: str, figure: Path) -> None:
-    from llmastar import metrics
-    from llmastar.viz import draw, save_figure
+    from llmastar.viz import draw, figure_title, save_figure
 
-    title = (f"{result.planner} on {map_name}: {metrics.path_length(result.path)} cells, "
-             f"MDT {metrics.mdt(result.path, problem.start, problem.goal)}, "
-             f"search complexity {metrics.search_complexity(result)}")
+    title = figure_title(result.planner, map_name, result, problem.start, problem.goal)
     try:
         save_figure(draw(problem.grid, problem.start, problem.goal, result, title), figure)
     except OSError as error:

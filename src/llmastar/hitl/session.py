@@ -174,6 +174,8 @@ class Session:
     def _run(self) -> None:
         try:
             result = self._planner.plan(self.problem, trace=True)
+            if "llm_error" in result.extras:  # name the transcript, never the session's temporary file
+                result.extras["llm_error"] = self._private(result.extras["llm_error"])
             record = result_record(result, self.problem, self.map_name)
             with self._lock:
                 self._snapshot = {**self._snapshot, "path": record["path"], "searched": _searched(result),
@@ -203,8 +205,11 @@ class Session:
         if self.failure is None:
             return None
         if isinstance(self.failure, LlmastarError):
-            return str(self.failure)
+            return self._private(str(self.failure))
         return "the planner failed unexpectedly; the details are in the log."
+
+    def _private(self, message: str) -> str:
+        return message.replace(str(self._record), "the session's record of LLM replies")
 
     @property
     def done(self) -> bool:

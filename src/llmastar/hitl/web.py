@@ -184,13 +184,14 @@ def create_app() -> FastAPI:
         session = get(session_id)
         if session.result is None:
             raise BadRequest("the figure is ready when the run has finished.")
-        from llmastar.viz import draw
+        from llmastar.viz import draw, figure_title
 
         import matplotlib.pyplot as plt
 
         buffer = io.BytesIO()
         drawn = draw(session.problem.grid, session.problem.start, session.problem.goal, session.result,
-                     f"{session.settings.planner} on {session.map_name}: {session.result.status.value}")
+                     figure_title(session.settings.planner, session.map_name, session.result,
+                                  session.problem.start, session.problem.goal))
         drawn.savefig(buffer, format="png")
         plt.close(drawn)
         return Response(buffer.getvalue(), media_type="image/png",

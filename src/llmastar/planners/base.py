@@ -10,11 +10,11 @@ import time
 from abc import ABC, abstractmethod
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Generic, TypeVar
 
 import numpy as np
 
-from llmastar.errors import LlmBudgetSpent
+from llmastar.errors import LlmBudgetSpent, LlmError
 from llmastar.grid.core import Cell, Grid
 from llmastar.planners.advisor import Advisor, AdvisorFactory, AdvisorUsage
 from llmastar.planners.hooked_search import SearchRecord
@@ -49,14 +49,18 @@ class Run:
                                                                     record.closed_cells)
 
 
-class PlannerBase(ABC):
+#: What a planner consults: an Advisor for the advised planners, None for PPO.
+Consulted = TypeVar("Consulted", bound="Advisor | None")
+
+
+class PlannerBase(ABC, Generic[Consulted]):
     name: str
 
-    def make_advisor(self, problem: Problem) -> Advisor | None:
-        return None
+    @abstractmethod
+    def make_advisor(self, problem: Problem) -> Consulted: ...
 
     @abstractmethod
-    def search(self, problem: Problem, advisor: Advisor | None, budget: Budget, run: Run, started: float) -> None:
+    def search(self, problem: Problem, advisor: Consulted, budget: Budget, run: Run, started: float) -> None:
         """Plan, recording into `run` as it goes; raising LlmBudgetSpent or StopPlanning is an ending."""
 
     def plan(self, problem: Problem, budget: Budget = Budget(), trace: bool = False) -> Result:
@@ -72,21 +76,20 @@ class PlannerBase(ABC):
             run.status = Status.BUDGET_LLM
         except StopPlanning:
             run.status = Status.STOPPED
+        except LlmError as error:
+            run.status = Status.LLM_FAILED
+            run.extras["llm_error"] = str(error)
         return _result(self.name, problem, advisor, run, started, trace)
 
 
 @dataclass(frozen=True)
-class AdvisedPlanner(PlannerBase):
+class AdvisedPlanner(PlannerBase[Advisor]):
     """A planner that consults an advisor (an LLM, the oracle, a person, or a person reviewing either)."""
 
     advisor_factory: AdvisorFactory
 
     def make_advisor(self, problem: Problem) -> Advisor:
         return self.advisor_factory(problem)
-
-    @abstractmethod
-    def search(self, problem: Problem, advisor: Advisor, budget: Budget, run: Run,  # type: ignore[override]
-               started: float) -> None: ...
 
 
 def checked_path(problem: Problem, status: Status, path: Sequence[Cell]) -> tuple[Cell, ...]:

@@ -8,7 +8,6 @@ from pathlib import Path
 
 from llmastar.errors import InputError
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import Advisor
 from llmastar.planners.base import PlannerBase, Run
 from llmastar.rl.train import DEFAULT_EPISODES, load_log, require_torch, train_ppo
 from llmastar.search.budget import Budget
@@ -17,14 +16,17 @@ from llmastar.search.result import Status
 
 
 @dataclass(frozen=True)
-class PpoPlanner(PlannerBase):
+class PpoPlanner(PlannerBase[None]):
     model_path: Path | None = None
     #: When no model is given, train one on the fly for this many episodes (a stated budget).
     train_episodes: int = DEFAULT_EPISODES
     seed: int = 0
     name: str = "ppo"
 
-    def search(self, problem: Problem, advisor: Advisor | None, budget: Budget, run: Run, started: float) -> None:
+    def make_advisor(self, problem: Problem) -> None:
+        return None
+
+    def search(self, problem: Problem, advisor: None, budget: Budget, run: Run, started: float) -> None:
         require_torch()
         from stable_baselines3 import PPO
 

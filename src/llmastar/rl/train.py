@@ -131,21 +131,28 @@ def load_log(model_path: Path) -> TrainingLog | None:
     return TrainingLog(**json.loads(path.read_text()))
 
 
+def moving_mean(values: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:
+    """(episode, mean) over a window of 50 episodes, or a fifth of a shorter run, so any run draws a line."""
+    window = max(1, min(50, len(values) // 5))
+    mean = np.convolve(values, np.ones(window) / window, mode="valid")
+    return np.arange(window, len(values) + 1), mean
+
+
 def plot_convergence(log: TrainingLog, path: Path) -> Path:
-    """Average steps and average score per episode (moving mean over 50), as in the paper's figure."""
+    """Steps and score per episode with their moving mean (over 50 episodes, fewer for a short run so it
+    still draws a line), as in the paper's figure."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    def moving(values: Sequence[float]) -> np.ndarray:
-        window = max(1, min(50, len(values)))
-        return np.convolve(values, np.ones(window) / window, mode="valid")
-
     figure, (steps_axis, score_axis) = plt.subplots(1, 2, figsize=(10, 3.5))
-    steps_axis.plot(moving(log.steps))
+    episodes = np.arange(1, len(log.steps) + 1)
+    steps_axis.plot(episodes, log.steps, color="tab:blue", alpha=0.25, linewidth=0.8)
+    steps_axis.plot(*moving_mean(log.steps), color="tab:blue")
     steps_axis.set(title=f"PPO on {log.map}: average steps", xlabel="episode", ylabel="steps")
-    score_axis.plot(moving(log.scores), color="tab:orange")
+    score_axis.plot(episodes, log.scores, color="tab:orange", alpha=0.25, linewidth=0.8)
+    score_axis.plot(*moving_mean(log.scores), color="tab:orange")
     score_axis.set(title="average score", xlabel="episode", ylabel="score")
     figure.tight_layout()
     figure.savefig(path, dpi=110)

@@ -14,8 +14,9 @@ from llmastar.search.budget import Budget
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result, SearchStats, Status, Trace
 
-#: Expansions between clock checks when a time budget is set: about a millisecond of work.
-CHUNK = 20_000
+#: Expansions between clock checks when a time budget is set: under a millisecond of work at the kernel's
+#: rate (2 M expansions per second on the MovingAI maps), so a budget of a few ms is honoured to about 1 ms.
+CHUNK = 2_000
 
 
 @dataclass(frozen=True)
@@ -86,6 +87,9 @@ def run_best_first(name: str, problem: Problem, ranking: Ranking, budget: Budget
     expansion_cap = budget.max_expansions if budget.max_expansions is not None else ws.n_cells + 1
     deadline = None if budget.max_seconds is None else search_start + budget.max_seconds
     while True:
+        if deadline is not None and time.perf_counter() >= deadline:
+            status = Status.BUDGET_SECONDS  # checked before any work too, so a budget of 0 s is honoured
+            break
         limit = expansion_cap if deadline is None else min(expansion_cap, int(counters[kernel.EXPANDED]) + CHUNK)
         code = kernel.advance(free, start, goal, moves, motion.corner_cutting, motion.diagonal_cost, h_code,
                               ranking.g_weight, ranking.h_weight, ranking.seed, limit, ws.g, ws.parent,
@@ -98,9 +102,6 @@ def run_best_first(name: str, problem: Problem, ranking: Ranking, budget: Budget
             break
         if counters[kernel.EXPANDED] >= expansion_cap:
             status = Status.BUDGET_EXPANSIONS
-            break
-        if deadline is not None and time.perf_counter() >= deadline:
-            status = Status.BUDGET_SECONDS
             break
     search_s = time.perf_counter() - search_start
 

@@ -28,6 +28,8 @@ class Status(str, Enum):
     STALLED = "stalled"
     #: A person stopped the run.
     STOPPED = "stopped"
+    #: The LLM failed part-way (a server died, a replay missed); the work done until then is reported.
+    LLM_FAILED = "llm_failed"
 
     @property
     def is_invalid_query(self) -> bool:
