@@ -4,12 +4,11 @@ approve-each mode with the embedded LLM, accept, decline with a reason, edit by 
 from __future__ import annotations
 
 import shutil
-import socket
-import threading
-import time
 from pathlib import Path
 
 import pytest
+
+from tests.hitl.serve_process import serving
 
 ROOT = Path(__file__).resolve().parents[2]
 ARTIFACTS = ROOT / "test-artifacts"
@@ -18,24 +17,9 @@ CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 
 @pytest.fixture(scope="module")
 def server():
-    import uvicorn
-
-    from llmastar.hitl.web import create_app
-
-    with socket.socket() as sock:
-        sock.bind(("127.0.0.1", 0))
-        port = sock.getsockname()[1]
-    config = uvicorn.Config(create_app(), host="127.0.0.1", port=port, log_level="warning")
-    running = uvicorn.Server(config)
-    thread = threading.Thread(target=running.run, daemon=True)
-    thread.start()
-    deadline = time.monotonic() + 20
-    while not running.started:
-        assert time.monotonic() < deadline, "uvicorn did not start"
-        time.sleep(0.05)
-    yield f"http://127.0.0.1:{port}/"
-    running.should_exit = True
-    thread.join(timeout=10)
+    """A real `llmastar serve`; the browser opens the URL it printed, token and all."""
+    with serving() as served:
+        yield served.url
 
 
 @pytest.fixture(scope="module")
@@ -60,6 +44,7 @@ def test_plan_and_steer_on_double_door_in_a_real_browser(server, browser):
     page = browser.new_page(viewport={"width": 1200, "height": 800})
     page.goto(server)
     page.wait_for_function("() => document.getElementById('map').options.length === 9")
+    assert "token" not in page.url  # the token moved into an HttpOnly cookie
     page.select_option("#map", "double-door-16")
     page.select_option("#mode", "approve-each")
     page.uncheck("#adaptive")

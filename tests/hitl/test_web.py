@@ -7,12 +7,18 @@ import time
 import pytest
 from fastapi.testclient import TestClient
 
-from llmastar.hitl.web import MAX_UPLOAD_BYTES, create_app
+from llmastar.hitl.server_config import ServerConfig
+from llmastar.hitl.web import create_app
+
+TOKEN = "a-test-token-of-enough-length"
+CONFIG = ServerConfig(token=TOKEN, port=8000)
+MAX_UPLOAD_BYTES = CONFIG.max_upload_bytes
 
 
 @pytest.fixture
 def client():
-    with TestClient(create_app()) as test_client:
+    with TestClient(create_app(CONFIG), base_url="http://127.0.0.1:8000",
+                    headers={"authorization": f"Bearer {TOKEN}"}) as test_client:
         yield test_client
 
 
@@ -88,7 +94,7 @@ def test_a_text_map_can_be_uploaded(client):
     ({}, {"map_name": "double-door-16", "start": "0,0"}, "cannot plan: start blocked."),
     ({}, {"map_name": "double-door-16", "mode": "yolo"}, "mode must be one of"),
     ({}, {"map_name": "nowhere"}, "nowhere"),
-    ({}, {}, "pick a built-in map or upload"),
+    ({}, {}, "pick a map or upload"),
 ])
 def test_bad_requests_get_a_sentence_and_the_server_keeps_serving(client, files, data, message):
     reply = client.post("/api/sessions", data={"advisor": "oracle", **data}, files=files or None)

@@ -18,12 +18,13 @@ from llmastar.cli import commands
 from llmastar.cli.bench import bench_app
 from llmastar.cli.llm import llm_app
 from llmastar.cli.plan import plan_command
+from llmastar.cli.serve import serve_command
 
 app = typer.Typer(help="LLM-advised A* path planning on occupancy grids.", no_args_is_help=True,
                   add_completion=False, pretty_exceptions_enable=False)
 app.command("maps")(commands.maps_command)
 app.command("plan")(plan_command)
-app.command("serve")(commands.serve_command)
+app.command("serve")(serve_command)
 app.command("replay")(commands.replay_command)
 app.command("train-ppo")(commands.train_ppo_command)
 app.add_typer(bench_app, name="bench")

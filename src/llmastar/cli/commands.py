@@ -1,4 +1,4 @@
-"""The smaller commands: maps, serve, replay and train-ppo."""
+"""The smaller commands: maps, replay and train-ppo."""
 
 from __future__ import annotations
 
@@ -33,22 +33,6 @@ def maps_command(as_json: Annotated[bool, typer.Option("--json", help="One JSON 
         size = f"{row['height']}x{row['width']}"
         start, goal = ",".join(map(str, row["start"])), ",".join(map(str, row["goal"]))
         typer.echo(f"{row['name']:<16} {size:>7}  {start:>9}  {goal:>9}  {row['free_cells']:>5}")
-
-
-def serve_command(
-    host: Annotated[str, typer.Option(help="Address to bind; 127.0.0.1 keeps it on this machine.")] = "127.0.0.1",
-    port: Annotated[int, typer.Option(min=1, max=65535, help="Port.")] = 8000,
-) -> None:
-    """The browser front end: pick a map, place start and goal, run and steer the planner."""
-    import uvicorn
-
-    from llmastar.hitl.web import create_app
-
-    typer.echo(f"llmastar is serving on http://{host}:{port}/ (Ctrl-C stops it)")
-    try:
-        uvicorn.run(create_app(), host=host, port=port, log_level="warning")
-    except OSError as error:
-        fail(f"cannot serve on {host}:{port} ({error.strerror or error}).")
 
 
 def replay_command(

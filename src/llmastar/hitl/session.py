@@ -258,6 +258,22 @@ class Session:
                 self._pending = None
                 self._inbox.put(Decision("stop", text="end of input"))
 
+    def llm_exchanges(self, last: int) -> list[dict[str, str]]:
+        """The last questions the LLM was asked (the final message of each request) and its raw replies."""
+        if not self._record.exists():
+            return []
+        exchanges = []
+        for line in self._record.read_text().splitlines()[-last:]:
+            entry = json.loads(line)
+            messages = entry.get("request", {}).get("messages") or [{}]
+            exchanges.append({"question": str(messages[-1].get("content", "")),
+                              "reply": str(entry.get("reply", {}).get("text", ""))})
+        return exchanges
+
+    def close(self) -> None:
+        """Free what the session holds on disk (its record of LLM replies); a finished session's results stay."""
+        self._record_dir.cleanup()
+
     def note(self, text: str) -> None:
         """A message for the person, placed in the event stream so it shows in order."""
         self._emit({"type": "note", "text": text})

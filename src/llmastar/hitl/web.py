@@ -1,134 +1,217 @@
 """The browser front end: a FastAPI app serving one static page and a small JSON API over sessions.
 
-Each session is isolated; uploads are size-limited and written under a server-made temporary folder
-with a server-chosen name (the client's file name only lends its extension); errors are JSON messages.
+Safe to leave running: every request must be addressed to this server (Host) and not come from another
+site (Origin), the API wants the token, the page can name only a built-in map, an upload or a file of
+the `--maps` folder (by name), and only the LLMs the server was started with. Sessions are bounded
+(session_store), errors are one sentence with the details in the server's log, and a session's events
+stream to the page (Server-Sent Events), with polling kept as the fallback.
 """
 
 from __future__ import annotations
 
+import asyncio
+import contextlib
 import io
+import json
+import logging
 import secrets
+import shutil
 import tempfile
 import threading
+from collections.abc import AsyncIterator
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
 from fastapi import FastAPI, File, Form, HTTPException, Request, UploadFile
-from fastapi.responses import HTMLResponse, JSONResponse, Response
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import HTMLResponse, JSONResponse, RedirectResponse, Response, StreamingResponse
 
 from llmastar.errors import LlmastarError
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.core import parse_cell
+from llmastar.grid.load import MapSpec, load_map
 from llmastar.grid.text import format_text
-from llmastar.grid.load import load_map
 from llmastar.hitl.decisions import parse_decision
+from llmastar.hitl.guard import COOKIE, guard, presented_token, token_matches
+from llmastar.hitl.server_config import ServerConfig
 from llmastar.hitl.session import MODES, Session, SessionSettings
-from llmastar.llm.spec import LlmSettings, check_settings
+from llmastar.hitl.session_store import SessionStore, StoreFull
 from llmastar.registry import REGISTRY
 from llmastar.search.problem import Problem
 
-MAX_UPLOAD_BYTES = 4 * 1024 * 1024
-MAX_SESSIONS = 16
 MAX_SIDE = 256
 UPLOAD_SUFFIXES = (".txt", ".map", ".yaml", ".yml", ".pgm", ".png", ".bmp")
+MAP_SUFFIXES = (".txt", ".map", ".yaml", ".yml", ".png", ".pgm", ".bmp")
 STEERABLE = tuple(name for name, entry in REGISTRY.items() if entry.steerable)
 ADVISORS = ("llm", "oracle", "person")
+REAP_EVERY_S = 5.0
+log = logging.getLogger("llmastar.web")
 
 
 class BadRequest(Exception):
     """A request the person can fix; its message is shown on the page."""
 
 
-async def _save_upload(upload: UploadFile, folder: Path, stem: str) -> Path:
+async def _save_upload(upload: UploadFile, folder: Path, stem: str, limit: int) -> Path:
     suffix = Path(upload.filename or "").suffix.lower()
     if suffix not in UPLOAD_SUFFIXES:
         raise BadRequest(f"a map file must end in {', '.join(UPLOAD_SUFFIXES)}, not '{suffix or 'nothing'}'.")
-    data = await upload.read(MAX_UPLOAD_BYTES + 1)
-    if len(data) > MAX_UPLOAD_BYTES:
-        raise BadRequest(f"the upload is larger than {MAX_UPLOAD_BYTES // (1024 * 1024)} MiB.")
+    data = await upload.read(limit + 1)
+    if len(data) > limit:
+        raise BadRequest(f"the upload is larger than {limit // (1024 * 1024)} MiB.")
     path = folder / f"{stem}{suffix}"
     path.write_bytes(data)
     return path
 
 
-def create_app() -> FastAPI:
-    app = FastAPI(title="llmastar", docs_url=None, redoc_url=None)
-    sessions: dict[str, Session] = {}
-    lock = threading.Lock()
+def folder_maps(config: ServerConfig) -> list[str]:
+    """The map files the `--maps` folder offers: plain files inside it, links resolved, nothing outside."""
+    if config.maps_dir is None:
+        return []
+    root = config.maps_dir.resolve()
+    return sorted(p.name for p in root.iterdir() if p.suffix.lower() in MAP_SUFFIXES and _inside(root, p))
+
+
+def _inside(root: Path, path: Path) -> bool:
+    resolved = path.resolve()
+    return resolved.is_file() and resolved.is_relative_to(root)
+
+
+def resolve_map_name(config: ServerConfig, name: str) -> MapSpec:
+    """A built-in map, or a file of the `--maps` folder named by its file name; never a path."""
+    if name.lower() in PAPER_MAPS:
+        return load_map(name.lower())
+    if name in folder_maps(config):
+        assert config.maps_dir is not None
+        path = config.maps_dir.resolve() / name
+        try:
+            return load_map(str(path))
+        except LlmastarError as error:
+            raise BadRequest(str(error).replace(str(path), name)) from None
+    offered = "the built-in maps and the files of its map folder" if config.maps_dir else "the built-in maps"
+    raise BadRequest(f"there is no map named '{name[:60]}' here; this server offers {offered} (see /api/maps).")
+
+
+def create_app(config: ServerConfig | None = None) -> FastAPI:
+    config = config or ServerConfig()
+    store = SessionStore(config.max_running, config.max_kept, config.keep_seconds, config.idle_stop_seconds)
     uploads = tempfile.TemporaryDirectory(prefix="llmastar-uploads-")
-    app.state.uploads = uploads
+    stopping = threading.Event()
+
+    def reaper() -> None:
+        while not stopping.wait(REAP_EVERY_S):
+            store.reap()
+
+    @contextlib.asynccontextmanager
+    async def lifespan(_: FastAPI) -> AsyncIterator[None]:
+        thread = threading.Thread(target=reaper, daemon=True, name="llmastar-reaper")
+        thread.start()
+        yield
+        stopping.set()
+        store.close()
+        uploads.cleanup()
+
+    app = FastAPI(title="llmastar", docs_url=None, redoc_url=None, openapi_url=None, lifespan=lifespan)
+    app.state.config, app.state.store, app.state.uploads = config, store, uploads
+    app.middleware("http")(guard(config))
+
+    def error(message: str, status: int) -> JSONResponse:
+        return JSONResponse({"error": message}, status_code=status)
 
     @app.exception_handler(BadRequest)
-    async def bad_request(_: Request, error: BadRequest) -> JSONResponse:
-        return JSONResponse({"error": str(error)}, status_code=400)
+    async def bad_request(_: Request, failure: BadRequest) -> JSONResponse:
+        return error(str(failure), 400)
+
+    @app.exception_handler(StoreFull)
+    async def full(_: Request, failure: StoreFull) -> JSONResponse:
+        return error(str(failure), 429)
 
     @app.exception_handler(LlmastarError)
-    async def domain_error(_: Request, error: LlmastarError) -> JSONResponse:
-        return JSONResponse({"error": str(error)}, status_code=400)
+    async def domain_error(_: Request, failure: LlmastarError) -> JSONResponse:
+        log.info("refused: %s", failure)
+        return error(str(failure).replace(uploads.name, "the upload"), 400)
+
+    @app.exception_handler(HTTPException)
+    async def http_error(_: Request, failure: HTTPException) -> JSONResponse:
+        return error(str(failure.detail), failure.status_code)
+
+    @app.exception_handler(RequestValidationError)
+    async def malformed(_: Request, failure: RequestValidationError) -> JSONResponse:
+        fields = [str(e.get("loc", ["", "?"])[-1]) for e in failure.errors()]
+        return error(f"the request's field '{fields[0] if fields else '?'}' is missing or malformed.", 422)
 
     @app.exception_handler(Exception)
-    async def unexpected(_: Request, error: Exception) -> JSONResponse:
-        return JSONResponse({"error": f"the server could not do that ({type(error).__name__}: {error})."},
-                            status_code=500)
+    async def unexpected(_: Request, failure: Exception) -> JSONResponse:
+        log.exception("unexpected error in a request")
+        return error("the server could not do that; the details are in its log.", 500)
 
     def get(session_id: str) -> Session:
-        with lock:
-            session = sessions.get(session_id)
+        session = store.get(session_id)
         if session is None:
-            raise HTTPException(404, "no such session")
+            raise HTTPException(404, "there is no such session (finished sessions are kept for a while only).")
         return session
 
     @app.get("/", response_class=HTMLResponse)
-    def page() -> str:
-        return resources.files("llmastar.hitl").joinpath("static/index.html").read_text(encoding="utf-8")
+    def page(request: Request) -> Response:
+        if not token_matches(config, presented_token(request)):
+            return HTMLResponse("<p>Open the URL that <code>llmastar serve</code> printed: it carries the token.</p>",
+                                status_code=401)
+        if "token" in request.query_params:  # keep the token in a cookie, out of the address bar and history
+            moved = RedirectResponse("/", status_code=303)
+            moved.set_cookie(COOKIE, config.token, httponly=True, samesite="strict")
+            return moved
+        return HTMLResponse(resources.files("llmastar.hitl").joinpath("static/index.html").read_text(encoding="utf-8"))
 
     @app.get("/api/maps")
     def maps() -> list[dict[str, Any]]:
-        return [{"name": name, "start": list(m.start), "goal": list(m.goal)} for name, m in PAPER_MAPS.items()]
+        built_in = [{"name": name, "start": list(m.start), "goal": list(m.goal)} for name, m in PAPER_MAPS.items()]
+        return built_in + [{"name": name, "start": None, "goal": None} for name in folder_maps(config)]
 
     @app.get("/api/planners")
     def planners() -> list[dict[str, str]]:
         return [{"name": name, "help": REGISTRY[name].help} for name in STEERABLE]
 
+    @app.get("/api/llms")
+    def llms() -> list[str]:
+        return list(config.llms)
+
+    @app.get("/api/status")
+    def status() -> dict[str, int]:
+        store.reap()
+        return {**store.counts(), "max_running": config.max_running, "max_kept": config.max_kept}
+
     @app.post("/api/sessions")
     async def create(map_name: str = Form(""), start: str = Form(""), goal: str = Form(""),
-                     planner: str = Form("llm-astar"),
-                     advisor: str = Form("llm"), llm: str = Form("embedded"), mode: str = Form("approve-each"),
-                     adaptive_value: bool = Form(True), max_stages: int = Form(8),
+                     planner: str = Form("llm-astar"), advisor: str = Form("llm"), llm: str = Form(""),
+                     mode: str = Form("approve-each"), adaptive_value: bool = Form(True), max_stages: int = Form(8),
                      file: UploadFile | None = File(None), image: UploadFile | None = File(None)) -> dict[str, Any]:
         if mode not in MODES:
             raise BadRequest(f"mode must be one of {', '.join(MODES)}.")
         if planner not in STEERABLE:
-            raise BadRequest(f"the page steers {', '.join(STEERABLE)}, not '{planner}'.")
+            raise BadRequest(f"the page steers {', '.join(STEERABLE)}, not '{planner[:40]}'.")
         if advisor not in ADVISORS:
             raise BadRequest(f"advisor must be one of {', '.join(ADVISORS)}.")
         if not 1 <= max_stages <= 32:
             raise BadRequest("max stages must be between 1 and 32.")
-        settings = LlmSettings(spec=llm or "embedded")
-        check_settings(settings)
-        with lock:
-            if sum(not s.done for s in sessions.values()) >= MAX_SESSIONS:
-                raise BadRequest(f"{MAX_SESSIONS} sessions are running; finish or stop one first.")
+        chosen_llm = llm or next(iter(config.llms))
+        if chosen_llm not in config.llms:
+            raise BadRequest(f"this server offers the LLMs {', '.join(config.llms)}; '{chosen_llm[:60]}' is not one.")
+        store.reserve()
         session_id = secrets.token_urlsafe(12)
+        folder: Path | None = None
         if file is not None and file.filename:
             folder = Path(uploads.name) / session_id
             folder.mkdir()
-            if image is not None and image.filename:
-                await _save_upload(image, folder, "map-image")
-            path = await _save_upload(file, folder, "map")
-            if path.suffix in (".yaml", ".yml"):
-                _point_yaml_at_upload(path, folder)
-            name = Path(file.filename).name[:60]
             try:
-                spec = load_map(str(path))
-            except LlmastarError as error:  # name the person's file, not the server's folder
-                raise BadRequest(str(error).replace(str(path), name).replace(str(folder), "upload")) from None
+                spec, name = await _load_upload(file, image, folder, config.max_upload_bytes)
+            except BaseException:
+                shutil.rmtree(folder, ignore_errors=True)
+                raise
         elif map_name:
-            spec = load_map(map_name)
-            name = map_name
+            spec, name = resolve_map_name(config, map_name), map_name
         else:
-            raise BadRequest("pick a built-in map or upload a map file.")
+            raise BadRequest("pick a map or upload a map file.")
         grid = spec.grid
         if grid.height > MAX_SIDE or grid.width > MAX_SIDE:
             raise BadRequest(f"the page plans on maps up to {MAX_SIDE}x{MAX_SIDE}; this one is "
@@ -141,21 +224,34 @@ def create_app() -> FastAPI:
         invalid = problem.invalid_status()
         if invalid is not None:
             raise BadRequest(f"cannot plan: {invalid.value.replace('_', ' ')}.")
-        session = Session(problem, name, SessionSettings(planner=planner, advisor=advisor, llm=settings,
+        session = Session(problem, name, SessionSettings(planner=planner, advisor=advisor, llm=config.llms[chosen_llm],
                                                          mode=mode,  # type: ignore[arg-type]
                                                          max_stages=max_stages, adaptive_value=adaptive_value))
-        with lock:
-            sessions[session_id] = session
+        store.add(session_id, session, folder)
         session.start()
         return {"id": session_id, "map": name, "rows": format_text(grid).splitlines(),
                 "start": list(start_cell), "goal": list(goal_cell)}
 
     @app.get("/api/sessions/{session_id}")
     def state(session_id: str, since: int = 0) -> dict[str, Any]:
+        return _state(get(session_id), since)
+
+    @app.get("/api/sessions/{session_id}/events")
+    async def events(session_id: str, since: int = 0) -> StreamingResponse:
         session = get(session_id)
-        finished = next((e for e in reversed(session.events) if e["type"] in ("finished", "error")), None)
-        return {"events": session.events[since:], "pending": session.pending, "snapshot": session.snapshot(),
-                "done": session.done, "finished": finished}
+
+        async def stream() -> AsyncIterator[str]:
+            seen = max(since, 0)
+            while True:
+                await asyncio.to_thread(session.wait_for_event, seen, 15.0)
+                store.get(session_id)  # a page that listens counts as polling
+                payload = _state(session, seen)
+                seen += len(payload["events"])
+                yield f"data: {json.dumps(payload)}\n\n"
+                if session.done and seen >= len(session.events):
+                    return
+
+        return StreamingResponse(stream(), media_type="text/event-stream", headers={"cache-control": "no-store"})
 
     @app.post("/api/sessions/{session_id}/decision")
     async def decide(session_id: str, request: Request) -> dict[str, Any]:
@@ -168,15 +264,19 @@ def create_app() -> FastAPI:
             raise BadRequest("the decision must be a JSON object.")
         try:
             decision = parse_decision(body)
-        except ValueError as error:
-            raise BadRequest(str(error)) from None
+        except ValueError as failure:
+            raise BadRequest(str(failure)) from None
         ok, message = session.decide(decision)
         return {"ok": ok, "message": message}
 
+    @app.get("/api/sessions/{session_id}/llm")
+    def exchanges(session_id: str, last: int = 3) -> list[dict[str, str]]:
+        """The last questions the LLM was asked and its raw replies, for the person to judge a proposal."""
+        return get(session_id).llm_exchanges(min(max(last, 1), 20))
+
     @app.get("/api/sessions/{session_id}/transcript")
     def transcript(session_id: str) -> JSONResponse:
-        session = get(session_id)
-        return JSONResponse(session.transcript(),
+        return JSONResponse(get(session_id).transcript(),
                             headers={"content-disposition": f'attachment; filename="transcript-{session_id}.json"'})
 
     @app.get("/api/sessions/{session_id}/figure.png")
@@ -184,9 +284,9 @@ def create_app() -> FastAPI:
         session = get(session_id)
         if session.result is None:
             raise BadRequest("the figure is ready when the run has finished.")
-        from llmastar.viz import draw, figure_title
-
         import matplotlib.pyplot as plt
+
+        from llmastar.viz import draw, figure_title
 
         buffer = io.BytesIO()
         drawn = draw(session.problem.grid, session.problem.start, session.problem.goal, session.result,
@@ -200,14 +300,34 @@ def create_app() -> FastAPI:
     return app
 
 
+def _state(session: Session, since: int) -> dict[str, Any]:
+    events = session.events[since:]
+    finished = next((e for e in reversed(session.events) if e["type"] in ("finished", "error")), None)
+    return {"events": events, "pending": session.pending, "snapshot": session.snapshot(), "done": session.done,
+            "finished": finished}
+
+
+async def _load_upload(file: UploadFile, image: UploadFile | None, folder: Path, limit: int) -> tuple[MapSpec, str]:
+    if image is not None and image.filename:
+        await _save_upload(image, folder, "map-image", limit)
+    path = await _save_upload(file, folder, "map", limit)
+    if path.suffix in (".yaml", ".yml"):
+        _point_yaml_at_upload(path, folder)
+    name = Path(file.filename or "map").name[:60]
+    try:
+        return load_map(str(path)), name
+    except LlmastarError as failure:  # name the person's file, not the server's folder
+        raise BadRequest(str(failure).replace(str(path), name).replace(str(folder), "upload")) from None
+
+
 def _point_yaml_at_upload(path: Path, folder: Path) -> None:
     """A ROS YAML names its image; point it at the image uploaded beside it, never at a client path."""
     import yaml
 
     try:
         data = yaml.safe_load(path.read_text())
-    except (yaml.YAMLError, UnicodeDecodeError) as error:
-        raise BadRequest(f"the YAML file cannot be read ({error}).") from None
+    except (yaml.YAMLError, UnicodeDecodeError):
+        raise BadRequest("the YAML file cannot be read as YAML.") from None
     images = [p for p in folder.iterdir() if p.stem == "map-image"]
     if not isinstance(data, dict) or not images:
         raise BadRequest("a ROS map needs the YAML file and its image (PGM or PNG) uploaded together.")
