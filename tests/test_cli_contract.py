@@ -147,3 +147,17 @@ def test_a_replay_names_no_temporary_file_and_says_what_differed(tmp_path):
     (tmp_path / "tampered.json").write_text(json.dumps(tampered))
     mismatch = llmastar("replay", str(tmp_path / "tampered.json"))
     assert mismatch.returncode == 2 and "path_length" in one_sentence(mismatch.stderr)
+
+
+@pytest.mark.parametrize("args,says", [
+    (("paper", "--only", "classical", "--llm-cache", "x.jsonl"), "--llm-cache has no effect: --only classical"),
+    (("meng", "--planners", "astar,wastar", "--advisor", "oracle"), "--advisor has no effect: none of astar"),
+    (("meng", "--planners", "astar", "--llm-timeout", "5"), "--llm-timeout has no effect: none of astar"),
+    (("scale", "--planners", "llm-waypoints", "--advisor", "oracle", "--llm-temperature", "0.5"),
+     "--llm-temperature has no effect with --advisor oracle"),
+])
+def test_a_benchmark_refuses_options_nothing_in_it_would_use(args, says, tmp_path):
+    done = llmastar("bench", *args, "--out", str(tmp_path / "out"))
+    assert done.returncode == 2
+    assert says in one_sentence(done.stderr)
+    assert not (tmp_path / "out").exists()  # refused before any work

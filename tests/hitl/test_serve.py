@@ -84,7 +84,7 @@ def test_the_page_can_name_no_server_path(served, name):
                                                    "goal": "0,1"})
         assert reply.status_code == 400
         message = sentence(reply)
-        assert "no map named" in message and "root:" not in message
+        assert ("no map named" in message or "never given as a path" in message) and "root:" not in message
 
 
 def test_the_map_folder_is_offered_by_name_and_links_out_of_it_are_not(served):

@@ -9,6 +9,7 @@ import typer
 
 from llmastar.cli.errors import user_errors
 from llmastar.cli.llm_options import LlmChoice, llm_options
+from llmastar.errors import InputError
 
 bench_app = typer.Typer(help="Benchmark suites; a rerun with the same --out skips finished jobs.",
                         no_args_is_help=True)
@@ -59,6 +60,8 @@ def paper_command(
     from llmastar.bench.suites.paper import map_table, paper_jobs, paper_tables
 
     with user_errors():
+        if "llm" not in _groups(only) and llm.changed():
+            raise InputError(f"{llm.changed()[0]} has no effect: --only {only} runs no LLM row.")
         settings = _llm(llm)
         if quick:
             runs, ppo_episodes = 1, QUICK_PPO_EPISODES
@@ -87,7 +90,7 @@ def movingai_command(
 
     with user_errors():
         settings = _llm(llm)
-        names = _planners(planners)
+        names = _planners(planners, advisor, llm)
         jobs = movingai_jobs(folder, names, every, settings, advisor)
         text, table = run_suite("movingai", jobs, out or Path("results/movingai"), movingai_table,
                                 {"folder": str(folder), "every": every, "planners": names, "llm": settings},
@@ -110,7 +113,7 @@ def meng_command(
 
     with user_errors():
         settings = _llm(llm)
-        names = _planners(planners)
+        names = _planners(planners, advisor, llm)
         jobs = meng_jobs(seed, maps, names, settings, advisor)
         text, table = run_suite("meng", jobs, out or Path("results/meng"), pooled_table,
                                 {"maps": maps, "map_seed": seed, "planners": names, "llm": settings},
@@ -131,11 +134,10 @@ def scale_command(
     """The 24x24 paper maps enlarged: how search, prompt tokens and time grow with size."""
     from llmastar.bench.suite_folder import run_suite
     from llmastar.bench.suites.generated import scale_jobs, scale_table
-    from llmastar.errors import InputError
 
     with user_errors():
         settings = _llm(llm)
-        names = _planners(planners)
+        names = _planners(planners, advisor, llm)
         try:
             chosen = [int(f) for f in factors.split(",")]
         except ValueError:
@@ -153,18 +155,24 @@ def scale_command(
     _finish(text, table)
 
 
-def _planners(text: str) -> list[str]:
+def _planners(text: str, advisor: str, llm: LlmChoice) -> list[str]:
+    """The planners named, refusing the advisor and LLM options when nothing would use them."""
     from llmastar.registry import planner_entry
 
     names = [n.strip() for n in text.split(",") if n.strip()]
-    for name in names:
-        planner_entry(name)
+    advised = [name for name in names if planner_entry(name).needs_advisor]
+    if advisor not in ("llm", "oracle"):
+        raise InputError(f"--advisor must be 'llm' or 'oracle' in a benchmark, not '{advisor}'.")
+    if not advised and (advisor != "llm" or llm.changed()):
+        flag = "--advisor" if advisor != "llm" else llm.changed()[0]
+        raise InputError(f"{flag} has no effect: none of {', '.join(names)} asks an advisor.")
+    if advisor == "oracle" and llm.changed():
+        raise InputError(f"{llm.changed()[0]} has no effect with --advisor oracle: no LLM is asked.")
     return names
 
 
 def _groups(text: str) -> list[str]:
     from llmastar.bench.suites.paper import GROUPS
-    from llmastar.errors import InputError
 
     chosen = [g.strip() for g in text.split(",") if g.strip()]
     unknown = [g for g in chosen if g not in GROUPS]
