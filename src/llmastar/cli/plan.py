@@ -98,11 +98,11 @@ def plan_command(
                              cost=cost)  # type: ignore[arg-type]
         problem = Problem(spec.grid, start_cell, goal_cell, motion)
         budget = Budget(max_expansions, max_seconds)
+        map_label = map_spec.lower() if map_spec.lower() in PAPER_MAPS else Path(map_spec).name
         if interactive:
-            result = _interactive(problem, spec.grid.name, planner, mode, transcript, options, budget, echo)
+            result = _interactive(problem, map_label, planner, mode, transcript, options, budget, echo)
         else:
             result = build_planner(planner, options).plan(problem, budget, trace=figure is not None or show)
-    map_label = map_spec if map_spec.lower() in PAPER_MAPS else Path(map_spec).name
     record = result_record(result, problem, map_label)
     if as_json:
         typer.echo(json.dumps(record))
@@ -130,9 +130,10 @@ def _refuse_unused(entry: PlannerEntry, changed: list[str], llm: LlmChoice, advi
             flag = "--no-adaptive-value" if option == "adaptive_value" else f"--{option.replace('_', '-')}"
             raise InputError(f"{flag} has no effect on {entry.name}; it is for {_users(option)}.")
     llm_flags = llm.changed()
-    if llm.seed != 0 and not (entry.seeded or entry.needs_advisor):
-        raise InputError(f"--seed has no effect on {entry.name}; it is for the seeded and advised planners.")
-    if llm_flags and ("llm" not in entry.options or advisor not in ("llm",)):
+    if llm.seed != 0 and not (entry.seeded or (entry.needs_advisor and advisor == "llm")):
+        raise InputError(f"--seed has no effect on {entry.name} with this advisor; it seeds the LLM's sampling "
+                         "and the seeded planners (llm-astar, ppo).")
+    if llm_flags and ("llm" not in entry.options or advisor != "llm"):
         reason = f"{entry.name} asks no LLM" if "llm" not in entry.options else f"the advisor is '{advisor}'"
         raise InputError(f"{llm_flags[0]} has no effect here: {reason}.")
     if not interactive and (mode != "approve-each" or transcript is not None):

@@ -119,7 +119,8 @@ def _report(session: Session, event: dict, say: Callable[[str], None], color: bo
     kind = event["type"]
     if kind == "proposal":
         say(draw(session, event["cells"], color))
-        origin = "" if event["from_advisor"] else " (the advisor gave nothing usable: the planner's own choice)"
+        origin = ("" if event["from_advisor"] else " (the planner's default: you answer)"
+                  if session.settings.advisor == "person" else " (the advisor gave nothing usable: the planner's own choice)")
         if event["kind"] == "moves":
             moves = ", ".join(f"({m[0]}, {m[1]}) cost {c}" for m, c in zip(event["moves"], event["costs"]))
             say(f"proposal {event['index']}: from ({event['cell'][0]}, {event['cell'][1]}) take {moves}{origin}")
