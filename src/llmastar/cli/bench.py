@@ -2,14 +2,18 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import TYPE_CHECKING, Annotated, Optional
 
 import typer
 
 from llmastar.cli.errors import user_errors
 from llmastar.cli.llm_options import LlmChoice, llm_options
 from llmastar.errors import InputError
+
+if TYPE_CHECKING:
+    from llmastar.bench.live import MapTable
 
 bench_app = typer.Typer(help="Benchmark suites; a rerun with the same --out skips finished jobs.",
                         no_args_is_help=True)
@@ -38,9 +42,17 @@ def _llm(llm: LlmChoice) -> dict:
             "obstacles": llm.obstacles, "history": llm.history}
 
 
-def _finish(text: str, table: Path) -> None:
+def _run(name: str, jobs: list, out: Path | None, table: Callable[[list[dict]], str], summary: dict,
+         executor: str, address: str | None, workers: int | None, progress: bool, figures: bool = False,
+         map_table: MapTable | None = None) -> None:
+    """Run the suite into its folder (results/NAME by default) and print its table and what it wrote."""
+    from llmastar.bench.suite_folder import run_suite
+
+    with user_errors():
+        text, written = run_suite(name, jobs, out or Path(f"results/{name}"), table, summary, executor, address,
+                                  workers, figures, progress, map_table=map_table)
     typer.echo(text)
-    typer.echo(f"\nwrote {table}, {table.parent / 'results.csv'} and {table.parent / 'summary.json'}")
+    typer.echo(f"\nwrote {written}, {written.parent / 'results.csv'} and {written.parent / 'summary.json'}")
 
 
 @bench_app.command("paper")
@@ -56,7 +68,6 @@ def paper_command(
     executor: Executor = "local", address: Address = None, workers: Workers = None, progress: Progress = True,
 ) -> None:
     """The paper's Table I and its size ablation, every planner row, beside the paper's numbers."""
-    from llmastar.bench.suite_folder import run_suite
     from llmastar.bench.suites.paper import map_table, paper_jobs, paper_tables
 
     with user_errors():
@@ -67,11 +78,9 @@ def paper_command(
             runs, ppo_episodes = 1, QUICK_PPO_EPISODES
         jobs = paper_jobs(runs, settings, ppo_episodes, llm_maps=QUICK_MAPS if quick else None,
                           ppo_maps=QUICK_MAPS if quick else None, groups=_groups(only))
-        text, table = run_suite("paper", jobs, out or Path("results/paper"), paper_tables,
-                                {"llm": settings, "runs": runs, "quick": quick, "ppo_episodes": ppo_episodes,
-                                 "groups": _groups(only)},
-                                executor, address, workers, figures, progress, map_table=map_table)
-    _finish(text, table)
+    _run("paper", jobs, out, paper_tables, {"llm": settings, "runs": runs, "quick": quick,
+                                            "ppo_episodes": ppo_episodes, "groups": _groups(only)},
+         executor, address, workers, progress, figures=figures, map_table=map_table)
 
 
 @bench_app.command("movingai")
@@ -85,17 +94,15 @@ def movingai_command(
     executor: Executor = "local", address: Address = None, workers: Workers = None, progress: Progress = True,
 ) -> None:
     """MovingAI scenarios: cost relative to optimal, search complexity relative to A*, time."""
-    from llmastar.bench.suite_folder import run_suite
     from llmastar.bench.suites.movingai import movingai_jobs, movingai_table
 
     with user_errors():
         settings = _llm(llm)
         names = _planners(planners, advisor, llm)
         jobs = movingai_jobs(folder, names, every, settings, advisor)
-        text, table = run_suite("movingai", jobs, out or Path("results/movingai"), movingai_table,
-                                {"folder": str(folder), "every": every, "planners": names, "llm": settings},
-                                executor, address, workers, False, progress)
-    _finish(text, table)
+    _run("movingai", jobs, out, movingai_table,
+         {"folder": str(folder), "every": every, "planners": names, "llm": settings}, executor, address, workers,
+         progress)
 
 
 @bench_app.command("meng")
@@ -108,17 +115,14 @@ def meng_command(
     executor: Executor = "local", address: Address = None, workers: Workers = None, progress: Progress = True,
 ) -> None:
     """Maps made as Meng et al. made theirs (50x30, wall segments, blocked straight lines), from a seed."""
-    from llmastar.bench.suite_folder import run_suite
     from llmastar.bench.suites.generated import meng_jobs, pooled_table
 
     with user_errors():
         settings = _llm(llm)
         names = _planners(planners, advisor, llm)
         jobs = meng_jobs(seed, maps, names, settings, advisor)
-        text, table = run_suite("meng", jobs, out or Path("results/meng"), pooled_table,
-                                {"maps": maps, "map_seed": seed, "planners": names, "llm": settings},
-                                executor, address, workers, False, progress)
-    _finish(text, table)
+    _run("meng", jobs, out, pooled_table, {"maps": maps, "map_seed": seed, "planners": names, "llm": settings},
+         executor, address, workers, progress)
 
 
 @bench_app.command("scale")
@@ -132,7 +136,6 @@ def scale_command(
     executor: Executor = "local", address: Address = None, workers: Workers = None, progress: Progress = True,
 ) -> None:
     """The 24x24 paper maps enlarged: how search, prompt tokens and time grow with size."""
-    from llmastar.bench.suite_folder import run_suite
     from llmastar.bench.suites.generated import scale_jobs, scale_table
 
     with user_errors():
@@ -148,11 +151,8 @@ def scale_command(
             if not path.is_file() or not path.with_name(path.name + ".scen").is_file():
                 raise InputError(f"--large needs a .map file with its .scen beside it; {path} is not one.")
         jobs = scale_jobs(names, chosen, settings, advisor, large=[p.resolve() for p in large or []])
-        text, table = run_suite("scale", jobs, out or Path("results/scale"), scale_table,
-                                {"factors": chosen, "planners": names, "llm": settings,
-                                 "large": [str(p) for p in large or []]},
-                                executor, address, workers, False, progress)
-    _finish(text, table)
+    _run("scale", jobs, out, scale_table, {"factors": chosen, "planners": names, "llm": settings,
+                                           "large": [str(p) for p in large or []]}, executor, address, workers, progress)
 
 
 def _planners(text: str, advisor: str, llm: LlmChoice) -> list[str]:

@@ -6,7 +6,7 @@ from __future__ import annotations
 import functools
 import inspect
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, fields
+from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Annotated, Any, Optional
 
@@ -52,11 +52,6 @@ class LlmChoice:
         default = LlmChoice()
         return [f"--{f.name.replace('_', '-')}" for f in fields(self)
                 if getattr(self, f.name) != getattr(default, f.name) and f.name != "seed"]
-
-    def as_dict(self) -> dict[str, Any]:
-        values = asdict(self)
-        values["llm_cache"] = str(self.llm_cache) if self.llm_cache else None
-        return values
 
 
 _OPTIONS: dict[str, Any] = {

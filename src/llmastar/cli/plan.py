@@ -147,11 +147,9 @@ def _refuse_unused(entry: PlannerEntry, changed: list[str], llm: LlmChoice, advi
 
 def _interactive(problem: Problem, map_name: str, planner: str, mode: str, transcript: Path | None,
                  options: PlannerOptions, budget: Budget, echo: Callable[[str], None]) -> Result:
-    from llmastar.hitl.session import MODES, Session, SessionSettings
+    from llmastar.hitl.session import Session, SessionSettings
     from llmastar.hitl.terminal import run_terminal
 
-    if mode not in MODES:
-        raise InputError(f"--mode must be one of {', '.join(MODES)}, not '{mode}'.")
     if budget != Budget():
         raise InputError("--max-expansions and --max-seconds are not used in an interactive session; "
                          "stop it yourself with 'stop'.")

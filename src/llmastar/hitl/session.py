@@ -28,7 +28,7 @@ from llmastar.hitl.script import Script
 from llmastar.llm.spec import LlmSettings
 from llmastar.planners.advisor import Expanded, Progress, StageDone
 from llmastar.planners.steering import Decision, Proposal, StopPlanning
-from llmastar.registry import PlannerOptions, build_planner, planner_entry
+from llmastar.registry import PlannerOptions, build_planner
 from llmastar.report import result_record
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result
@@ -62,8 +62,6 @@ class Session:
                  llm_records: list[str] | None = None) -> None:
         if settings.mode not in MODES:
             raise InputError(f"unknown mode '{settings.mode}'; use one of {', '.join(MODES)}.")
-        if not planner_entry(settings.planner).steerable:
-            raise InputError(f"{settings.planner} cannot be steered by a person.")
         self.problem, self.map_name, self.settings = problem, map_name, settings
         self.events: list[dict[str, Any]] = []
         self.decisions: list[dict[str, Any]] = []
@@ -296,25 +294,13 @@ class Session:
 
     def wait(self, timeout: float, for_pending: bool = True) -> bool:
         """Wait until a proposal is pending (or the run ends); True if that happened in time."""
-        deadline = time.monotonic() + timeout
         with self._changed:
-            while not ((for_pending and self._pending is not None) or self.done):
-                left = deadline - time.monotonic()
-                if left <= 0:
-                    return False
-                self._changed.wait(left)
-        return True
+            return self._changed.wait_for(lambda: (for_pending and self._pending is not None) or self.done, timeout)
 
     def wait_for_event(self, seen: int, timeout: float) -> bool:
         """Wait until there are more than `seen` events (or the run ends); True if so in time."""
-        deadline = time.monotonic() + timeout
         with self._changed:
-            while len(self.events) <= seen and not self.done:
-                left = deadline - time.monotonic()
-                if left <= 0:
-                    return False
-                self._changed.wait(left)
-        return True
+            return self._changed.wait_for(lambda: len(self.events) > seen or self.done, timeout)
 
     def snapshot(self) -> dict[str, Any]:
         with self._lock:

@@ -37,14 +37,13 @@ from llmastar.hitl.guard import COOKIE, guard, presented_token, token_matches
 from llmastar.hitl.server_config import ServerConfig
 from llmastar.hitl.session import MODES, Session, SessionSettings
 from llmastar.hitl.session_store import SessionStore, StoreFull
-from llmastar.registry import REGISTRY
+from llmastar.registry import ADVISOR_NAMES, REGISTRY
 from llmastar.search.problem import Problem
 
 MAX_SIDE = 256
 UPLOAD_SUFFIXES = (".txt", ".map", ".yaml", ".yml", ".pgm", ".png", ".bmp")
 MAP_SUFFIXES = (".txt", ".map", ".yaml", ".yml", ".png", ".pgm", ".bmp")
 STEERABLE = tuple(name for name, entry in REGISTRY.items() if entry.steerable)
-ADVISORS = ("llm", "oracle", "person")
 REAP_EVERY_S = 5.0
 log = logging.getLogger("llmastar.web")
 
@@ -192,8 +191,8 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
             raise BadRequest(f"mode must be one of {', '.join(MODES)}.")
         if planner not in STEERABLE:
             raise BadRequest(f"the page steers {', '.join(STEERABLE)}, not '{planner[:40]}'.")
-        if advisor not in ADVISORS:
-            raise BadRequest(f"advisor must be one of {', '.join(ADVISORS)}.")
+        if advisor not in ADVISOR_NAMES:
+            raise BadRequest(f"advisor must be one of {', '.join(ADVISOR_NAMES)}.")
         if not 1 <= max_stages <= 32:
             raise BadRequest("max stages must be between 1 and 32.")
         chosen_llm = llm or next(iter(config.llms))

@@ -36,10 +36,6 @@ class Steering:
     #: Proposals the person replaced, each as "proposed -> chosen".
     edits: tuple[str, ...] = ()
 
-    @property
-    def empty(self) -> bool:
-        return not (self.guidance or self.declined or self.edits)
-
 
 @dataclass(frozen=True)
 class MoveQuestion:

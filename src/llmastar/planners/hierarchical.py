@@ -46,12 +46,12 @@ class HierarchicalLlmAStar(AdvisedPlanner):
         subgoals: list[Cell] = []
         jump_points: list[Cell] = []
         stages: list[dict] = []
-        run.extras.update(stages=0, subgoals=[], jump_points=[], stage_log=stages, adaptive_value=self.adaptive_value)
         try:
             run.status = self._stages(problem, advisor, run, budget, started, subgoals, jump_points, stages)
         finally:
             run.extras.update(stages=len(stages), subgoals=[list(c) for c in subgoals],
-                              jump_points=[list(c) for c in jump_points])
+                              jump_points=[list(c) for c in jump_points], stage_log=stages,
+                              adaptive_value=self.adaptive_value)
             if run.status is not Status.FOUND:
                 run.cost = float("inf")
 
