@@ -14,7 +14,7 @@ from llmastar.search.budget import Budget
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result, SearchStats, Status, Trace
 
-#: Expansions between clock checks when a time budget is set: under a millisecond of work at the kernel's
+#: Expansions between clock checks when a time budget is set: about a millisecond of work at the kernel's
 #: rate (2 M expansions per second on the MovingAI maps), so a budget of a few ms is honoured to about 1 ms.
 CHUNK = 2_000
 
