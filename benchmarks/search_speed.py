@@ -53,8 +53,8 @@ class Row:
             self.optimal += 1
 
 
-def llmastar_solver(grid: Grid) -> Solver:
-    planner = get_planner("astar")
+def llmastar_solver(grid: Grid, name: str = "astar") -> Solver:
+    planner = get_planner(name)
 
     def solve(s: Scenario) -> tuple[Path2, int | None]:
         result = planner.plan(Problem(grid, s.start, s.goal))
@@ -121,7 +121,9 @@ def networkx_solver(grid: Grid) -> Solver:
 
 LIBRARIES: list[tuple[str, str, Callable[[Grid], Solver], int]] = [
     # name, semantics, solver factory, at most this many queries per map (pure Python is slow)
-    ("llmastar (numba)", "octile, no corner cutting", llmastar_solver, 10**9),
+    ("llmastar astar (numba)", "octile, no corner cutting", llmastar_solver, 10**9),
+    ("llmastar jps (numba)", "octile, no corner cutting; counts jump points",
+     lambda grid: llmastar_solver(grid, "jps"), 10**9),
     ("pyastar2d (C++)", "diagonal cost 1, corners cut", pyastar2d_solver, 10**9),
     ("tcod (C)", "diagonal 1.41, libtcod corner rule", tcod_solver, 10**9),
     ("pathfinding (Python)", "octile, no corner cutting", pathfinding_solver, 4),
@@ -159,17 +161,19 @@ def render(tables: dict[str, dict[str, Row]], every: int) -> str:
              "the wall time of one library call (allocation included), mean over the queries; the pure-Python "
              "libraries ran on a spread subset. 'optimal' counts paths whose octile cost equals the scen optimum "
              "(8-connected, diagonal sqrt 2, no corner cutting): a library that cuts corners or prices diagonals "
-             "differently answers a different question.", ""]
+             "differently answers a different question. jps's expansions are jump points, so its rate is jump "
+             "points expanded per second, not comparable with A*'s cells.", ""]
     for title, rows in tables.items():
         base = statistics.mean(rows["pyastar2d (C++)"].seconds or [1])
-        lines += [f"**{title}**", "", "| library | semantics | queries | ms per query | vs pyastar2d | "
-                  "expansions per second | optimal |", "|---|---|---|---|---|---|---|"]
+        tcod = statistics.mean(rows["tcod (C)"].seconds or [1])
+        lines += [f"**{title}**", "", "| library | semantics | queries | ms per query | vs pyastar2d | vs tcod | "
+                  "expansions per second | optimal |", "|---|---|---|---|---|---|---|---|"]
         for row in rows.values():
             mean = statistics.mean(row.seconds or [0])
             total = sum(row.seconds or [0])
-            rate = f"{row.expansions / total / 1e6:.1f} M" if row.expansions else "not reported"
+            rate = f"{row.expansions / total / 1e6:.2f} M" if row.expansions else "not reported"
             lines.append(f"| {row.library} | {row.semantics} | {row.queries} | {mean * 1e3:.3f} | {mean / base:.2f}x | "
-                         f"{rate} | {row.optimal}/{row.queries} |")
+                         f"{mean / tcod:.2f}x | {rate} | {row.optimal}/{row.queries} |")
         lines.append("")
     lines.append(END)
     return "\n".join(lines)

@@ -158,6 +158,7 @@ REGISTRY: dict[str, PlannerEntry] = {entry.name: entry for entry in (
     _classical("dijkstra", frozenset()),
     _classical("wastar", frozenset({"weight"})),
     _classical("gbfs", frozenset()),
+    _classical("jps", frozenset()),
     PlannerEntry("llm-astar-step", "the paper's LLM A*: the advisor names the moves worth taking at each "
                  "expanded cell", _llm_step, ADVISOR_OPTIONS, needs_advisor=True, steerable=True),
     PlannerEntry("llm-greedy", "the paper's LLM Greedy: step to the proposed neighbour nearest the goal, no "

@@ -15,10 +15,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import LinearSegmentedColormap  # noqa: E402
+from matplotlib.artist import Artist  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 
 from llmastar.grid.core import Cell, Grid  # noqa: E402
-from llmastar.search.result import Result  # noqa: E402
+from llmastar.search.result import Result, Trace  # noqa: E402
 
 FREE = (1.0, 1.0, 1.0)
 OBSTACLE = (0.0, 0.0, 0.0)
@@ -63,13 +65,23 @@ def draw(grid: Grid, start: Cell, goal: Cell, result: Result | None = None, titl
     if len(path) > 1:
         ys, xs = zip(*path)
         ax.plot(xs, ys, color=(0.15, 0.15, 0.15), linewidth=0.8, alpha=0.6)
+    trace = result.trace if result is not None else None
+    jump_points = trace is not None and result is not None and result.extras.get("search_unit") == "jump points"
+    if jump_points and trace is not None:
+        _mark_jump_points(ax, trace, grid)
+        if len(path) > 1:
+            ax.plot(xs, ys, color=PATH_CMAP(0.5), linewidth=1.2, zorder=4)  # above the markers
     ax.set_xlabel("column j")
     ax.set_ylabel("row i")
     if title:
         ax.set_title(title, fontsize=9)
-    handles = [Patch(color=START, label="start"), Patch(color=GOAL, label="goal"),
+    handles: list[Artist] = [Patch(color=START, label="start"), Patch(color=GOAL, label="goal"),
                Patch(facecolor=FREE, edgecolor="0.6", label="free"), Patch(color=OBSTACLE, label="obstacle")]
-    if result is not None and result.trace is not None:
+    if jump_points:
+        handles += [Line2D([], [], color=CLOSED, marker="x", linestyle="", label="jump point (expanded)"),
+                    Line2D([], [], color=OPEN, marker="o", markeredgecolor=CLOSED, linestyle="",
+                           label="jump point (open)")]
+    elif result is not None and result.trace is not None:
         handles += [Patch(color=CLOSED, label="searched (closed)"), Patch(color=OPEN, label="searched (open)")]
     if path:
         handles.append(Patch(color=PATH_CMAP(0.5), label="path (blue to red)"))
@@ -78,14 +90,25 @@ def draw(grid: Grid, start: Cell, goal: Cell, result: Result | None = None, titl
     return fig
 
 
+def _mark_jump_points(ax: plt.Axes, trace: Trace, grid: Grid) -> None:
+    """Jump points are a few cells scattered over the map: drawn as markers sized to stay visible."""
+    size = min(20.0, max(1.0, 600.0 / max(grid.shape)))
+    closed = np.argwhere(trace.closed_mask)
+    opened = np.argwhere(trace.open_mask)
+    ax.scatter(closed[:, 1], closed[:, 0], s=size, marker="x", color=CLOSED, linewidths=0.8, zorder=3)
+    ax.scatter(opened[:, 1], opened[:, 0], s=size, marker="o", facecolor=OPEN, edgecolor=CLOSED, linewidths=0.5,
+               zorder=3)
+
+
 def figure_title(label: str, map_name: str, result: Result, start: Cell, goal: Cell) -> str:
     """The title every figure carries: who planned (the advisor named, so the oracle is never taken for
     an LLM), where, and the paper's metrics."""
     from llmastar import metrics
 
     advisor = f" [{result.extras['advisor']}]" if result.extras.get("advisor") else ""
+    unit = f" {result.extras['search_unit']}" if result.extras.get("search_unit") else ""
     return (f"{label}{advisor} on {map_name}: {metrics.path_length(result.path)} cells, "
-            f"MDT {metrics.mdt(result.path, start, goal)}, search complexity {metrics.search_complexity(result)}")
+            f"MDT {metrics.mdt(result.path, start, goal)}, search complexity {metrics.search_complexity(result)}{unit}")
 
 
 def save_figure(fig: plt.Figure, path: Path) -> None:

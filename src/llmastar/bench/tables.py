@@ -91,3 +91,11 @@ def size_table(rows: Sequence[Row], maps: Sequence[str], labels: Sequence[str] |
         cells = [" / ".join(f"{v:g}" for v in values[key]) if key in values else "" for key, _, _ in columns]
         lines.append(f"| paper: {column} | | " + " | ".join(cells) + " |")
     return "\n".join(lines)
+
+
+def jump_point_note(rows: list[dict]) -> list[str]:
+    """jps counts jump points, not cells: said under any table that has it, never left to be misread."""
+    if not any(r["planner"] == "jps" for r in rows):
+        return []
+    return ["", "jps's search complexity counts jump points (open + closed), not cells; the cells it passes over "
+                "while jumping are in each row's extras as `cells_scanned`."]

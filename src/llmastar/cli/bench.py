@@ -88,7 +88,7 @@ def paper_command(
 def movingai_command(
     llm: LlmChoice,
     folder: Annotated[Path, typer.Argument(help="A folder of MovingAI .map files and their .scen files.")],
-    out: Out = None, planners: Planners = "astar,wastar,gbfs",
+    out: Out = None, planners: Planners = "astar,jps,wastar,gbfs",
     every: Annotated[int, typer.Option(min=1, help="Use every Nth scen line.")] = 10,
     advisor: Advisor = "llm",
     executor: Executor = "local", address: Address = None, workers: Workers = None, progress: Progress = True,
@@ -128,7 +128,7 @@ def meng_command(
 @bench_app.command("scale")
 @bench_llm_options
 def scale_command(
-    llm: LlmChoice, out: Out = None, planners: Planners = "astar,wastar,gbfs,llm-waypoints",
+    llm: LlmChoice, out: Out = None, planners: Planners = "astar,jps,wastar,gbfs,llm-waypoints",
     factors: Annotated[str, typer.Option(help="Comma-separated enlargement factors.")] = "2,4,6,8,10",
     large: Annotated[Optional[list[Path]], typer.Option(help="A 512x512 MovingAI .map (its .scen beside it) to "
                                                              "add; repeat for more.")] = None,

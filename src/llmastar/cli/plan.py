@@ -187,9 +187,12 @@ def _print_summary(record: dict) -> None:
     if entry is not None and entry.walker:
         searched = f"{record['search_complexity']} cells accessed"
     else:
-        searched = f"{record['search_complexity']} (open {record['open_size']} + closed {record['closed_size']})"
-    typer.echo(f"  search complexity {searched}, {record['expanded']} expanded, {record['search_s'] * 1e3:.3f} ms "
-               "search")
+        unit = f" {record['search_unit']}" if "search_unit" in record else ""
+        searched = (f"{record['search_complexity']}{unit} (open {record['open_size']} + closed "
+                    f"{record['closed_size']})")
+    scanned = f", {record['cells_scanned']} cells scanned while jumping" if "cells_scanned" in record else ""
+    typer.echo(f"  search complexity {searched}, {record['expanded']} expanded{scanned}, "
+               f"{record['search_s'] * 1e3:.3f} ms search")
     if "advisor" in record:
         typer.echo(f"  advisor {record['advisor']}: {record['llm_calls']} calls, {record['prompt_tokens']} prompt + "
                    f"{record['completion_tokens']} completion tokens, {record['llm_seconds']:.2f} s, "

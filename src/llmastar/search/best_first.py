@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -31,7 +32,7 @@ class Ranking:
 _local = threading.local()
 
 
-def _workspace(n_cells: int) -> kernel.Workspace:
+def workspace(n_cells: int) -> kernel.Workspace:
     """One workspace per thread and map size, so repeated queries allocate nothing."""
     cache: dict[int, kernel.Workspace] = getattr(_local, "workspaces", None) or {}
     _local.workspaces = cache
@@ -66,15 +67,15 @@ def _warm_up() -> None:
 
 def run_best_first(name: str, problem: Problem, ranking: Ranking, budget: Budget = Budget(),
                    trace: bool = False) -> Result:
+    _warm_up()  # once per process, before the clock: loading machine code is not the query's time
     wall_start = time.perf_counter()
     invalid = problem.invalid_status()
     if invalid is not None:
         return Result(name, invalid, stats=SearchStats(wall_s=time.perf_counter() - wall_start))
-    _warm_up()
     grid, motion = problem.grid, problem.motion
     free = _free_bytes(grid)
     width = grid.width
-    ws = _workspace(grid.height * width)
+    ws = workspace(grid.height * width)
     start = problem.start[0] * width + problem.start[1]
     goal = problem.goal[0] * width + problem.goal[1]
     moves = motion.moves_array()
@@ -84,25 +85,13 @@ def run_best_first(name: str, problem: Problem, ranking: Ranking, budget: Budget
     search_start = time.perf_counter()
     kernel.start_search(start, goal, width, h_code, ranking.h_weight, ranking.seed,
                         ws.g, ws.parent, ws.state, ws.touched, ws.heap, counters)
-    expansion_cap = budget.max_expansions if budget.max_expansions is not None else ws.n_cells + 1
-    deadline = None if budget.max_seconds is None else search_start + budget.max_seconds
-    while True:
-        if deadline is not None and time.perf_counter() >= deadline:
-            status = Status.BUDGET_SECONDS  # checked before any work too, so a budget of 0 s is honoured
-            break
-        limit = expansion_cap if deadline is None else min(expansion_cap, int(counters[kernel.EXPANDED]) + CHUNK)
-        code = kernel.advance(free, start, goal, moves, motion.corner_cutting, motion.diagonal_cost, h_code,
+
+    def advance(limit: int) -> int:
+        return kernel.advance(free, start, goal, moves, motion.corner_cutting, motion.diagonal_cost, h_code,
                               ranking.g_weight, ranking.h_weight, ranking.seed, limit, ws.g, ws.parent,
                               ws.state, ws.order, ws.touched, ws.heap, ws.stack, counters, ws.current_f)
-        if code == kernel.FOUND:
-            status = Status.FOUND
-            break
-        if code == kernel.EXHAUSTED:
-            status = Status.NO_PATH
-            break
-        if counters[kernel.EXPANDED] >= expansion_cap:
-            status = Status.BUDGET_EXPANSIONS
-            break
+
+    status = drive(advance, counters, budget, ws.n_cells + 1, search_start)
     search_s = time.perf_counter() - search_start
 
     path: tuple[tuple[int, int], ...] = ()
@@ -113,13 +102,32 @@ def run_best_first(name: str, problem: Problem, ranking: Ranking, budget: Budget
         cost = float(ws.g[goal])
     expanded = int(counters[kernel.EXPANDED])
     touched = int(counters[kernel.TOUCHED])
-    search_trace = _trace(ws, grid, expanded, touched) if trace else None
+    found_trace = search_trace(ws, grid, expanded, touched) if trace else None
     stats = SearchStats(expanded=expanded, open_size=touched - expanded, closed_size=expanded,
                         search_s=search_s, wall_s=time.perf_counter() - wall_start)
-    return Result(name, status, path, cost, stats, search_trace)
+    return Result(name, status, path, cost, stats, found_trace)
 
 
-def _trace(ws: kernel.Workspace, grid: Grid, expanded: int, touched: int) -> Trace:
+def drive(advance: Callable[[int], int], counters: np.ndarray, budget: Budget, most: int,
+          search_start: float) -> Status:
+    """Call a resumable kernel's `advance(expansion_limit)` until it ends or the budget runs out; a time
+    budget is checked every CHUNK expansions, and before any work, so a budget of 0 s is honoured."""
+    expansion_cap = budget.max_expansions if budget.max_expansions is not None else most
+    deadline = None if budget.max_seconds is None else search_start + budget.max_seconds
+    while True:
+        if deadline is not None and time.perf_counter() >= deadline:
+            return Status.BUDGET_SECONDS
+        limit = expansion_cap if deadline is None else min(expansion_cap, int(counters[kernel.EXPANDED]) + CHUNK)
+        code = advance(limit)
+        if code == kernel.FOUND:
+            return Status.FOUND
+        if code == kernel.EXHAUSTED:
+            return Status.NO_PATH
+        if counters[kernel.EXPANDED] >= expansion_cap:
+            return Status.BUDGET_EXPANSIONS
+
+
+def search_trace(ws: kernel.Workspace, grid: Grid, expanded: int, touched: int) -> Trace:
     width = grid.width
     order = ws.order[:expanded].copy()
     closed_mask = np.zeros(grid.height * width, dtype=bool)

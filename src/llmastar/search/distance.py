@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from llmastar.search import kernel
-from llmastar.search.best_first import _free_bytes, _workspace
+from llmastar.search.best_first import _free_bytes, workspace
 from llmastar.search.problem import Problem
 
 #: A goal index no cell has, so the search runs until every reachable cell is closed.
@@ -22,7 +22,7 @@ def cost_to_goal(problem: Problem) -> np.ndarray:
     if not grid.is_free(problem.goal):
         return np.full(grid.shape, np.inf)
     width = grid.width
-    ws = _workspace(grid.height * width)
+    ws = workspace(grid.height * width)
     source = problem.goal[0] * width + problem.goal[1]
     kernel.start_search(source, _NOWHERE, width, motion.heuristic_code, 0.0, False,
                         ws.g, ws.parent, ws.state, ws.touched, ws.heap, ws.counters)

@@ -23,7 +23,9 @@ UNSEEN, OPEN, CLOSED = 0, 1, 2
 RUNNING, FOUND, EXHAUSTED = 0, 1, 2
 # counters[...] slots
 HEAP_SIZE, EXPANDED, PUSHES, TOUCHED, STACK_SIZE = 0, 1, 2, 3, 4
-N_COUNTERS = 5
+#: Cells passed over while jumping (jump point search only).
+SCANNED = 5
+N_COUNTERS = 6
 
 SQRT2 = np.sqrt(2.0)
 #: Keys this close to the current f count as equal: sums of sqrt(2) steps differ from the heuristic
@@ -61,50 +63,58 @@ def _heuristic(i: int, j: int, gi: int, gj: int, h_code: int) -> float:
 
 
 @njit(cache=True, nogil=True, inline="always")
-def _less(heap: np.ndarray, a: int, b: int) -> bool:
-    return heap[a, 0] < heap[b, 0] or (heap[a, 0] == heap[b, 0] and heap[a, 1] < heap[b, 1])
+def _before(key_a: float, tie_a: float, key_b: float, tie_b: float) -> bool:
+    return key_a < key_b or (key_a == key_b and tie_a < tie_b)
 
 
 @njit(cache=True, nogil=True, inline="always")
-def _swap(heap: np.ndarray, a: int, b: int) -> None:
-    for k in range(3):
-        tmp = heap[a, k]
-        heap[a, k] = heap[b, k]
-        heap[b, k] = tmp
+def _move_row(heap: np.ndarray, to: int, source: int) -> None:
+    heap[to, 0] = heap[source, 0]
+    heap[to, 1] = heap[source, 1]
+    heap[to, 2] = heap[source, 2]
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def _push(heap, size, key, tie, cell) -> int:
-    """Insert an entry into a heap of `size` entries; returns the new size."""
+    """Insert an entry into a heap of `size` entries; returns the new size. Parents move down into a hole
+    and the entry is written once: the same final layout as swapping, a third of the writes."""
     pos = size
+    while pos > 0:
+        up = (pos - 1) >> 1
+        if not _before(key, tie, heap[up, 0], heap[up, 1]):
+            break
+        _move_row(heap, pos, up)
+        pos = up
     heap[pos, 0] = key
     heap[pos, 1] = tie
     heap[pos, 2] = cell
-    while pos > 0:
-        up = (pos - 1) >> 1
-        if not _less(heap, pos, up):
-            break
-        _swap(heap, pos, up)
-        pos = up
     return size + 1
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, inline="always")
 def _pop(heap, size) -> int:
-    """Move the smallest entry to row `size - 1` (the caller reads it there) and restore the heap."""
+    """Move the smallest entry to row `size - 1` (the caller reads it there) and restore the heap, sifting
+    the last entry down through a hole (the same layout as the swapping version)."""
     last = size - 1
-    _swap(heap, 0, last)
+    top_key, top_tie, top_cell = heap[0, 0], heap[0, 1], heap[0, 2]
+    key, tie, cell = heap[last, 0], heap[last, 1], heap[last, 2]
     pos = 0
     while True:
         child = 2 * pos + 1
         if child >= last:
             break
-        if child + 1 < last and _less(heap, child + 1, child):
+        if child + 1 < last and _before(heap[child + 1, 0], heap[child + 1, 1], heap[child, 0], heap[child, 1]):
             child += 1
-        if not _less(heap, child, pos):
+        if not _before(heap[child, 0], heap[child, 1], key, tie):
             break
-        _swap(heap, pos, child)
+        _move_row(heap, pos, child)
         pos = child
+    heap[pos, 0] = key
+    heap[pos, 1] = tie
+    heap[pos, 2] = cell
+    heap[last, 0] = top_key
+    heap[last, 1] = top_tie
+    heap[last, 2] = top_cell
     return last
 
 
@@ -129,7 +139,7 @@ def start_search(start, goal, width, h_code, h_weight, seed_ranking, g, parent, 
     counters[PUSHES] = 1
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, _nrt=False)  # type: ignore[call-overload]  # no reference counting: it allocates nothing
 def advance(free, start, goal, moves, corner_cutting, diag_cost, h_code, g_weight, h_weight, seed_ranking,
             expansion_limit, g, parent, state, order, touched, heap, stack, counters, current_f) -> int:
     """Expand cells until the goal is closed, the open list is empty or `expansion_limit` is reached.

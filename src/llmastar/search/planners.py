@@ -50,11 +50,18 @@ def _wastar(weight: float = 2.0, **_: object) -> Planner:
     return BestFirstPlanner("wastar", Ranking(h_weight=weight))
 
 
+def _jps() -> Planner:
+    from llmastar.search.jps import JumpPointSearch
+
+    return JumpPointSearch()
+
+
 CLASSICAL: dict[str, PlannerFactory] = {
     "astar": _astar,
     "dijkstra": lambda **_: BestFirstPlanner("dijkstra", Ranking(h_weight=0.0)),
     "wastar": _wastar,
     "gbfs": lambda **_: BestFirstPlanner("gbfs", Ranking(g_weight=0.0)),
+    "jps": lambda **_: _jps(),
 }
 
 PLANNER_HELP: dict[str, str] = {
@@ -62,6 +69,8 @@ PLANNER_HELP: dict[str, str] = {
     "dijkstra": "uniform-cost search (A* with a zero heuristic)",
     "wastar": "weighted A* (g + w*h), at most w times the optimal cost; --weight, default 2",
     "gbfs": "greedy best-first search (h only); fast, not optimal",
+    "jps": "jump point search: A*'s optimal paths, expanding only jump points (8-connected, octile, no corner "
+           "cutting)",
 }
 
 

@@ -7,7 +7,7 @@ from pathlib import Path
 
 from llmastar.bench.jobs import Job
 from llmastar.bench.meng_maps import meng_map
-from llmastar.bench.tables import size_table
+from llmastar.bench.tables import jump_point_note, size_table
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.movingai import load_scen
 
@@ -62,4 +62,4 @@ def scale_table(rows: list[dict]) -> str:
                      f"{' / '.join(Path(m.removeprefix('file:')).name for m in large)}\n")
         parts.append(size_table(rows, large))
         parts.append("")
-    return "\n".join(parts)
+    return "\n".join(parts + jump_point_note(rows))

@@ -6,7 +6,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from llmastar.bench.jobs import Job
-from llmastar.bench.tables import is_found, number
+from llmastar.bench.tables import is_found, jump_point_note, number
 from llmastar.errors import InputError
 from llmastar.grid.movingai import load_scen
 
@@ -17,12 +17,15 @@ def movingai_jobs(folder: Path, planners: Sequence[str], every: int, llm: dict, 
         raise InputError(f"{folder} has no .scen files.")
     jobs = []
     for scen_path in scens:
-        map_path = folder / Path(scen_path.name).with_suffix("").name
-        if not map_path.exists():
-            map_path = scen_path.with_suffix(".map")
-        if not map_path.exists():
+        scenarios = load_scen(scen_path)
+        # The map a scen names in its lines, beside it (maze-128-128-2-random-1.scen names maze-128-128-2.map).
+        named = {scenario.map_name for scenario in scenarios}
+        candidates = [folder / Path(name).name for name in sorted(named)] + [
+            folder / Path(scen_path.name).with_suffix("").name, scen_path.with_suffix(".map")]
+        map_path = next((path for path in candidates if path.is_file()), None)
+        if map_path is None:
             continue
-        for index, scenario in enumerate(load_scen(scen_path)):
+        for index, scenario in enumerate(scenarios):
             if index % every:
                 continue
             for planner in planners:
@@ -54,4 +57,5 @@ def movingai_table(rows: list[dict]) -> str:
 
         lines.append(f"| {map_name} | {label} | {len(members)} | {len(found)} | {mean(ratios, 4)} | {mean(relative)} "
                      f"| {mean(ms, 2)} |")
-    return "\n".join(lines)
+    return "\n".join(lines + jump_point_note(rows))
+
