@@ -66,7 +66,8 @@ class PlannerEntry:
     seeded: bool = False
 
 
-ADVISOR_OPTIONS = frozenset({"advisor", "llm", "obstacle_style", "history", "person"})
+#: `seed` seeds the LLM's sampling and the noisy oracle's draws.
+ADVISOR_OPTIONS = frozenset({"advisor", "llm", "obstacle_style", "history", "person", "seed"})
 
 
 def advisor_factory(options: PlannerOptions) -> AdvisorFactory:
@@ -96,10 +97,15 @@ def _inner_factory(options: PlannerOptions) -> AdvisorFactory | None:
         from llmastar.planners.oracle import OracleAdvisor
 
         return OracleAdvisor
+    if chosen.startswith("noisy-oracle:"):
+        from llmastar.planners.noisy_oracle import NoisyOracleAdvisor, parse_accuracy
+
+        accuracy = parse_accuracy(chosen)
+        return lambda problem: NoisyOracleAdvisor(problem, accuracy, options.seed)
     settings = options.llm if chosen == "llm" else dataclasses.replace(options.llm, spec=chosen)
     if chosen not in ADVISOR_NAMES and not chosen.startswith(("embedded", "gguf:", "openai:")):
-        raise InputError(f"unknown advisor '{chosen}'; use {', '.join(ADVISOR_NAMES)} or an LLM spec "
-                         "(embedded, gguf:PATH, openai:MODEL).")
+        raise InputError(f"unknown advisor '{chosen}'; use {', '.join(ADVISOR_NAMES)}, noisy-oracle:P or an LLM "
+                         "spec (embedded, gguf:PATH, openai:MODEL).")
     from llmastar.llm.obstacles import choose_style
     from llmastar.llm.spec import build_backend, build_client
     from llmastar.planners.llm_advisor import LlmAdvisor

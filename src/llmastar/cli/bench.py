@@ -24,7 +24,9 @@ Address = Annotated[Optional[str], typer.Option(help="Ray cluster address (defau
 Workers = Annotated[Optional[int], typer.Option(min=1, help="Local processes (default: 1 with the embedded "
                                                             "LLM, else one per core).")]
 Planners = Annotated[str, typer.Option(help="Comma-separated planner names.")]
-Advisor = Annotated[str, typer.Option(help="For llm-* planners: 'llm' or 'oracle' (the upper bound).")]
+Advisor = Annotated[str, typer.Option(help="For llm-* planners: 'llm', 'oracle' (the upper bound) or "
+                                            "'noisy-oracle:P' (the oracle's answer with probability P, else random; "
+                                            "seeded by the run index).")]
 #: Benchmarks have no --seed: the seed of each job is its run's index (0, 1, ...), in results.csv.
 bench_llm_options = llm_options(with_seed=False)
 Progress = Annotated[bool, typer.Option(help="Show a progress bar.")]
@@ -157,17 +159,21 @@ def scale_command(
 
 def _planners(text: str, advisor: str, llm: LlmChoice) -> list[str]:
     """The planners named, refusing the advisor and LLM options when nothing would use them."""
+    from llmastar.planners.noisy_oracle import PREFIX as NOISY_PREFIX
+    from llmastar.planners.noisy_oracle import parse_accuracy
     from llmastar.registry import planner_entry
 
     names = [n.strip() for n in text.split(",") if n.strip()]
     advised = [name for name in names if planner_entry(name).needs_advisor]
-    if advisor not in ("llm", "oracle"):
-        raise InputError(f"--advisor must be 'llm' or 'oracle' in a benchmark, not '{advisor}'.")
+    if advisor.startswith(NOISY_PREFIX):
+        parse_accuracy(advisor)
+    elif advisor not in ("llm", "oracle"):
+        raise InputError(f"--advisor must be 'llm', 'oracle' or 'noisy-oracle:P' in a benchmark, not '{advisor}'.")
     if not advised and (advisor != "llm" or llm.changed()):
         flag = "--advisor" if advisor != "llm" else llm.changed()[0]
         raise InputError(f"{flag} has no effect: none of {', '.join(names)} asks an advisor.")
-    if advisor == "oracle" and llm.changed():
-        raise InputError(f"{llm.changed()[0]} has no effect with --advisor oracle: no LLM is asked.")
+    if advisor != "llm" and llm.changed():
+        raise InputError(f"{llm.changed()[0]} has no effect with --advisor {advisor}: no LLM is asked.")
     return names
 
 

@@ -26,7 +26,8 @@ from llmastar.search.result import Result
 FIGURE_SUFFIXES = (".png", ".svg", ".pdf")
 RANKING_HELP = "For astar: 'textbook' or 'seed' (the authors' ranking; turns --corner-cutting on, as their code had)."
 ADVISOR_HELP = ("For llm-* planners: 'llm', 'oracle' (answers from the true optimal path: an upper bound, not an "
-                "LLM), or 'person' (with --interactive: you answer every question).")
+                "LLM), 'noisy-oracle:P' (the oracle's answer with probability P, else a random one; seeded by "
+                "--seed), or 'person' (with --interactive: you answer every question).")
 DEFAULT_PPO_EPISODES = 2000
 
 
@@ -130,9 +131,10 @@ def _refuse_unused(entry: PlannerEntry, changed: list[str], llm: LlmChoice, advi
             flag = "--no-adaptive-value" if option == "adaptive_value" else f"--{option.replace('_', '-')}"
             raise InputError(f"{flag} has no effect on {entry.name}; it is for {_users(option)}.")
     llm_flags = llm.changed()
-    if llm.seed != 0 and not (entry.seeded or (entry.needs_advisor and advisor == "llm")):
-        raise InputError(f"--seed has no effect on {entry.name} with this advisor; it seeds the LLM's sampling "
-                         "and the seeded planners (llm-astar, ppo).")
+    seeded_advice = advisor == "llm" or advisor.startswith("noisy-oracle:")
+    if llm.seed != 0 and not (entry.seeded or (entry.needs_advisor and seeded_advice)):
+        raise InputError(f"--seed has no effect on {entry.name} with this advisor; it seeds the LLM's sampling, "
+                         "the noisy oracle and the seeded planners (llm-astar, ppo).")
     if llm_flags and ("llm" not in entry.options or advisor != "llm"):
         reason = f"{entry.name} asks no LLM" if "llm" not in entry.options else f"the advisor is '{advisor}'"
         raise InputError(f"{llm_flags[0]} has no effect here: {reason}.")

@@ -6,6 +6,8 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
+import numpy as np
+
 from llmastar.grid.core import Cell
 from llmastar.planners.advisor import (MoveQuestion, QuietAdvisor, Region, RewardQuestion, SubgoalQuestion,
                                        WaypointQuestion)
@@ -24,6 +26,11 @@ class OracleAdvisor(QuietAdvisor):
     def __init__(self, problem: Problem) -> None:
         self.problem = problem
         self._dist = cost_to_goal(problem)
+
+    @property
+    def distances(self) -> np.ndarray:
+        """Every cell's optimal cost to the goal (inf where the goal cannot be reached)."""
+        return self._dist
 
     def _optimal_moves(self, cell: Cell) -> list[Cell]:
         grid, motion = self.problem.grid, self.problem.motion

@@ -1,0 +1,89 @@
+"""The noisy oracle: the oracle's answer with probability P, otherwise a random answer of the same kind.
+
+It stands in for an LLM of known accuracy, so a user can see how accurate an adviser must be before an
+advised planner beats plain A*: at P = 1 it is the oracle, at P = 0 a seeded random adviser. Each question
+draws from one generator seeded by `seed`, so a run is repeatable question by question.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+from llmastar.errors import InputError
+from llmastar.grid.core import Cell
+from llmastar.planners.advisor import (MoveQuestion, QuietAdvisor, Region, RewardQuestion, SubgoalQuestion,
+                                       WaypointQuestion)
+from llmastar.planners.oracle import OracleAdvisor
+from llmastar.search.problem import Problem
+
+PREFIX = "noisy-oracle:"
+#: Random waypoints given when the oracle's own answer is not asked for its length.
+MAX_WAYPOINTS = 8
+
+
+def parse_accuracy(spec: str) -> float:
+    """P from 'noisy-oracle:P', refused in one sentence unless it is a number from 0 to 1."""
+    text = spec.removeprefix(PREFIX)
+    try:
+        accuracy = float(text)
+    except ValueError:
+        accuracy = math.nan
+    if not 0.0 <= accuracy <= 1.0:
+        raise InputError(f"the noisy oracle's accuracy must be a number from 0 to 1 ('noisy-oracle:0.75'), "
+                         f"not '{text}'.")
+    return accuracy
+
+
+def noisy_label(accuracy: float) -> str:
+    return f"noisy oracle P={accuracy:g} (the oracle's answer with probability {accuracy:g}, else random; not an LLM)"
+
+
+class NoisyOracleAdvisor(QuietAdvisor):
+    def __init__(self, problem: Problem, accuracy: float, seed: int = 0) -> None:
+        self.problem = problem
+        self.accuracy = accuracy
+        self.label = noisy_label(accuracy)
+        self._oracle = OracleAdvisor(problem)
+        self._rng = np.random.default_rng(seed)
+        # The cells from which the goal can be reached: where a random sub-goal or waypoint may lie.
+        self._reachable = np.argwhere(np.isfinite(self._oracle.distances))
+
+    def _truthful(self) -> bool:
+        return bool(self._rng.random() < self.accuracy)
+
+    def _random_cells(self, count: int) -> list[Cell]:
+        if len(self._reachable) == 0:
+            return []
+        picks = self._rng.integers(len(self._reachable), size=count)
+        return [(int(self._reachable[k][0]), int(self._reachable[k][1])) for k in picks]
+
+    def moves(self, question: MoveQuestion) -> Sequence[Cell] | None:
+        if self._truthful():
+            return self._oracle.moves(question)
+        if not question.valid:
+            return []
+        size = int(self._rng.integers(1, len(question.valid) + 1))
+        chosen = self._rng.choice(len(question.valid), size=size, replace=False)
+        return [question.valid[k] for k in sorted(chosen)]
+
+    def subgoal(self, question: SubgoalQuestion) -> Cell | None:
+        if self._truthful():
+            return self._oracle.subgoal(question)
+        cells = self._random_cells(1)
+        return cells[0] if cells else None
+
+    def waypoints(self, question: WaypointQuestion) -> Sequence[Cell] | None:
+        if self._truthful():
+            return self._oracle.waypoints(question)
+        return self._random_cells(int(self._rng.integers(1, MAX_WAYPOINTS + 1)))
+
+    def reward_layout(self, question: RewardQuestion) -> Sequence[Region] | None:
+        if self._truthful():
+            return self._oracle.reward_layout(question)
+        height, width = self.problem.grid.shape
+        rows = sorted(int(r) for r in self._rng.integers(height, size=2))
+        cols = sorted(int(c) for c in self._rng.integers(width, size=2))
+        return [Region(rows[0], cols[0], rows[1], cols[1], float(self._rng.choice([-1.0, 1.0])))]
