@@ -14,8 +14,14 @@ import numpy as np
 
 from llmastar.errors import InputError
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import (MoveQuestion, QuietAdvisor, Region, RewardQuestion, SubgoalQuestion,
-                                       WaypointQuestion)
+from llmastar.planners.advisor import (
+    MoveQuestion,
+    QuietAdvisor,
+    Region,
+    RewardQuestion,
+    SubgoalQuestion,
+    WaypointQuestion,
+)
 from llmastar.planners.oracle import OracleAdvisor
 from llmastar.search.problem import Problem
 
