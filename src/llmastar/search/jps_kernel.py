@@ -7,8 +7,8 @@ Pruning rules for that motion model (the no-corner-cutting variant):
 - after a straight step the natural successor is straight on; a side cell s is forced when it is free and
   the cell behind it (beside the predecessor) is blocked, and then so is the diagonal (s, ahead);
 - a straight jump stops at a cell with a forced side cell, at the goal, or before an obstacle (nothing);
-- a diagonal jump stops at the goal or at a cell from which a straight jump along either of its two
-  components finds something.
+- a diagonal jump stops at the goal or at an obstacle; at each cell on the way it makes the straight jumps
+  along its two components, and the jump points they find are queued directly (see `advance`).
 
 Straight jumps are the block-based formulation (Harabor and Grastien, ICAPS 2014): the grid is bit-packed
 four times (rows, mirrored rows, columns, mirrored columns, so every direction scans towards higher bit
