@@ -62,15 +62,16 @@ def draw(grid: Grid, start: Cell, goal: Cell, result: Result | None = None, titl
         ax.set_yticks(np.arange(-0.5, grid.height, 1), minor=True)
         ax.grid(which="minor", color=(0.75, 0.75, 0.75), linewidth=0.4)
         ax.tick_params(which="minor", length=0)
-    if len(path) > 1:
-        ys, xs = zip(*path)
-        ax.plot(xs, ys, color=(0.15, 0.15, 0.15), linewidth=0.8, alpha=0.6)
     trace = result.trace if result is not None else None
     jump_points = trace is not None and result is not None and result.extras.get("search_unit") == "jump points"
     if jump_points and trace is not None:
         _mark_jump_points(ax, trace, grid)
-        if len(path) > 1:
-            ax.plot(xs, ys, color=PATH_CMAP(0.5), linewidth=1.2, zorder=4)  # above the markers
+    if len(path) > 1:
+        ys, xs = zip(*path)
+        if jump_points:  # a bolder line, above the markers
+            ax.plot(xs, ys, color=PATH_CMAP(0.5), linewidth=1.2, zorder=4)
+        else:
+            ax.plot(xs, ys, color=(0.15, 0.15, 0.15), linewidth=0.8, alpha=0.6)
     ax.set_xlabel("column j")
     ax.set_ylabel("row i")
     if title:

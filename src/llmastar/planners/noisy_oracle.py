@@ -26,7 +26,7 @@ from llmastar.planners.oracle import OracleAdvisor
 from llmastar.search.problem import Problem
 
 PREFIX = "noisy-oracle:"
-#: Random waypoints given when the oracle's own answer is not asked for its length.
+#: At most this many random waypoints, as many as the oracle gives at most.
 MAX_WAYPOINTS = 8
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import threading
 import time
 from collections.abc import Callable
+from typing import Any
 from dataclasses import dataclass
 
 import numpy as np
@@ -93,19 +94,25 @@ def run_best_first(name: str, problem: Problem, ranking: Ranking, budget: Budget
 
     status = drive(advance, counters, budget, ws.n_cells + 1, search_start)
     search_s = time.perf_counter() - search_start
+    flat = kernel.trace_path(ws.parent, start, goal) if status is Status.FOUND else None
+    return workspace_result(name, status, ws, grid, goal, flat, search_s, wall_start, trace)
 
+
+def workspace_result(name: str, status: Status, ws: kernel.Workspace, grid: Grid, goal: int, flat: np.ndarray | None,
+                     search_s: float, wall_start: float, trace: bool, extras: dict[str, Any] | None = None) -> Result:
+    """The Result of a kernel search left in `ws`: `flat` is the path as flat indices (None if not found)."""
+    width = grid.width
     path: tuple[tuple[int, int], ...] = ()
     cost = float("inf")
-    if status is Status.FOUND:
-        flat = kernel.trace_path(ws.parent, start, goal)
+    if flat is not None:
         path = tuple(zip((flat // width).tolist(), (flat % width).tolist()))
         cost = float(ws.g[goal])
-    expanded = int(counters[kernel.EXPANDED])
-    touched = int(counters[kernel.TOUCHED])
+    expanded = int(ws.counters[kernel.EXPANDED])
+    touched = int(ws.counters[kernel.TOUCHED])
     found_trace = search_trace(ws, grid, expanded, touched) if trace else None
     stats = SearchStats(expanded=expanded, open_size=touched - expanded, closed_size=expanded,
                         search_s=search_s, wall_s=time.perf_counter() - wall_start)
-    return Result(name, status, path, cost, stats, found_trace)
+    return Result(name, status, path, cost, stats, found_trace, extras or {})
 
 
 def drive(advance: Callable[[int], int], counters: np.ndarray, budget: Budget, most: int,

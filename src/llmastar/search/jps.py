@@ -18,7 +18,7 @@ import numpy as np
 from llmastar.errors import InputError
 from llmastar.grid.core import Grid
 from llmastar.search import jps_kernel, kernel
-from llmastar.search.best_first import drive, search_trace, workspace
+from llmastar.search.best_first import drive, workspace, workspace_result
 from llmastar.search.budget import Budget
 from llmastar.search.motion import MotionModel
 from llmastar.search.problem import Problem
@@ -66,7 +66,8 @@ class JumpPointSearch:
 
         directions = np.empty((8, 2), dtype=np.int64)
         search_start = time.perf_counter()
-        jps_kernel.start_search(start, goal, width, ws.g, ws.parent, ws.state, ws.touched, ws.heap, counters)
+        kernel.start_search(start, goal, width, jps_kernel.OCTILE, 1.0, False, ws.g, ws.parent, ws.state, ws.touched,
+                            ws.heap, counters)
 
         def advance(limit: int) -> int:
             return jps_kernel.advance(grid.height, width, bits.padded, bits.rows, bits.rows_mirrored, bits.cols,
@@ -75,20 +76,9 @@ class JumpPointSearch:
 
         status = drive(advance, counters, budget, ws.n_cells + 1, search_start)
         search_s = time.perf_counter() - search_start
-
-        path: tuple[tuple[int, int], ...] = ()
-        cost = float("inf")
-        if status is Status.FOUND:
-            flat = jps_kernel.trace_path(ws.parent, start, goal, width)
-            path = tuple(zip((flat // width).tolist(), (flat % width).tolist()))
-            cost = float(ws.g[goal])
-        expanded = int(counters[kernel.EXPANDED])
-        touched = int(counters[kernel.TOUCHED])
-        found_trace = search_trace(ws, grid, expanded, touched) if trace else None
-        stats = SearchStats(expanded=expanded, open_size=touched - expanded, closed_size=expanded,
-                            search_s=search_s, wall_s=time.perf_counter() - wall_start)
-        extras: dict[str, object] = {"search_unit": "jump points", "cells_scanned": int(counters[kernel.SCANNED])}
-        return Result(self.name, status, path, cost, stats, found_trace, extras)
+        flat = jps_kernel.trace_path(ws.parent, start, goal, width) if status is Status.FOUND else None
+        extras = {"search_unit": "jump points", "cells_scanned": int(counters[kernel.SCANNED])}
+        return workspace_result(self.name, status, ws, grid, goal, flat, search_s, wall_start, trace, extras)
 
 
 _warm = False

@@ -24,7 +24,10 @@ import numpy as np
 from numba import njit, uint64
 
 from llmastar.search.kernel import (CLOSED, EXHAUSTED, EXPANDED, FOUND, HEAP_SIZE, OPEN, PUSHES, RUNNING,
-                                    SCANNED, SQRT2_MINUS_1, TOUCHED, UNSEEN, _pop, _push)
+                                    SCANNED, TOUCHED, _heuristic, _pop, _push)
+
+#: The kernel's heuristic code for the octile distance, the exact cost of a diagonal-then-straight run.
+OCTILE = 0
 
 #: Count trailing zeros by de Bruijn multiplication: the lowest set bit times the constant has a distinct top
 #: six bits for each of the 64 positions.
@@ -133,15 +136,6 @@ def _jump_straight(i: int, j: int, di: int, dj: int, gi: int, gj: int, height: i
 
 
 @njit(cache=True, nogil=True, inline="always")
-def _octile(i: int, j: int, gi: int, gj: int) -> float:
-    di = abs(i - gi)
-    dj = abs(j - gj)
-    if di > dj:
-        return di + SQRT2_MINUS_1 * dj
-    return dj + SQRT2_MINUS_1 * di
-
-
-@njit(cache=True, nogil=True, inline="always")
 def _sign(x: int) -> int:
     return (x > 0) - (x < 0)
 
@@ -180,33 +174,17 @@ def _directions(i: int, j: int, pi: int, pj: int, padded: np.ndarray, out: np.nd
     return n
 
 
-@njit(cache=True, nogil=True)
-def start_search(start: int, goal: int, width: int, g: np.ndarray, parent: np.ndarray, state: np.ndarray,
-                 touched: np.ndarray, heap: np.ndarray, counters: np.ndarray) -> None:
-    """Reset what the previous search touched, then put the start on the open list."""
-    for k in range(counters[TOUCHED]):
-        cell = touched[k]
-        g[cell] = np.inf
-        state[cell] = UNSEEN
-    counters[:] = 0
-    g[start] = 0.0
-    parent[start] = start
-    state[start] = OPEN
-    touched[0] = start
-    counters[TOUCHED] = 1
-    h = _octile(start // width, start % width, goal // width, goal % width)
-    counters[HEAP_SIZE] = _push(heap, 0, h, h, start)
-    counters[PUSHES] = 1
-
-
 @njit(cache=True, nogil=True, inline="always")
-def _relax(nb: int, cell: int, new_g: float, gi: int, gj: int, width: int, g: np.ndarray, parent: np.ndarray,
+def _relax(nb: int, cell: int, gi: int, gj: int, width: int, g: np.ndarray, parent: np.ndarray,
            state: np.ndarray, touched: np.ndarray, heap: np.ndarray, heap_size: int, n_touched: int,
            pushes: int) -> tuple[int, int, int]:
-    """Put jump point `nb` on the open list with parent `cell`, unless it is closed or already cheaper."""
+    """Put jump point `nb` on the open list with parent `cell`, unless it is closed or already cheaper. The
+    edge is a diagonal run then a straight run, so its cost is the octile distance between the two."""
     seen = state[nb]
     if seen == CLOSED:
         return heap_size, n_touched, pushes
+    ni, nj = nb // width, nb % width
+    new_g = g[cell] + _heuristic(ni, nj, cell // width, cell % width, OCTILE)
     if seen == OPEN:
         if new_g >= g[nb]:
             return heap_size, n_touched, pushes
@@ -216,7 +194,7 @@ def _relax(nb: int, cell: int, new_g: float, gi: int, gj: int, width: int, g: np
         n_touched += 1
     g[nb] = new_g
     parent[nb] = cell
-    h = _octile(nb // width, nb % width, gi, gj)
+    h = _heuristic(ni, nj, gi, gj, OCTILE)
     return _push(heap, heap_size, new_g + h, h, nb), n_touched, pushes + 1
 
 
@@ -257,7 +235,6 @@ def advance(height: int, width: int, padded: np.ndarray, rows: np.ndarray, rows_
         ci, cj = cell // width, cell % width
         p = parent[cell]
         n_dirs = _directions(ci, cj, p // width, p % width, padded, directions)
-        g_cell = g[cell]
         for d in range(n_dirs):
             di = directions[d, 0]
             dj = directions[d, 1]
@@ -265,8 +242,7 @@ def advance(height: int, width: int, padded: np.ndarray, rows: np.ndarray, rows_
                 nb = _jump_straight(ci, cj, di, dj, gi, gj, height, width, rows, rows_m, cols, cols_m, counters)
                 if nb >= 0:
                     heap_size, n_touched, pushes = _relax(
-                        nb, cell, g_cell + _octile(nb // width, nb % width, ci, cj), gi, gj, width, g, parent,
-                        state, touched, heap, heap_size, n_touched, pushes)
+                        nb, cell, gi, gj, width, g, parent, state, touched, heap, heap_size, n_touched, pushes)
                 continue
             i, j = ci, cj
             while padded[i + di + 1, j + 1] and padded[i + 1, j + dj + 1] and padded[i + di + 1, j + dj + 1]:
@@ -275,15 +251,13 @@ def advance(height: int, width: int, padded: np.ndarray, rows: np.ndarray, rows_
                 counters[SCANNED] += 1
                 if i == gi and j == gj:
                     heap_size, n_touched, pushes = _relax(
-                        goal, cell, g_cell + _octile(i, j, ci, cj), gi, gj, width, g, parent, state, touched, heap,
-                        heap_size, n_touched, pushes)
+                        goal, cell, gi, gj, width, g, parent, state, touched, heap, heap_size, n_touched, pushes)
                     break
                 for si, sj in ((0, dj), (di, 0)):
                     nb = _jump_straight(i, j, si, sj, gi, gj, height, width, rows, rows_m, cols, cols_m, counters)
                     if nb >= 0:
                         heap_size, n_touched, pushes = _relax(
-                            nb, cell, g_cell + _octile(nb // width, nb % width, ci, cj), gi, gj, width, g, parent,
-                            state, touched, heap, heap_size, n_touched, pushes)
+                            nb, cell, gi, gj, width, g, parent, state, touched, heap, heap_size, n_touched, pushes)
     counters[HEAP_SIZE] = heap_size
     counters[EXPANDED] = expanded
     counters[PUSHES] = pushes
