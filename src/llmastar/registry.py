@@ -97,9 +97,9 @@ def _inner_factory(options: PlannerOptions) -> AdvisorFactory | None:
         from llmastar.planners.oracle import OracleAdvisor
 
         return OracleAdvisor
-    if chosen.startswith("noisy-oracle:"):
-        from llmastar.planners.noisy_oracle import NoisyOracleAdvisor, parse_accuracy
+    from llmastar.planners.noisy_oracle import NoisyOracleAdvisor, is_noisy_oracle, parse_accuracy
 
+    if is_noisy_oracle(chosen):
         accuracy = parse_accuracy(chosen)
         return lambda problem: NoisyOracleAdvisor(problem, accuracy, options.seed)
     settings = options.llm if chosen == "llm" else dataclasses.replace(options.llm, spec=chosen)

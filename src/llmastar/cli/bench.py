@@ -159,13 +159,12 @@ def scale_command(
 
 def _planners(text: str, advisor: str, llm: LlmChoice) -> list[str]:
     """The planners named, refusing the advisor and LLM options when nothing would use them."""
-    from llmastar.planners.noisy_oracle import PREFIX as NOISY_PREFIX
-    from llmastar.planners.noisy_oracle import parse_accuracy
+    from llmastar.planners.noisy_oracle import is_noisy_oracle, parse_accuracy
     from llmastar.registry import planner_entry
 
     names = [n.strip() for n in text.split(",") if n.strip()]
     advised = [name for name in names if planner_entry(name).needs_advisor]
-    if advisor.startswith(NOISY_PREFIX):
+    if is_noisy_oracle(advisor):
         parse_accuracy(advisor)
     elif advisor not in ("llm", "oracle"):
         raise InputError(f"--advisor must be 'llm', 'oracle' or 'noisy-oracle:P' in a benchmark, not '{advisor}'.")

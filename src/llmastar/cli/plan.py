@@ -131,7 +131,9 @@ def _refuse_unused(entry: PlannerEntry, changed: list[str], llm: LlmChoice, advi
             flag = "--no-adaptive-value" if option == "adaptive_value" else f"--{option.replace('_', '-')}"
             raise InputError(f"{flag} has no effect on {entry.name}; it is for {_users(option)}.")
     llm_flags = llm.changed()
-    seeded_advice = advisor == "llm" or advisor.startswith("noisy-oracle:")
+    from llmastar.planners.noisy_oracle import is_noisy_oracle
+
+    seeded_advice = advisor == "llm" or is_noisy_oracle(advisor)
     if llm.seed != 0 and not (entry.seeded or (entry.needs_advisor and seeded_advice)):
         raise InputError(f"--seed has no effect on {entry.name} with this advisor; it seeds the LLM's sampling, "
                          "the noisy oracle and the seeded planners (llm-astar, ppo).")

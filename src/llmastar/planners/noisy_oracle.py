@@ -30,6 +30,10 @@ PREFIX = "noisy-oracle:"
 MAX_WAYPOINTS = 8
 
 
+def is_noisy_oracle(advisor: str) -> bool:
+    return advisor.startswith(PREFIX)
+
+
 def parse_accuracy(spec: str) -> float:
     """P from 'noisy-oracle:P', refused in one sentence unless it is a number from 0 to 1."""
     text = spec.removeprefix(PREFIX)
