@@ -29,9 +29,11 @@ def versions() -> dict[str, str]:
 
 def run_suite(name: str, jobs: list[Job], out: Path, table: Callable[[list[dict]], str], settings: dict[str, Any],
               executor: str = "local", address: str | None = None, workers: int | None = None,
-              figures: bool = False, progress: bool = True, map_table: MapTable | None = None) -> tuple[str, Path]:
-    """Run (or resume) the suite; returns the Markdown table and where it was written. With `map_table`,
-    each map's rows are printed as soon as that map's last job finishes."""
+              figures: bool = False, progress: bool = True, map_table: MapTable | None = None,
+              after: Callable[[list[dict], Path], list[Path]] | None = None) -> tuple[str, list[Path]]:
+    """Run (or resume) the suite; returns the Markdown table and the files written, the table first. With `map_table`,
+    each map's rows are printed as soon as that map's last job finishes; `after` writes what a suite
+    makes of its rows besides the table (plots, a curve file) into the folder."""
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as error:
@@ -46,10 +48,11 @@ def run_suite(name: str, jobs: list[Job], out: Path, table: Callable[[list[dict]
     wanted = {job.key() for job in jobs}
     rows = [row for row in rows if row["key"] in wanted]
     text = table(rows)
+    extra = after(rows, out) if after is not None else []
     (out / "table.md").write_text(f"# {name} suite\n\n{text}\n")
     summary = {"suite": name, "machine": platform.platform(), "processor": platform.processor(),
                "cpus": os.cpu_count(), "python": platform.python_version(), "versions": versions(),
                "jobs": len(jobs), "rows_in_file": len(rows), "seconds_this_run": round(time.perf_counter() - started, 1),
                "seeds": sorted({job.seed for job in jobs}), "executor": executor, **settings}
     (out / "summary.json").write_text(json.dumps(summary, indent=1, default=str))
-    return text, out / "table.md"
+    return text, [out / "table.md", out / "results.csv", out / "summary.json", *extra]

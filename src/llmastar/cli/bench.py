@@ -46,15 +46,15 @@ def _llm(llm: LlmChoice) -> dict:
 
 def _run(name: str, jobs: list, out: Path | None, table: Callable[[list[dict]], str], summary: dict,
          executor: str, address: str | None, workers: int | None, progress: bool, figures: bool = False,
-         map_table: MapTable | None = None) -> None:
+         map_table: MapTable | None = None, after: Callable[[list[dict], Path], list[Path]] | None = None) -> None:
     """Run the suite into its folder (results/NAME by default) and print its table and what it wrote."""
     from llmastar.bench.suite_folder import run_suite
 
     with user_errors():
         text, written = run_suite(name, jobs, out or Path(f"results/{name}"), table, summary, executor, address,
-                                  workers, figures, progress, map_table=map_table)
+                                  workers, figures, progress, map_table=map_table, after=after)
     typer.echo(text)
-    typer.echo(f"\nwrote {written}, {written.parent / 'results.csv'} and {written.parent / 'summary.json'}")
+    typer.echo(f"\nwrote {', '.join(str(p) for p in written[:-1])} and {written[-1]}")
 
 
 @bench_app.command("paper")
@@ -155,6 +155,69 @@ def scale_command(
         jobs = scale_jobs(names, chosen, settings, advisor, large=[p.resolve() for p in large or []])
     _run("scale", jobs, out, scale_table, {"factors": chosen, "planners": names, "llm": settings,
                                            "large": [str(p) for p in large or []]}, executor, address, workers, progress)
+
+
+@bench_app.command("advice")
+def advice_command(
+    out: Out = None,
+    planners: Planners = "llm-astar-step,llm-astar,llm-greedy,llm-waypoints",
+    accuracies: Annotated[str, typer.Option(help="Comma-separated noisy-oracle accuracies P, each 0 to 1.")]
+    = "0,0.25,0.5,0.75,0.9,1",
+    maps: Annotated[str, typer.Option(help="Comma-separated built-in map names, or map files that mark a start "
+                                           "and a goal (default: the nine paper maps).")] = "",
+    seeds: Annotated[int, typer.Option(min=1, help="Seeds per accuracy (each one draws the noisy oracle anew).")]
+    = 3,
+    executor: Executor = "local", address: Address = None, workers: Workers = None, progress: Progress = True,
+) -> None:
+    """How accurate must an adviser be to pay? Every advised planner under the noisy oracle at each P,
+    beside A*, weighted A* and greedy best-first; the break-even accuracies; a plot per planner."""
+    from llmastar.bench.suites.advice import advice_jobs, advice_table, write_outputs
+
+    with user_errors():
+        names = _advised_planners(planners)
+        chosen = _accuracies(accuracies)
+        map_specs = _map_specs(maps)
+        jobs = advice_jobs(map_specs, names, chosen, seeds)
+    _run("advice", jobs, out, advice_table, {"planners": names, "accuracies": chosen, "maps": map_specs,
+                                             "seeds": seeds}, executor, address, workers, progress,
+         after=write_outputs)
+
+
+def _advised_planners(text: str) -> list[str]:
+    from llmastar.registry import planner_entry
+
+    names = [n.strip() for n in text.split(",") if n.strip()]
+    plain = [name for name in names if not planner_entry(name).needs_advisor]
+    if plain or not names:
+        raise InputError(f"--planners takes advised planners only (the baselines always run), not "
+                         f"'{plain[0] if plain else text}'.")
+    return names
+
+
+def _accuracies(text: str) -> list[float]:
+    from llmastar.planners.noisy_oracle import parse_accuracy
+
+    parts = [p.strip() for p in text.split(",") if p.strip()]
+    if not parts:
+        raise InputError("--accuracies needs at least one number from 0 to 1.")
+    return sorted({parse_accuracy(p) for p in parts})
+
+
+def _map_specs(text: str) -> list[str]:
+    """Job map specs for --maps; each is resolved now, so a bad one is refused before anything runs."""
+    from llmastar.bench.maps import resolve
+    from llmastar.grid.builtin import PAPER_MAPS
+
+    names = [n.strip() for n in text.split(",") if n.strip()] or list(PAPER_MAPS)
+    for name in names:
+        if name not in PAPER_MAPS and not Path(name).is_file():
+            raise InputError(f"--maps: '{name}' is neither a built-in map ({', '.join(PAPER_MAPS)}) nor a file.")
+    specs = [name if name in PAPER_MAPS else f"file:{Path(name).resolve()}" for name in names]
+    for name, spec in zip(names, specs):
+        _, start, goal = resolve(spec)
+        if start is None or goal is None:
+            raise InputError(f"the map {name} marks no start and goal, which --maps needs.")
+    return specs
 
 
 def _planners(text: str, advisor: str, llm: LlmChoice) -> list[str]:

@@ -1,0 +1,38 @@
+"""The answerers an evaluation puts beside the model: a random adviser and one that only knows the
+octile distance, so a model's scores can be read against "no knowledge" and "no map knowledge"."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from llmastar.grid.core import Cell
+from llmastar.planners.advisor import (MoveQuestion, QuietAdvisor, Region, RewardQuestion, SubgoalQuestion,
+                                       WaypointQuestion)
+from llmastar.search.problem import Problem
+
+OCTILE_LABEL = "octile-greedy (the move that most reduces the octile distance; no map knowledge)"
+
+
+class OctileGreedyAdvisor(QuietAdvisor):
+    """The straight-line instinct: the single move nearest the goal, the goal itself as the sub-goal,
+    and no waypoints (straight for the goal)."""
+
+    label = OCTILE_LABEL
+
+    def __init__(self, problem: Problem) -> None:
+        self.problem = problem
+
+    def moves(self, question: MoveQuestion) -> Sequence[Cell] | None:
+        if not question.valid:
+            return []
+        heuristic = self.problem.motion.heuristic
+        return [min(question.valid, key=lambda cell: heuristic(cell, question.goal))]
+
+    def subgoal(self, question: SubgoalQuestion) -> Cell | None:
+        return question.goal
+
+    def waypoints(self, question: WaypointQuestion) -> Sequence[Cell] | None:
+        return []
+
+    def reward_layout(self, question: RewardQuestion) -> Sequence[Region] | None:
+        return []

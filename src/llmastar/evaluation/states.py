@@ -1,0 +1,57 @@
+"""The states an evaluation asks about: the cells textbook A* expands on a map (with the parent it
+reached them from), which are the states `llm-astar-step` asks about when nothing is pruned. Seeded."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from llmastar.grid.core import Cell
+from llmastar.planners.advisor import MoveQuestion, SubgoalQuestion, WaypointQuestion
+from llmastar.planners.hooked_search import hooked_astar
+from llmastar.search.problem import Problem
+
+#: One sub-goal question for this many move questions: a plan asks far fewer of them.
+MOVES_PER_SUBGOAL = 4
+
+
+@dataclass(frozen=True)
+class MapQuestions:
+    """The questions asked on one map: move and sub-goal questions at sampled states, one waypoint question."""
+
+    name: str
+    problem: Problem
+    moves: tuple[MoveQuestion, ...]
+    subgoals: tuple[SubgoalQuestion, ...]
+    waypoints: tuple[WaypointQuestion, ...]
+
+
+def expanded_states(problem: Problem) -> list[tuple[Cell, Cell | None]]:
+    """(cell, parent) for every cell A* expands, in expansion order, the goal left out."""
+    seen: list[tuple[Cell, Cell | None]] = []
+
+    def record(cell: Cell, parent: Cell | None) -> list[Cell]:
+        if cell != problem.goal:
+            seen.append((cell, parent))
+        return problem.motion.neighbours(problem.grid, cell)
+
+    hooked_astar(problem, problem.start, [problem.goal], record)
+    return seen
+
+
+def sample_questions(name: str, problem: Problem, states: int, seed: int) -> MapQuestions:
+    """`states` move questions and states // 4 (at least one) sub-goal questions, drawn without
+    replacement from A*'s expansions (all of them when there are fewer), and the map's waypoint question."""
+    pool = expanded_states(problem)
+    rng = np.random.default_rng([seed, *map(ord, name)])
+    grid, motion = problem.grid, problem.motion
+
+    def draw(count: int) -> list[tuple[Cell, Cell | None]]:
+        picks = rng.choice(len(pool), size=min(count, len(pool)), replace=False) if pool else []
+        return [pool[k] for k in sorted(picks)]
+
+    moves = tuple(MoveQuestion(cell, parent, problem.goal, tuple(motion.neighbours(grid, cell)))
+                  for cell, parent in draw(states))
+    subgoals = tuple(SubgoalQuestion(cell, problem.goal) for cell, _ in draw(max(1, states // MOVES_PER_SUBGOAL)))
+    return MapQuestions(name, problem, moves, subgoals, (WaypointQuestion(problem.start, problem.goal),))
