@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import json
 import time
+from pathlib import Path
 from typing import Annotated
 
 import typer
 
-from llmastar.cli.errors import error_exit_code, fail
+from llmastar.cli.errors import error_exit_code, fail, user_errors
 from llmastar.cli.llm_options import LlmChoice, llm_options
-from llmastar.errors import LlmastarError
+from llmastar.errors import InputError, LlmastarError
 
 llm_app = typer.Typer(help="The LLM backends.", no_args_is_help=True)
 
@@ -48,3 +49,52 @@ def check_command(llm: LlmChoice,
     typer.echo(f"{record['model']} answers: {validity} in {record['reply_s']:.2f} s "
                f"({usage.prompt_tokens} prompt + {usage.completion_tokens} completion tokens; "
                f"loaded in {record['load_s']:.2f} s).")
+
+
+@llm_app.command("eval")
+@llm_options(planning=False)
+def eval_command(
+    llm: LlmChoice,
+    states: Annotated[int, typer.Option(min=1, help="Move questions per map (a quarter as many sub-goal questions, "
+                                                    "one waypoint question).")] = 20,
+    maps: Annotated[str, typer.Option(help="Comma-separated built-in map names or map files with a start and a "
+                                           "goal (default: the nine paper maps).")] = "",
+    generated: Annotated[int, typer.Option(min=0, help="Generated maps (Meng et al.'s kind, from --seed) to add.")]
+    = 3,
+    obstacles: Annotated[str, typer.Option(help="How the prompt describes obstacles: auto, rectangles, grid or "
+                                                "coarse.")] = "auto",
+    curve_seeds: Annotated[int, typer.Option(min=1, help="Seeds per accuracy for the advice curve.")] = 3,
+    out: Annotated[Path, typer.Option(help="Output folder: eval.json, eval.png and the advice curve in curve/.")]
+    = Path("results/llm-eval"),
+    progress: Annotated[bool, typer.Option(help="Show progress bars.")] = True,
+) -> None:
+    """Score the model's answers to the planners' own questions against the oracle, beside a random and an
+    octile-greedy answerer, and place it on the noisy-oracle curve to predict whether it pays."""
+    from llmastar.bench.suite_folder import run_suite
+    from llmastar.bench.suites.advice import ACCURACIES, ADVISED, advice_jobs, advice_table, write_outputs
+    from llmastar.cli.bench import _map_specs
+    from llmastar.evaluation import report
+    from llmastar.evaluation.run import evaluate, map_questions
+    from llmastar.llm.obstacles import STYLES
+    from llmastar.registry import PlannerOptions, advisor_factory
+
+    with user_errors():
+        if obstacles not in STYLES:
+            raise InputError(f"--obstacles must be one of {', '.join(STYLES)}, not '{obstacles}'.")
+        settings = llm.settings()
+        specs = [*_map_specs(maps), *(f"meng:{llm.seed}:{index}" for index in range(generated))]
+        questions = map_questions(specs, states, llm.seed)
+        make_model = advisor_factory(PlannerOptions(advisor="llm", llm=settings, obstacle_style=obstacles))
+        _, written = run_suite("advice", advice_jobs(specs, ADVISED, ACCURACIES, curve_seeds), out / "curve",
+                               advice_table, {"maps": specs, "seeds": curve_seeds}, progress=progress,
+                               after=write_outputs)
+        curve = json.loads((out / "curve" / "curve.json").read_text())
+        evaluation = evaluate(make_model, questions, ACCURACIES, calibration_seeds=curve_seeds, progress=progress)
+        found = report.predictions(evaluation, curve)
+        record = report.record(evaluation, found, {"llm": llm.llm, "states": states, "maps": specs,
+                                                    "seed": llm.seed, "obstacles": obstacles})
+        (out / "eval.json").write_text(json.dumps(record, indent=1))
+        figure = report.plot(evaluation, curve, found, out / "eval.png")
+    typer.echo(report.tables(evaluation, found))
+    typer.echo("\n" + record["prediction"])
+    typer.echo(f"\nwrote {out / 'eval.json'}, {figure} and the advice curve in {out / 'curve'}")

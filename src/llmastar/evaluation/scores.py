@@ -45,6 +45,11 @@ class SubgoalScore:
     #: Cost of going through the sub-goal over the optimal cost, minus 1; None when not valid.
     detour: float | None
 
+    @property
+    def on_optimal_path(self) -> bool:
+        """Valid and on an optimal path: going through it costs nothing extra."""
+        return self.detour is not None and self.detour < 1e-9
+
 
 @dataclass(frozen=True)
 class WaypointScore:
@@ -131,6 +136,7 @@ class Scores:
             "moves_per_reply": _mean(x.size for x in m),
             "subgoals_answered": _mean(x.answered for x in s), "subgoals_valid": _mean(x.valid for x in s),
             "cost_to_go_removed": _mean(x.removed for x in s),
+            "subgoal_on_optimal_path": _mean(x.on_optimal_path for x in s),
             "subgoal_detour": _mean(x.detour for x in s if x.detour is not None),
             "waypoints_answered": _mean(x.answered for x in w), "waypoints_valid": _mean(x.valid for x in w),
             "waypoint_detour": _mean(x.detour for x in w),

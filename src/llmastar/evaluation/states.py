@@ -48,8 +48,10 @@ def sample_questions(name: str, problem: Problem, states: int, seed: int) -> Map
     grid, motion = problem.grid, problem.motion
 
     def draw(count: int) -> list[tuple[Cell, Cell | None]]:
-        picks = rng.choice(len(pool), size=min(count, len(pool)), replace=False) if pool else []
-        return [pool[k] for k in sorted(picks)]
+        if not pool:
+            return []
+        picks = rng.choice(len(pool), size=min(count, len(pool)), replace=False)
+        return [pool[int(k)] for k in sorted(picks)]
 
     moves = tuple(MoveQuestion(cell, parent, problem.goal, tuple(motion.neighbours(grid, cell)))
                   for cell, parent in draw(states))

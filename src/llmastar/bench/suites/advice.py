@@ -203,11 +203,11 @@ def plot_curves(rows: list[Row], folder: Path) -> list[Path]:
         right.plot([x for x, p in zip(xs, series) if p.path_ratio is not None],
                    [p.path_ratio for p in series if p.path_ratio is not None], marker="o", color="tab:green",
                    label=f"{planner}, noisy oracle")
-        for base, (search, path) in baselines.items():
+        for base, (search, length) in baselines.items():
             colour, dash = styles[base]
             left.axhline(search, color=colour, linestyle=dash, label=BASELINE_NAMES[base])
-            if path is not None:
-                right.axhline(path, color=colour, linestyle=dash, label=BASELINE_NAMES[base])
+            if length is not None:
+                right.axhline(length, color=colour, linestyle=dash, label=BASELINE_NAMES[base])
         for base in ("astar", "wastar"):
             found = break_even(series, baselines[base][0]) if base in baselines else None
             where = found[0] if found is not None else None
