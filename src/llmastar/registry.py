@@ -64,6 +64,8 @@ class PlannerEntry:
     walker: bool = False
     #: Its result depends on `seed` (so benchmarks repeat it over seeds).
     seeded: bool = False
+    #: Asks move questions (so `--move-advice` changes how it is advised).
+    asks_moves: bool = False
 
 
 #: `seed` seeds the LLM's sampling and the noisy oracle's draws.
@@ -114,7 +116,8 @@ def _inner_factory(options: PlannerOptions) -> AdvisorFactory | None:
 
     def make(problem: Problem) -> Advisor:
         choose_style(problem.grid, options.obstacle_style)
-        return LlmAdvisor(build_client(settings), problem, options.obstacle_style, options.history)
+        return LlmAdvisor(build_client(settings), problem, options.obstacle_style, options.history,
+                          settings.move_advice)
 
     return make
 
@@ -166,10 +169,10 @@ REGISTRY: dict[str, PlannerEntry] = {entry.name: entry for entry in (
     _classical("gbfs", frozenset()),
     _classical("jps", frozenset()),
     PlannerEntry("llm-astar-step", "the paper's LLM A*: the advisor names the moves worth taking at each "
-                 "expanded cell", _llm_step, ADVISOR_OPTIONS, needs_advisor=True, steerable=True),
+                 "expanded cell", _llm_step, ADVISOR_OPTIONS, needs_advisor=True, steerable=True, asks_moves=True),
     PlannerEntry("llm-greedy", "the paper's LLM Greedy: step to the proposed neighbour nearest the goal, no "
                  "backtracking", _llm_greedy, ADVISOR_OPTIONS | {"max_steps"}, needs_advisor=True, steerable=True,
-                 walker=True),
+                 walker=True, asks_moves=True),
     PlannerEntry("llm-astar", "the paper's hierarchical planner: advisor sub-goals, A* stages, jump points, "
                  "learned value", _hierarchical, ADVISOR_OPTIONS | {"max_stages", "adaptive_value", "seed"},
                  needs_advisor=True, steerable=True, seeded=True),
@@ -179,6 +182,10 @@ REGISTRY: dict[str, PlannerEntry] = {entry.name: entry for entry in (
                  "fly)", _ppo, frozenset({"model", "ppo_episodes", "seed"}), walker=True, seeded=True),
 )}
 assert set(CLASSICAL) <= set(REGISTRY)
+
+
+def move_askers() -> list[str]:
+    return [e.name for e in REGISTRY.values() if e.asks_moves]
 
 
 def planner_entry(name: str) -> PlannerEntry:

@@ -27,14 +27,13 @@ def _free_port() -> int:
         return int(sock.getsockname()[1])
 
 
-@pytest.fixture(scope="session")
-def llama_server(tmp_path_factory):
+def _serve(tmp_path_factory, *extra: str):
     """`python -m llama_cpp.server` with the embedded GGUF; yields its base URL and stops it afterwards."""
     port = _free_port()
     log = (tmp_path_factory.mktemp("server") / "server.log").open("w")
     process = subprocess.Popen(
         [sys.executable, "-m", "llama_cpp.server", "--model", str(embedded_model_path()), "--host", "127.0.0.1",
-         "--port", str(port), "--n_ctx", "4096", "--model_alias", SERVER_MODEL],
+         "--port", str(port), "--n_ctx", "4096", "--model_alias", SERVER_MODEL, *extra],
         stdout=log, stderr=subprocess.STDOUT)
     url = f"http://127.0.0.1:{port}/v1"
     try:
@@ -53,3 +52,15 @@ def llama_server(tmp_path_factory):
             process.terminate()
             process.wait(timeout=20)
         log.close()
+
+
+@pytest.fixture(scope="session")
+def llama_server(tmp_path_factory):
+    """The server as started by default: it refuses requests for log-probabilities."""
+    yield from _serve(tmp_path_factory)
+
+
+@pytest.fixture(scope="session")
+def llama_server_with_logprobs(tmp_path_factory):
+    """The server with every position's logits kept, so it returns log-probabilities."""
+    yield from _serve(tmp_path_factory, "--logits_all", "true")

@@ -31,7 +31,8 @@ def llm_settings(job: Job) -> LlmSettings:
                        temperature=v.get("temperature", 0.0), seed=job.seed, timeout_s=v.get("timeout_s", 60.0),
                        cache=Path(v["cache"]) if v.get("cache") else None, replay=bool(v.get("replay")),
                        budget=LlmBudget(max_calls=v.get("max_calls"), max_tokens=v.get("max_tokens"),
-                                        max_seconds=v.get("max_seconds")))
+                                        max_seconds=v.get("max_seconds")),
+                       move_advice=v.get("move_advice", "list"))
 
 
 def figure_name(job: Job) -> str:

@@ -8,7 +8,9 @@ import json
 from dataclasses import asdict, dataclass, field
 
 
-LLM_OPTIONS_IN_KEY = ("max_calls", "max_tokens", "max_seconds", "obstacles", "history")
+LLM_OPTIONS_IN_KEY = ("max_calls", "max_tokens", "max_seconds", "obstacles", "history", "move_advice")
+#: An option at one of these values is left out of the key, so results files older than it keep theirs.
+DEFAULT_VALUES = (None, "auto", 0, "list")
 
 
 @dataclass(frozen=True)
@@ -44,7 +46,7 @@ class Job:
         fields = asdict(self)
         if self.uses_llm:
             keyed = {k: self.llm.get(k) for k in ("spec", "base_url", "temperature")}
-            keyed.update({k: self.llm[k] for k in LLM_OPTIONS_IN_KEY if self.llm.get(k) not in (None, "auto", 0)})
+            keyed.update({k: self.llm[k] for k in LLM_OPTIONS_IN_KEY if self.llm.get(k) not in DEFAULT_VALUES})
             fields["llm"] = keyed
         else:
             fields["llm"] = {}

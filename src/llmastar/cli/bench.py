@@ -41,7 +41,7 @@ def _llm(llm: LlmChoice) -> dict:
             "timeout_s": settings.timeout_s, "cache": str(settings.cache) if settings.cache else None,
             "replay": settings.replay, "max_calls": settings.budget.max_calls,
             "max_tokens": settings.budget.max_tokens, "max_seconds": settings.budget.max_seconds,
-            "obstacles": llm.obstacles, "history": llm.history}
+            "obstacles": llm.obstacles, "history": llm.history, "move_advice": settings.move_advice}
 
 
 def _run(name: str, jobs: list, out: Path | None, table: Callable[[list[dict]], str], summary: dict,
@@ -236,6 +236,9 @@ def _planners(text: str, advisor: str, llm: LlmChoice) -> list[str]:
         raise InputError(f"{flag} has no effect: none of {', '.join(names)} asks an advisor.")
     if advisor != "llm" and llm.changed():
         raise InputError(f"{llm.changed()[0]} has no effect with --advisor {advisor}: no LLM is asked.")
+    from llmastar.cli.plan import refuse_move_advice
+
+    refuse_move_advice(llm, advised)
     return names
 
 

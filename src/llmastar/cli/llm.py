@@ -52,7 +52,7 @@ def check_command(llm: LlmChoice,
 
 
 @llm_app.command("eval")
-@llm_options(planning=False)
+@llm_options(planning=False, keep=("obstacles", "move_advice"))
 def eval_command(
     llm: LlmChoice,
     states: Annotated[int, typer.Option(min=1, help="Move questions per map (a quarter as many sub-goal questions, "
@@ -61,8 +61,6 @@ def eval_command(
                                            "goal (default: the nine paper maps).")] = "",
     generated: Annotated[int, typer.Option(min=0, help="Generated maps (Meng et al.'s kind, from --seed) to add.")]
     = 3,
-    obstacles: Annotated[str, typer.Option(help="How the prompt describes obstacles: auto, rectangles, grid or "
-                                                "coarse.")] = "auto",
     curve_seeds: Annotated[int, typer.Option(min=1, help="Seeds per accuracy for the advice curve.")] = 3,
     out: Annotated[Path, typer.Option(help="Output folder: eval.json, eval.png and the advice curve in curve/.")]
     = Path("results/llm-eval"),
@@ -75,16 +73,13 @@ def eval_command(
     from llmastar.cli.bench import _map_specs
     from llmastar.evaluation import report
     from llmastar.evaluation.run import evaluate, map_questions
-    from llmastar.llm.obstacles import STYLES
     from llmastar.registry import PlannerOptions, advisor_factory
 
     with user_errors():
-        if obstacles not in STYLES:
-            raise InputError(f"--obstacles must be one of {', '.join(STYLES)}, not '{obstacles}'.")
         settings = llm.settings()
         specs = [*_map_specs(maps), *(f"meng:{llm.seed}:{index}" for index in range(generated))]
         questions = map_questions(specs, states, llm.seed)
-        make_model = advisor_factory(PlannerOptions(advisor="llm", llm=settings, obstacle_style=obstacles))
+        make_model = advisor_factory(PlannerOptions(advisor="llm", llm=settings, obstacle_style=llm.obstacles))
         _, written = run_suite("advice", advice_jobs(specs, ADVISED, ACCURACIES, curve_seeds), out / "curve",
                                advice_table, {"maps": specs, "seeds": curve_seeds}, progress=progress,
                                after=write_outputs)
@@ -92,7 +87,8 @@ def eval_command(
         evaluation = evaluate(make_model, questions, ACCURACIES, calibration_seeds=curve_seeds, progress=progress)
         found = report.predictions(evaluation, curve)
         record = report.record(evaluation, found, {"llm": llm.llm, "states": states, "maps": specs,
-                                                    "seed": llm.seed, "obstacles": obstacles})
+                                                    "seed": llm.seed, "obstacles": llm.obstacles,
+                                                    "move_advice": settings.move_advice})
         (out / "eval.json").write_text(json.dumps(record, indent=1))
         figure = report.plot(evaluation, curve, found, out / "eval.png")
     typer.echo(report.tables(evaluation, found))

@@ -33,13 +33,14 @@ class LlmChoice:
     max_llm_seconds: float | None = None
     obstacles: str = "auto"
     llm_history: str = "reset"
+    move_advice: str = "list"
 
     def settings(self) -> LlmSettings:
         settings = LlmSettings(spec=self.llm, base_url=self.llm_base_url, temperature=self.llm_temperature,
                                seed=self.seed, timeout_s=self.llm_timeout, cache=self.llm_cache,
                                replay=self.llm_replay,
                                budget=LlmBudget(max_calls=self.max_llm_calls, max_tokens=self.max_llm_tokens,
-                                                max_seconds=self.max_llm_seconds))
+                                                max_seconds=self.max_llm_seconds), move_advice=self.move_advice)
         check_settings(settings)
         return settings
 
@@ -76,18 +77,25 @@ _OPTIONS: dict[str, Any] = {
     "llm_history": Annotated[str, typer.Option("--llm-history", help="'reset' (initial messages only, each step: "
                                                                      "the paper's choice) or 'window:N' (also the "
                                                                      "last N exchanges).")],
+    "move_advice": Annotated[str, typer.Option("--move-advice", help="How move questions are asked: 'list' (the "
+                                                                     "model writes a JSON list of moves) or 'scores' "
+                                                                     "(the moves as lettered options, their "
+                                                                     "probabilities read in one forward pass; 'list' "
+                                                                     "where the backend gives no log-probabilities).")],
 }
 
 
 #: Options that only mean something while planning (budgets per plan, how the prompts are written).
-PLANNING_ONLY = ("max_llm_calls", "max_llm_tokens", "max_llm_seconds", "obstacles", "llm_history")
+PLANNING_ONLY = ("max_llm_calls", "max_llm_tokens", "max_llm_seconds", "obstacles", "llm_history", "move_advice")
 
 
-def llm_options(with_seed: bool = True, planning: bool = True) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
+def llm_options(with_seed: bool = True, planning: bool = True,
+                keep: tuple[str, ...] = ()) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
     """Add the LLM options to a Typer command; it receives them as `llm: LlmChoice`. Without `with_seed`
     the command has its own notion of seeds (a benchmark's runs) and `--seed` is left out; without
-    `planning` the per-plan budgets and prompt options are left out."""
-    names = [name for name in _OPTIONS if (with_seed or name != "seed") and (planning or name not in PLANNING_ONLY)]
+    `planning` the per-plan budgets and prompt options are left out, except those named in `keep`."""
+    names = [name for name in _OPTIONS if (with_seed or name != "seed")
+             and (planning or name not in PLANNING_ONLY or name in keep)]
     defaults = LlmChoice()
 
     def decorate(command: Callable[..., Any]) -> Callable[..., Any]:

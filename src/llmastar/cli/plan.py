@@ -123,6 +123,15 @@ def _users(option: str) -> str:
     return ", ".join(e.name for e in REGISTRY.values() if option in e.options) or "no planner"
 
 
+def refuse_move_advice(llm: LlmChoice, planners: list[str]) -> None:
+    """--move-advice changes only how move questions are asked: refused where none is asked."""
+    from llmastar.registry import move_askers
+
+    if llm.move_advice != LlmChoice.move_advice and not set(planners) & set(move_askers()):
+        raise InputError(f"--move-advice has no effect on {', '.join(planners)}; only {' and '.join(move_askers())} "
+                         "ask move questions.")
+
+
 def _refuse_unused(entry: PlannerEntry, changed: list[str], llm: LlmChoice, advisor: str, interactive: bool,
                    mode: str, transcript: Path | None) -> None:
     """An option the chosen planner would ignore is refused in one sentence, never accepted in silence."""
@@ -140,6 +149,7 @@ def _refuse_unused(entry: PlannerEntry, changed: list[str], llm: LlmChoice, advi
     if llm_flags and ("llm" not in entry.options or advisor != "llm"):
         reason = f"{entry.name} asks no LLM" if "llm" not in entry.options else f"the advisor is '{advisor}'"
         raise InputError(f"{llm_flags[0]} has no effect here: {reason}.")
+    refuse_move_advice(llm, [entry.name])
     if not interactive and (mode != "approve-each" or transcript is not None):
         raise InputError("--mode and --transcript are for --interactive sessions.")
     if interactive and not entry.steerable:

@@ -34,11 +34,14 @@ def _load(path: Path) -> dict[str, ChatReply]:
         try:
             entry = json.loads(line)
             reply = entry["reply"]
+            alternatives = reply.get("top_logprobs")
             replies[entry["key"]] = ChatReply(text=str(reply["text"]), prompt_tokens=int(reply["prompt_tokens"]),
                                               completion_tokens=int(reply["completion_tokens"]),
                                               seconds=float(reply["seconds"]), model=str(reply["model"]),
-                                              cached=True)
-        except (ValueError, KeyError, TypeError) as error:
+                                              cached=True, evaluated_tokens=reply.get("evaluated_tokens"),
+                                              top_logprobs=None if alternatives is None else
+                                              {str(k): float(v) for k, v in alternatives.items()})
+        except (ValueError, KeyError, TypeError, AttributeError) as error:
             if number == len(lines):
                 break
             raise LlmError(f"{path}, line {number}: not an LLM record ({error}).") from error
@@ -74,7 +77,8 @@ class RecordingBackend:
         reply = self._inner.complete(request)
         entry = {"key": key, "request": request.key_material(self._model),
                  "reply": {k: v for k, v in asdict(reply).items() if k in
-                           ("text", "prompt_tokens", "completion_tokens", "seconds", "model")}}
+                           ("text", "prompt_tokens", "completion_tokens", "seconds", "model", "top_logprobs",
+                            "evaluated_tokens")}}
         with self._lock:
             self._replies[key] = ChatReply(**{**asdict(reply), "cached": True})
             try:

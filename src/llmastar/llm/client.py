@@ -29,21 +29,40 @@ class LlmBudget:
     max_seconds: float | None = None
 
 
+@dataclass(frozen=True)
+class CallRecord:
+    """One call, for per-call breakdowns: what was evaluated, generated, and how long it took."""
+
+    mode: str
+    prompt_tokens: int
+    evaluated_tokens: int
+    completion_tokens: int
+    seconds: float
+    cached: bool
+
+
 @dataclass
 class LlmUsage:
     calls: int = 0
     prompt_tokens: int = 0
     completion_tokens: int = 0
+    #: Prompt tokens the model evaluated (the prompt less its prefix cache; the whole prompt when unknown).
+    evaluated_tokens: int = 0
     seconds: float = 0.0
     invalid_replies: int = 0
     call_seconds: list[float] = field(default_factory=list)
+    log: list[CallRecord] = field(default_factory=list)
 
-    def add(self, reply: ChatReply) -> None:
+    def add(self, reply: ChatReply, mode: str = "list") -> None:
         self.calls += 1
         self.prompt_tokens += reply.prompt_tokens
         self.completion_tokens += reply.completion_tokens
+        evaluated = reply.prompt_tokens if reply.evaluated_tokens is None else reply.evaluated_tokens
+        self.evaluated_tokens += evaluated
         self.seconds += reply.seconds
         self.call_seconds.append(reply.seconds)
+        self.log.append(CallRecord(mode, reply.prompt_tokens, evaluated, reply.completion_tokens, reply.seconds,
+                                   reply.cached))
 
 
 @dataclass(frozen=True)
@@ -98,17 +117,19 @@ class LlmClient:
         if b.max_seconds is not None and u.seconds >= b.max_seconds:
             raise LlmBudgetSpent(f"the LLM time budget of {b.max_seconds:g} s is used up.")
 
-    def complete(self, messages: list[dict[str, str]], reply_type: type[Reply] | None) -> ChatReply:
-        """One counted call; raises LlmBudgetSpent before a call the budget does not allow."""
+    def complete(self, messages: list[dict[str, str]], reply_type: type[Reply] | None,
+                 top_logprobs: int | None = None) -> ChatReply:
+        """One counted call; raises LlmBudgetSpent before a call the budget does not allow. With
+        `top_logprobs`, one token is asked for and its alternatives come back in the reply."""
         self._check_budget()
         request = ChatRequest(messages=tuple(messages), schema=json_schema(reply_type) if reply_type else None,
                               temperature=self.options.temperature, seed=self.options.seed,
-                              max_tokens=self.options.max_tokens)
+                              max_tokens=1 if top_logprobs else self.options.max_tokens, top_logprobs=top_logprobs)
         started = time.perf_counter()
         reply = self.backend.complete(request)
         if reply.seconds <= 0.0 and not reply.cached:
             reply = ChatReply(**{**reply.__dict__, "seconds": time.perf_counter() - started})
-        self.usage.add(reply)
+        self.usage.add(reply, "scores" if top_logprobs else "list")
         return reply
 
     def ask(self, messages: list[dict[str, str]], reply_type: type[R]) -> Answer[R]:

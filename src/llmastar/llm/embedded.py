@@ -46,6 +46,9 @@ class LlamaBackend:
             raise LlmError(f"llama.cpp could not load {model_path} ({error}).") from error
         self._label = label
         self._lock = threading.Lock()
+        from llmastar.llm.llama_prompt import chat_formatter
+
+        self._formatter = chat_formatter(self._llama)
 
     @property
     def model(self) -> str:
@@ -55,12 +58,15 @@ class LlamaBackend:
         return len(self._llama.tokenize(text.encode(), add_bos=False, special=True))
 
     def complete(self, request: ChatRequest) -> ChatReply:
+        if request.top_logprobs:
+            return self._score(request)
         options: dict[str, Any] = {"temperature": request.temperature, "seed": request.seed,
                                    "max_tokens": request.max_tokens}
         if request.schema is not None:
             options["response_format"] = {"type": "json_object", "schema": request.schema}
         started = time.perf_counter()
         with self._lock:
+            evaluated = self._evaluated(list(request.messages))
             try:
                 # llama.cpp reuses the evaluated prefix (the system prompt) of the previous call: much
                 # faster (DEVELOPERS.md has the timings), with the same replies as a reset context.
@@ -72,7 +78,34 @@ class LlamaBackend:
         text = reply["choices"][0]["message"].get("content") or ""
         return ChatReply(text=text, prompt_tokens=int(usage.get("prompt_tokens", 0)),
                          completion_tokens=int(usage.get("completion_tokens", 0)), seconds=seconds,
-                         model=self._label)
+                         model=self._label, evaluated_tokens=evaluated)
+
+    def _evaluated(self, messages: list[dict[str, str]]) -> int | None:
+        """Tokens the coming call will evaluate: the prompt less what the context already holds."""
+        from llmastar.llm.llama_prompt import cached_prefix, prompt_tokens
+
+        if self._formatter is None:
+            return None
+        tokens = prompt_tokens(self._llama, self._formatter, messages)
+        return len(tokens) - min(cached_prefix(self._llama, tokens), len(tokens) - 1)
+
+    def _score(self, request: ChatRequest) -> ChatReply:
+        """One forward pass; the next token's most likely alternatives instead of a generated reply."""
+        from llmastar.llm.llama_prompt import next_token_logprobs, prompt_tokens
+
+        if self._formatter is None:  # a chat format this path cannot reproduce: no scores, the caller falls back
+            return ChatReply(text="", model=self._label)
+        started = time.perf_counter()
+        with self._lock:
+            tokens = prompt_tokens(self._llama, self._formatter, list(request.messages))
+            if len(tokens) >= CONTEXT_TOKENS:
+                raise LlmError(f"the embedded model refused the request (a prompt of {len(tokens)} tokens is "
+                               f"longer than its context of {CONTEXT_TOKENS}).")
+            alternatives, evaluated = next_token_logprobs(self._llama, tokens, int(request.top_logprobs or 1))
+        best = max(alternatives, key=alternatives.__getitem__) if alternatives else ""
+        return ChatReply(text=best, prompt_tokens=len(tokens), completion_tokens=0,
+                         seconds=time.perf_counter() - started, model=self._label, top_logprobs=alternatives,
+                         evaluated_tokens=evaluated)
 
 
 _shared: dict[str, LlamaBackend] = {}

@@ -20,6 +20,8 @@ PLACEHOLDER_KEY = "no-key-needed"
 MAX_REPLY_CHARS = 100_000
 #: How to ask for JSON, best first; a server that refuses one format is asked with the next.
 JSON_MODES = ("json_schema", "json_object", "none")
+#: The most alternatives OpenAI's API allows per token.
+MAX_TOP_LOGPROBS = 20
 
 
 def _redact(text: str, key: str) -> str:
@@ -36,6 +38,11 @@ def _refuses_format(error: openai.APIStatusError) -> bool:
     return error.status_code == 500 and "response_format" in str(error.message)
 
 
+def _refuses_logprobs(error: openai.APIStatusError) -> bool:
+    """A server that cannot give log-probabilities says so with a 400, 422 or (llama.cpp's) 500 naming them."""
+    return error.status_code in (400, 422, 500) and "logprob" in str(error.message).lower()
+
+
 class OpenAIBackend:
     def __init__(self, model: str, base_url: str | None = None, timeout_s: float = 60.0,
                  policy: RetryPolicy = RetryPolicy()) -> None:
@@ -47,6 +54,8 @@ class OpenAIBackend:
         self._timeout_s = timeout_s
         self._policy = policy
         self._json_mode = 0
+        #: Set when the server refused a request for log-probabilities; it is not asked again.
+        self._no_logprobs = False
 
     @property
     def model(self) -> str:
@@ -64,6 +73,8 @@ class OpenAIBackend:
         options: dict[str, Any] = {"model": self._model, "messages": list(request.messages),
                                    "temperature": request.temperature, "seed": request.seed,
                                    "max_tokens": request.max_tokens}
+        if request.top_logprobs:
+            options.update(logprobs=True, top_logprobs=min(int(request.top_logprobs), MAX_TOP_LOGPROBS))
         response_format = self._response_format(request.schema)
         if response_format is not None:
             options["response_format"] = response_format
@@ -74,11 +85,16 @@ class OpenAIBackend:
             try:
                 return self._call(request)
             except openai.APIStatusError as error:
+                if request.top_logprobs and _refuses_logprobs(error):
+                    self._no_logprobs = True
+                    return None
                 if not _refuses_format(error) or request.schema is None or self._json_mode == len(JSON_MODES) - 1:
                     raise
                 self._json_mode += 1
 
     def complete(self, request: ChatRequest) -> ChatReply:
+        if request.top_logprobs and self._no_logprobs:
+            return ChatReply(text="", model=self.model)  # no scores: the caller asks in list mode
         started = time.perf_counter()
         retrying = Retrying(stop=stop_after_attempt(self._policy.attempts)
                             | stop_after_delay(self._timeout_s * self._policy.attempts),
@@ -92,6 +108,8 @@ class OpenAIBackend:
             raise LlmError(_redact(f"the LLM server at {self._base_url} sent a reply that is not a chat "
                                    f"completion ({str(error)[:120]}).", self._key)) from error
         seconds = time.perf_counter() - started
+        if response is None:
+            return ChatReply(text="", model=self.model, seconds=seconds)
         return self._reply(response, seconds)
 
     def _describe(self, error: openai.APIError) -> str:
@@ -115,7 +133,32 @@ class OpenAIBackend:
         if not isinstance(text, str):
             text = str(text)
         usage = getattr(response, "usage", None)
-        return ChatReply(text=text[:MAX_REPLY_CHARS],
-                         prompt_tokens=int(getattr(usage, "prompt_tokens", 0) or 0),
-                         completion_tokens=int(getattr(usage, "completion_tokens", 0) or 0),
-                         seconds=seconds, model=self.model)
+        prompt = _count(getattr(usage, "prompt_tokens", 0))
+        cached = _count(getattr(getattr(usage, "prompt_tokens_details", None), "cached_tokens", None))
+        return ChatReply(text=text[:MAX_REPLY_CHARS], prompt_tokens=prompt,
+                         completion_tokens=_count(getattr(usage, "completion_tokens", 0)),
+                         seconds=seconds, model=self.model, top_logprobs=_first_token_alternatives(choices[0]),
+                         evaluated_tokens=prompt - cached if cached else None)
+
+
+def _count(value: Any) -> int:
+    """A token count from a reply; anything that is not a plain non-negative number counts 0."""
+    return value if isinstance(value, int) and value >= 0 else 0
+
+
+def _first_token_alternatives(choice: Any) -> dict[str, float] | None:
+    """The first token's alternatives from a chat choice's `logprobs`; None when the server sent none.
+    A hostile server can send anything here, so only well-formed entries are kept, and at most
+    MAX_TOP_LOGPROBS of them."""
+    content = getattr(getattr(choice, "logprobs", None), "content", None)
+    if not isinstance(content, list) or not content:
+        return None
+    entries = getattr(content[0], "top_logprobs", None)
+    if not isinstance(entries, list):
+        return None
+    found: dict[str, float] = {}
+    for entry in entries[:MAX_TOP_LOGPROBS]:
+        token, logprob = getattr(entry, "token", None), getattr(entry, "logprob", None)
+        if isinstance(token, str) and isinstance(logprob, (int, float)) and logprob <= 0:
+            found[token[:32]] = max(found.get(token[:32], float("-inf")), float(logprob))
+    return found or None

@@ -61,6 +61,37 @@ def move_question(question: MoveQuestion) -> str:
             f"{_steering(question.steering)}")
 
 
+#: The letter of each move in scores mode: fixed, so the question's start is the same at every cell.
+OPTION_LETTERS: dict[str, str] = dict(zip(DIRECTION_DELTAS, "ABCDEFGH"))
+
+
+def move_options(question: MoveQuestion) -> list[tuple[str, str, Cell]]:
+    """(letter, direction, cell) of each valid move; invalid moves keep their letter but are not options."""
+    cell = question.cell
+    valid = set(question.valid)
+    found = []
+    for name, (di, dj) in DIRECTION_DELTAS.items():
+        target = (cell[0] + di, cell[1] + dj)
+        if target in valid:
+            found.append((OPTION_LETTERS[name], name, target))
+    return found
+
+
+#: Where the cell goes in the content-free question that measures the model's bias among the letters.
+NO_CELL = "an unknown cell"
+
+
+def move_options_question(question: MoveQuestion, content_free: bool = False) -> str:
+    """The move question for scores mode, built so that consecutive questions share all but their last
+    few tokens: the letters and the goal first, then what the person said, then the robot's cell last.
+    Only the cell (not the parent) is stated: each extra token is evaluated at every expansion. The
+    letter's probability is read off the model's next-token distribution; invalid moves' letters are
+    ignored."""
+    letters = ", ".join(f"{letter}: {name}" for name, letter in OPTION_LETTERS.items())
+    return (f"Moves: {letters}. The goal is {_cell(question.goal)}.{_steering(question.steering)}\n"
+            f"Answer with one letter: the best move for the robot at {NO_CELL if content_free else _cell(question.cell)}.")
+
+
 def subgoal_question(question: SubgoalQuestion) -> str:
     history = ", ".join(_cell(c) for c in question.subgoals) or "none yet"
     keys = ", ".join(_cell(c) for c in question.key_points[-12:]) or "none yet"

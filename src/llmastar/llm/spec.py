@@ -26,6 +26,9 @@ class LlmSettings:
     cache: Path | None = None
     replay: bool = False
     budget: LlmBudget = LlmBudget()
+    #: How move questions are asked: 'list' (a generated JSON list) or 'scores' (option letters read off
+    #: one forward pass, falling back to 'list' where the backend gives no log-probabilities).
+    move_advice: str = "list"
 
     def label(self) -> str:
         """The model as it is named in records and cache keys (never a key or URL secret)."""
@@ -49,6 +52,8 @@ def check_settings(settings: LlmSettings) -> None:
         raise InputError(f"--llm-temperature must be between 0 and 2, not {settings.temperature}.")
     if not settings.timeout_s > 0:
         raise InputError(f"--llm-timeout must be positive, not {settings.timeout_s}.")
+    if settings.move_advice not in ("list", "scores"):
+        raise InputError(f"--move-advice must be 'list' or 'scores', not '{settings.move_advice}'.")
     if settings.replay and settings.cache is None:
         raise InputError("--llm-replay needs --llm-cache FILE to replay from.")
 
