@@ -84,7 +84,7 @@ def eval_command(
                                advice_table, {"maps": specs, "seeds": curve_seeds}, progress=progress,
                                after=write_outputs)
         curve = json.loads((out / "curve" / "curve.json").read_text())
-        evaluation = evaluate(make_model, questions, ACCURACIES, calibration_seeds=curve_seeds, progress=progress)
+        evaluation = evaluate(make_model, questions, ACCURACIES, progress=progress)
         found = report.predictions(evaluation, curve)
         record = report.record(evaluation, found, {"llm": llm.llm, "states": states, "maps": specs,
                                                     "seed": llm.seed, "obstacles": llm.obstacles,

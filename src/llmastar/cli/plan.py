@@ -208,9 +208,11 @@ def _print_summary(record: dict) -> None:
     typer.echo(f"  search complexity {searched}, {record['expanded']} expanded{scanned}, "
                f"{record['search_s'] * 1e3:.3f} ms search")
     if "advisor" in record:
+        mode = f", move advice {record['move_advice']}" if "move_advice" in record else ""
+        evaluated = f" ({record['evaluated_tokens']} prompt tokens evaluated)" if record["llm_calls"] else ""
         typer.echo(f"  advisor {record['advisor']}: {record['llm_calls']} calls, {record['prompt_tokens']} prompt + "
-                   f"{record['completion_tokens']} completion tokens, {record['llm_seconds']:.2f} s, "
-                   f"{record['fallbacks']} fallbacks")
+                   f"{record['completion_tokens']} completion tokens{evaluated}, {record['llm_seconds']:.2f} s, "
+                   f"{record['fallbacks']} fallbacks{mode}")
 
 
 def _write_figure(problem: Problem, result: Result, map_name: str, figure: Path) -> None:

@@ -11,6 +11,10 @@ from llmastar.evaluation.calibration import PLACING, PLANNERS, Placement, curve_
 from llmastar.evaluation.run import Evaluation
 from llmastar.evaluation.scores import Scores
 
+#: A planner "pays" when it is predicted to search at least this much less than A* (the curve's seeds
+#: spread by a few percent, so a smaller gain is no gain to report).
+PAYS_MARGIN = 0.05
+
 COLUMNS = {
     "moves": (("moves_answered", "answered"), ("best_move_optimal", "best move optimal"), ("move_recall", "recall"),
               ("move_precision", "precision"), ("move_f1", "F1"), ("moves_invalid", "invalid"),
@@ -57,10 +61,11 @@ def predictions(evaluation: Evaluation, curve: dict[str, Any]) -> list[dict[str,
                 continue
             ratio = curve_at(points, placed.accuracy)
             needed = break_even([Point(**p) for p in points], astar_level)
+            reaches = needed is not None and placed.accuracy >= needed[0]
             found.append({"planner": planner, "kind": kind, "accuracy": placed.accuracy, "placed": placed.text(),
                           "search_ratio": ratio, "break_even": needed[0] if needed else None,
-                          "pays": ratio is not None and ratio < astar_level and (needed is not None
-                                                                                and placed.accuracy >= needed[0])})
+                          "pays": ratio is not None and reaches and ratio < astar_level * (1 - PAYS_MARGIN),
+                          "about_even": ratio is not None and abs(ratio - astar_level) <= astar_level * PAYS_MARGIN})
     return found
 
 
@@ -72,7 +77,10 @@ def prediction_sentence(label: str, found: list[dict[str, Any]]) -> str:
         needs = f"needs P≈{p['break_even']:.2f}" if p["break_even"] is not None else "never beats A* on this grid"
         parts.append(f"{p['planner']} ×{p['search_ratio']:.2f} ({needs})")
     paying = [p["planner"] for p in found if p["pays"]]
+    even = [p["planner"] for p in found if p["about_even"] and not p["pays"]]
     verdict = (f"so it should pay for {', '.join(paying)}" if paying else "so it should pay for none of them")
+    if even:
+        verdict += f" ({', '.join(even)} within {PAYS_MARGIN:.0%} of A*: no gain worth a model)"
     return (f"Placed on the noisy-oracle curve, {label} predicts these search sizes relative to A*: "
             f"{'; '.join(parts)}, {verdict}.")
 
@@ -97,8 +105,11 @@ def tables(evaluation: Evaluation, found: list[dict[str, Any]]) -> str:
             lines.append(f"| {p['planner']} | {p['search_ratio']:.3f} | {even} |")
     u = evaluation.usage
     per_call = u.seconds / u.calls if u.calls else 0.0
+    recorded = (f"; {evaluation.recorded_calls} answered from the record file, with the seconds recorded then"
+                if evaluation.recorded_calls else "")
     lines += ["", f"{evaluation.label}: {u.calls} calls, {u.prompt_tokens} prompt + {u.completion_tokens} "
-                  f"completion tokens, {u.seconds:.1f} s ({per_call:.2f} s a call), {evaluation.questions} questions."]
+                  f"completion tokens, {u.seconds:.1f} s ({per_call:.2f} s a call), {evaluation.questions} "
+                  f"questions{recorded}."]
     return "\n".join(lines)
 
 
@@ -108,13 +119,15 @@ def record(evaluation: Evaluation, found: list[dict[str, Any]], settings: dict[s
 
     placed = placements(evaluation)
     u = evaluation.usage
-    return {"model": evaluation.label, **settings, "questions": evaluation.questions,
+    return {"model": evaluation.label, **settings, "move_advice_used": evaluation.advice_mode,
+            "questions": evaluation.questions,
             "scores": {name: clean(s.summary()) for name, s in answerers(evaluation)},
             "placements": {k: (None if v is None else {"accuracy": v.accuracy, "text": v.text()})
                            for k, v in placed.items()},
             "predictions": found, "prediction": prediction_sentence(evaluation.label, found),
             "usage": {"calls": u.calls, "prompt_tokens": u.prompt_tokens, "completion_tokens": u.completion_tokens,
-                      "seconds": round(u.seconds, 3)},
+                      "evaluated_tokens": u.evaluated_tokens, "seconds": round(u.seconds, 3),
+                      "recorded_calls": evaluation.recorded_calls},
             "model_questions": evaluation.log}
 
 

@@ -20,6 +20,10 @@ from llmastar.planners.noisy_oracle import NoisyOracleAdvisor
 from llmastar.search.problem import Problem
 
 
+#: Draws of the noisy oracle per accuracy: its scores are an average, and a map has one waypoint question.
+CALIBRATION_SEEDS = 10
+
+
 @dataclass
 class Evaluation:
     label: str
@@ -29,6 +33,10 @@ class Evaluation:
     #: The noisy oracle's scores at each accuracy (P = 0 is the random adviser), pooled over seeds.
     noisy: dict[float, Scores]
     usage: AdvisorUsage = AdvisorUsage()
+    #: How move questions were asked in the end (scores mode falls back to list without log-probabilities).
+    advice_mode: str = ""
+    #: Calls answered from a record file (their seconds are those recorded when they were asked).
+    recorded_calls: int = 0
     #: Every question put to the model, its reply, and (for moves) the optimal moves.
     log: list[dict[str, Any]] = field(default_factory=list)
 
@@ -49,7 +57,7 @@ def _cell(cell: Cell | None) -> list[int] | None:
 
 
 def evaluate(make_model: AdvisorFactory, maps: Sequence[MapQuestions], accuracies: Sequence[float],
-             calibration_seeds: int, progress: bool = True) -> Evaluation:
+             calibration_seeds: int = CALIBRATION_SEEDS, progress: bool = True) -> Evaluation:
     """Ask everything; the model's questions go first and are shown in a progress bar (they are the slow part)."""
     total = sum(len(m.moves) + len(m.subgoals) + len(m.waypoints) for m in maps)
     result = Evaluation("", total, Scores(""), Scores(OctileGreedyAdvisor.label),
@@ -75,6 +83,9 @@ def evaluate(make_model: AdvisorFactory, maps: Sequence[MapQuestions], accuracie
             result.log.append(entry)
 
         ask_all(model, truth, questions.moves, questions.subgoals, questions.waypoints, result.model, log)
+        result.advice_mode = str(getattr(model, "advice_mode", ""))
+        client_usage = getattr(getattr(model, "client", None), "usage", None)
+        result.recorded_calls += sum(call.cached for call in getattr(client_usage, "log", []))
         spent = model.usage()
         usage = [usage[0] + spent.calls, usage[1] + spent.prompt_tokens, usage[2] + spent.completion_tokens,
                  usage[3] + spent.seconds]

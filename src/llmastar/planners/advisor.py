@@ -112,6 +112,8 @@ class AdvisorUsage:
     prompt_tokens: int = 0
     completion_tokens: int = 0
     seconds: float = 0.0
+    #: Prompt tokens the model evaluated, the rest being reused from its prefix cache.
+    evaluated_tokens: int = 0
 
 
 class Advisor(Protocol):

@@ -119,9 +119,12 @@ def _result(name: str, problem: Problem, advisor: Advisor | None, run: Run, star
                         closed_size=len(run.closed_cells), search_s=max(wall - usage.seconds, 0.0), wall_s=wall,
                         llm_calls=usage.calls, prompt_tokens=usage.prompt_tokens,
                         completion_tokens=usage.completion_tokens, llm_seconds=usage.seconds,
-                        fallbacks=run.fallbacks, accessed=run.accessed)
+                        evaluated_tokens=usage.evaluated_tokens, fallbacks=run.fallbacks, accessed=run.accessed)
     search_trace = make_trace(problem.grid, run.expansion_order, run.open_cells) if trace else None
     extras = {"advisor": advisor.label, **run.extras} if advisor is not None else dict(run.extras)
+    mode = getattr(getattr(advisor, "inner", advisor), "advice_mode", None)
+    if mode is not None and usage.calls:
+        extras["move_advice"] = mode
     found = run.status is Status.FOUND
     return Result(name, run.status, checked_path(problem, run.status, run.path), run.cost if found else math.inf,
                   stats, search_trace, extras)

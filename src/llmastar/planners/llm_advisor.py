@@ -109,4 +109,11 @@ class LlmAdvisor:
 
     def usage(self) -> AdvisorUsage:
         u = self.client.usage
-        return AdvisorUsage(u.calls, u.prompt_tokens, u.completion_tokens, u.seconds)
+        return AdvisorUsage(u.calls, u.prompt_tokens, u.completion_tokens, u.seconds, u.evaluated_tokens)
+
+    @property
+    def advice_mode(self) -> str:
+        """How move questions were asked, as outputs report it."""
+        if self.move_advice == "scores" and self.scores_unavailable:
+            return "scores, asked as list (the backend gave no log-probabilities)"
+        return self.move_advice

@@ -54,6 +54,8 @@ class SearchStats:
     prompt_tokens: int = 0
     completion_tokens: int = 0
     llm_seconds: float = 0.0
+    #: Prompt tokens the LLM actually evaluated (the rest came from its prefix cache).
+    evaluated_tokens: int = 0
     #: Times an advisor's answer was unusable and the planner fell back to all valid moves or the goal.
     fallbacks: int = 0
     #: Distinct cells accessed, for walkers without an open list (greedy, RL); None for A*-family search.
