@@ -56,11 +56,11 @@ def _serve(tmp_path_factory, *extra: str):
 
 @pytest.fixture(scope="session")
 def llama_server(tmp_path_factory):
-    """The server as started by default: it refuses requests for log-probabilities."""
+    """The server as started by default; it keeps every position's logits and returns log-probabilities."""
     yield from _serve(tmp_path_factory)
 
 
 @pytest.fixture(scope="session")
-def llama_server_with_logprobs(tmp_path_factory):
-    """The server with every position's logits kept, so it returns log-probabilities."""
-    yield from _serve(tmp_path_factory, "--logits_all", "true")
+def llama_server_without_logprobs(tmp_path_factory):
+    """The server without the logits kept: it answers a request for log-probabilities with HTTP 500."""
+    yield from _serve(tmp_path_factory, "--logits_all", "false")

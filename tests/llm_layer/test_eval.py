@@ -63,17 +63,17 @@ def test_llm_eval_with_a_server_that_is_down_is_one_sentence_and_exit_5(tmp_path
     assert "could not be reached" in result.output and "Traceback" not in result.output
 
 
-def test_llm_eval_in_scores_mode_with_and_without_log_probabilities(llama_server_with_logprobs, llama_server,
+def test_llm_eval_in_scores_mode_with_and_without_log_probabilities(llama_server, llama_server_without_logprobs,
                                                                       tmp_path):
     scored = evaluate(tmp_path / "scores", "--llm", f"openai:{SERVER_MODEL}", "--llm-base-url",
-                      llama_server_with_logprobs["url"], "--move-advice", "scores")
+                      llama_server["url"], "--move-advice", "scores")
     check_record(scored, f"openai:{SERVER_MODEL}")
     assert scored["move_advice"] == scored["move_advice_used"] == "scores"
     # Letters read off the distribution: every move question was answered, with at most five moves kept.
     model = scored["scores"][f"openai:{SERVER_MODEL}"]
     assert model["moves_answered"] == 1.0 and model["moves_per_reply"] <= 5
     # The same questions to a server that gives no log-probabilities are asked in list mode instead.
-    listed = evaluate(tmp_path / "list", "--llm", f"openai:{SERVER_MODEL}", "--llm-base-url", llama_server["url"],
-                      "--move-advice", "scores")
+    listed = evaluate(tmp_path / "list", "--llm", f"openai:{SERVER_MODEL}", "--llm-base-url",
+                      llama_server_without_logprobs["url"], "--move-advice", "scores")
     check_record(listed, f"openai:{SERVER_MODEL}")
     assert listed["move_advice_used"].startswith("scores, asked as list")

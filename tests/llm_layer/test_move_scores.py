@@ -112,6 +112,7 @@ def test_hostile_failures_in_scores_mode_still_end_in_one_sentence(fault_server)
 @pytest.mark.slow
 def test_the_embedded_model_scores_the_moves_in_one_pass_reusing_the_map_description():
     client = build_client(LlmSettings(move_advice="scores"))
+    client.backend._llama.reset()  # the model is shared in this process: start with nothing evaluated
     advisor = LlmAdvisor(client, PROBLEM, move_advice="scores")
     first = advisor.moves(question((8, 15)))
     second = advisor.moves(question((8, 14)))
@@ -136,9 +137,9 @@ def plan(*more: str) -> dict:
 
 
 @pytest.mark.slow
-def test_scores_mode_through_a_server_with_log_probabilities_then_replayed(llama_server_with_logprobs, tmp_path):
+def test_scores_mode_through_a_server_with_log_probabilities_then_replayed(llama_server, tmp_path):
     record = tmp_path / "llm.jsonl"
-    server = ["--llm", f"openai:{SERVER_MODEL}", "--llm-base-url", llama_server_with_logprobs["url"],
+    server = ["--llm", f"openai:{SERVER_MODEL}", "--llm-base-url", llama_server["url"],
               "--move-advice", "scores"]
     live = plan(*server, "--llm-cache", str(record))
     assert live["found"] and live["llm_calls"] > 0
@@ -151,6 +152,8 @@ def test_scores_mode_through_a_server_with_log_probabilities_then_replayed(llama
 
 
 @pytest.mark.slow
-def test_scores_mode_with_a_server_that_gives_no_log_probabilities_plans_in_list_mode(llama_server):
-    result = plan("--llm", f"openai:{SERVER_MODEL}", "--llm-base-url", llama_server["url"], "--move-advice", "scores")
+def test_scores_mode_with_a_server_that_gives_no_log_probabilities_plans_in_list_mode(llama_server_without_logprobs):
+    result = plan("--llm", f"openai:{SERVER_MODEL}", "--llm-base-url", llama_server_without_logprobs["url"],
+                  "--move-advice", "scores")
     assert result["found"] and result["llm_calls"] > 0
+    assert result["move_advice"].startswith("scores, asked as list")
