@@ -11,7 +11,7 @@ import typer
 
 from llmastar.cli.errors import error_exit_code, fail, user_errors
 from llmastar.cli.llm_options import LlmChoice, llm_options
-from llmastar.errors import InputError, LlmastarError
+from llmastar.errors import LlmastarError
 
 llm_app = typer.Typer(help="The LLM backends.", no_args_is_help=True)
 
