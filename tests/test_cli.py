@@ -128,10 +128,12 @@ def test_bench_paper_reproduces_the_authors_astar_row_and_writes_table_results_a
     assert "| A* (authors' ranking) | 3/3 | 27 / 24 / 31 | 0 / 0 / 0 | 372 / 145 / 210 | - |" in table
     assert "| paper: A* | | 27 / 24 / 31 | 1 / 0 / 0 | 372 / 145 / 210 |" in table
     assert "llm-astar-step [oracle bound] | 3/3 | 28 / 25 / 32 | 0 / 0 / 0 | 89 / 37 / 85 | - |" in table
-    assert (tmp_path / "results.csv").read_text().count("\n") == 1 + 9 * (4 + 5)
-    assert len(list((tmp_path / "figures").glob("*.png"))) == 9 * (4 + 5)
+    # The like-for-like row: a perfect adviser on the authors' own search (their LLM A*: 352 / 133 / 197.67).
+    assert "| llm-astar-step (authors' ranking) [oracle bound] | 3/3 | 27 / 24 / 31 | 0 / 0 / 0 | 99 / 62 / 102 |" in table
+    assert (tmp_path / "results.csv").read_text().count("\n") == 1 + 9 * (4 + 6)
+    assert len(list((tmp_path / "figures").glob("*.png"))) == 9 * (4 + 6)
     summary = json.loads((tmp_path / "summary.json").read_text())
-    assert summary["groups"] == ["classical", "oracle"] and summary["jobs"] == 81
+    assert summary["groups"] == ["classical", "oracle"] and summary["jobs"] == 90
 
 
 def test_bench_paper_refuses_an_unknown_group(tmp_path):

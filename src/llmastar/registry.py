@@ -122,10 +122,16 @@ def _inner_factory(options: PlannerOptions) -> AdvisorFactory | None:
     return make
 
 
+def _ranking(ranking: str) -> str:
+    if ranking not in ("textbook", "seed"):
+        raise InputError(f"unknown ranking '{ranking}'; use 'textbook' or 'seed'.")
+    return ranking
+
+
 def _llm_step(o: PlannerOptions) -> Planner:
     from llmastar.planners.llm_step import LlmStepAStar
 
-    return LlmStepAStar(advisor_factory(o))
+    return LlmStepAStar(advisor_factory(o), ranking=_ranking(o.ranking))
 
 
 def _llm_greedy(o: PlannerOptions) -> Planner:
@@ -140,13 +146,13 @@ def _hierarchical(o: PlannerOptions) -> Planner:
     if o.max_stages < 1:
         raise InputError(f"--max-stages must be at least 1, not {o.max_stages}.")
     return HierarchicalLlmAStar(advisor_factory(o), max_stages=o.max_stages, adaptive_value=o.adaptive_value,
-                                seed=o.seed)
+                                seed=o.seed, ranking=_ranking(o.ranking))
 
 
 def _waypoints(o: PlannerOptions) -> Planner:
     from llmastar.planners.waypoints import LlmWaypoints
 
-    return LlmWaypoints(advisor_factory(o))
+    return LlmWaypoints(advisor_factory(o), ranking=_ranking(o.ranking))
 
 
 def _ppo(o: PlannerOptions) -> Planner:
@@ -169,15 +175,16 @@ REGISTRY: dict[str, PlannerEntry] = {entry.name: entry for entry in (
     _classical("gbfs", frozenset()),
     _classical("jps", frozenset()),
     PlannerEntry("llm-astar-step", "the paper's LLM A*: the advisor names the moves worth taking at each "
-                 "expanded cell", _llm_step, ADVISOR_OPTIONS, needs_advisor=True, steerable=True, asks_moves=True),
+                 "expanded cell", _llm_step, ADVISOR_OPTIONS | {"ranking"}, needs_advisor=True, steerable=True,
+                 asks_moves=True),
     PlannerEntry("llm-greedy", "the paper's LLM Greedy: step to the proposed neighbour nearest the goal, no "
                  "backtracking", _llm_greedy, ADVISOR_OPTIONS | {"max_steps"}, needs_advisor=True, steerable=True,
                  walker=True, asks_moves=True),
     PlannerEntry("llm-astar", "the paper's hierarchical planner: advisor sub-goals, A* stages, jump points, "
-                 "learned value", _hierarchical, ADVISOR_OPTIONS | {"max_stages", "adaptive_value", "seed"},
+                 "learned value", _hierarchical, ADVISOR_OPTIONS | {"max_stages", "adaptive_value", "seed", "ranking"},
                  needs_advisor=True, steerable=True, seeded=True),
     PlannerEntry("llm-waypoints", "Meng et al.'s LLM-A* (EMNLP 2024): one call for waypoints, A* switching "
-                 "targets", _waypoints, ADVISOR_OPTIONS, needs_advisor=True, steerable=True),
+                 "targets", _waypoints, ADVISOR_OPTIONS | {"ranking"}, needs_advisor=True, steerable=True),
     PlannerEntry("ppo", "the paper's PPO baseline: the greedy roll-out of --model MODEL.zip (or trained on the "
                  "fly)", _ppo, frozenset({"model", "ppo_episodes", "seed"}), walker=True, seeded=True),
 )}

@@ -79,7 +79,7 @@ def paper_command(
         if quick:
             runs, ppo_episodes = 1, QUICK_PPO_EPISODES
         jobs = paper_jobs(runs, settings, ppo_episodes, llm_maps=QUICK_MAPS if quick else None,
-                          ppo_maps=QUICK_MAPS if quick else None, groups=_groups(only))
+                          ppo_maps=QUICK_MAPS if quick else None, groups=_groups(only), skip_slow=quick)
     _run("paper", jobs, out, paper_tables, {"llm": settings, "runs": runs, "quick": quick,
                                             "ppo_episodes": ppo_episodes, "groups": _groups(only)},
          executor, address, workers, progress, figures=figures, map_table=map_table)

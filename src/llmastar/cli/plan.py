@@ -24,7 +24,8 @@ from llmastar.search.problem import Problem
 from llmastar.search.result import Result
 
 FIGURE_SUFFIXES = (".png", ".svg", ".pdf")
-RANKING_HELP = "For astar: 'textbook' or 'seed' (the authors' ranking; turns --corner-cutting on, as their code had)."
+RANKING_HELP = ("For astar and the A*-based advised planners (llm-astar-step, llm-astar, llm-waypoints): 'textbook' "
+                "or 'seed' (the authors' ranking; turns --corner-cutting on, as their code had).")
 ADVISOR_HELP = ("For llm-* planners: 'llm', 'oracle' (answers from the true optimal path: an upper bound, not an "
                 "LLM), 'noisy-oracle:P' (the oracle's answer with probability P, else a random one; seeded by "
                 "--seed), or 'person' (with --interactive: you answer every question).")
@@ -170,7 +171,8 @@ def _interactive(problem: Problem, map_name: str, planner: str, mode: str, trans
     session = Session(problem, map_name, SessionSettings(
         planner=planner, advisor=str(options.advisor), llm=options.llm, mode=mode,  # type: ignore[arg-type]
         max_stages=options.max_stages, adaptive_value=options.adaptive_value, seed=options.seed,
-        obstacle_style=options.obstacle_style, history=options.history, max_steps=options.max_steps))
+        obstacle_style=options.obstacle_style, history=options.history, max_steps=options.max_steps,
+        ranking=options.ranking))
     try:
         run_terminal(session, sys.stdin, echo, color=sys.stdout.isatty())
     finally:

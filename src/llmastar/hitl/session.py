@@ -53,6 +53,8 @@ class SessionSettings:
     obstacle_style: str = "auto"
     history: int = 0
     max_steps: int | None = None
+    #: "textbook" or "seed" (the authors' ranking) for the A*-based planners; llm-greedy takes only "textbook".
+    ranking: str = "textbook"
 
 
 class Session:
@@ -88,7 +90,7 @@ class Session:
         self._planner = build_planner(settings.planner, PlannerOptions(
             advisor=settings.advisor, llm=llm, obstacle_style=settings.obstacle_style, history=settings.history,
             max_stages=settings.max_stages, adaptive_value=settings.adaptive_value, seed=settings.seed,
-            max_steps=settings.max_steps, person=self))
+            max_steps=settings.max_steps, ranking=settings.ranking, person=self))
         self._thread: threading.Thread | None = None
         self._started = time.time()
 

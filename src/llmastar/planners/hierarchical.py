@@ -38,6 +38,8 @@ class HierarchicalLlmAStar(AdvisedPlanner):
     adaptive_value: bool = True
     value_settings: ValueSettings = ValueSettings()
     seed: int = 0
+    #: "textbook" (f = g + h) or "seed" (the authors' ranking) for every stage's search.
+    ranking: str = "textbook"
     name: str = "llm-astar"
 
     def search(self, problem: Problem, advisor: Advisor, budget: Budget, run: Run, started: float) -> None:
@@ -82,11 +84,12 @@ class HierarchicalLlmAStar(AdvisedPlanner):
                 regions = advisor.reward_layout(RewardQuestion(current, target, problem.goal)) or []
                 penalty = environment_cost(problem.grid, problem.motion, current, target, regions,
                                            self.value_settings, seed=self.seed + stage)
-            record = self._search(problem, current, target, penalty, budget, started, run, jump_points)
+            record = self._search(problem, current, target, penalty, budget, started, run, jump_points, self.ranking)
             if record.status is Status.NO_PATH and target != problem.goal:
                 run.fallbacks += 1  # the sub-goal cannot be reached from here: go for the goal instead
                 target = problem.goal
-                record = self._search(problem, current, target, penalty, budget, started, run, jump_points)
+                record = self._search(problem, current, target, penalty, budget, started, run, jump_points,
+                                      self.ranking)
             if record.status is not Status.FOUND:
                 return record.status
             run.path.extend(record.path[1:])
@@ -102,12 +105,13 @@ class HierarchicalLlmAStar(AdvisedPlanner):
 
     @staticmethod
     def _search(problem: Problem, current: Cell, target: Cell, penalty: np.ndarray | None, budget: Budget,
-                started: float, run: Run, jump_points: list[Cell]) -> SearchRecord:
+                started: float, run: Run, jump_points: list[Cell], ranking: str) -> SearchRecord:
         remaining = Budget(
             max_expansions=None if budget.max_expansions is None
             else max(budget.max_expansions - len(run.expansion_order), 0),
             max_seconds=budget.max_seconds)
-        record = hooked_astar(problem, current, [target], all_valid(problem), penalty, remaining, clock_start=started)
+        record = hooked_astar(problem, current, [target], all_valid(problem), penalty, remaining, clock_start=started,
+                              seed_ranking=ranking == "seed")
         run.expansion_order.extend(record.expansion_order)
         run.closed_cells |= record.closed_cells
         run.open_cells |= record.open_cells

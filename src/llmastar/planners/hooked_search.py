@@ -49,7 +49,7 @@ def all_valid(problem: Problem) -> Successors:
 def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], successors: Successors,
                  penalty: np.ndarray | None = None, budget: Budget = Budget(),
                  clock_start: float | None = None, record: SearchRecord | None = None,
-                 reserve: Reserve | None = None) -> SearchRecord:
+                 reserve: Reserve | None = None, seed_ranking: bool = False) -> SearchRecord:
     """A* from `start` through `targets` in turn (the last is the goal of this search).
 
     Open cells are ranked by g + h(target) + penalty[cell]; when the current target is expanded the
@@ -58,7 +58,9 @@ def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], success
     target is current, so a target that cannot be reached only costs expansions. Ties are broken as
     the compiled kernel breaks them. Pass `record` to keep what was done if a hook raises. A hook that prunes
     moves passes `reserve`, so the search stays complete: pruned moves are admitted when nothing else is
-    left.
+    left. With `seed_ranking` open cells are ranked as the authors' code ranked them and as the kernel's
+    `--ranking seed` does: |h(start) - h(n)| + h(n) with the Manhattan h to the current target, first in
+    first out on ties, and a cell keeps the g it was first reached with.
     """
     grid, motion = problem.grid, problem.motion
     record = record if record is not None else SearchRecord()
@@ -72,9 +74,18 @@ def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], success
     stack: list[tuple[float, Cell]] = []
     f_now = -math.inf
 
+    def manhattan(cell: Cell) -> float:
+        target = targets[target_index]
+        return float(abs(cell[0] - target[0]) + abs(cell[1] - target[1]))
+
     def push(cell: Cell) -> None:
+        extra = float(penalty[cell]) if penalty is not None else 0.0
+        if seed_ranking:
+            h_seed = manhattan(cell)
+            heapq.heappush(heap, ((abs(manhattan(start) - h_seed) + h_seed + extra, 0.0, next(counter)), g[cell], cell))
+            return
         h = motion.heuristic(cell, targets[target_index])
-        f = g[cell] + h + (float(penalty[cell]) if penalty is not None else 0.0)
+        f = g[cell] + h + extra
         if f <= f_now + TIE_EPSILON:
             stack.append((g[cell], cell))
         else:
@@ -84,6 +95,8 @@ def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], success
         move = (neighbour[0] - cell[0], neighbour[1] - cell[1])
         if neighbour in record.closed_cells or not motion.is_valid_move(grid, cell, move):
             return
+        if seed_ranking and neighbour in g:
+            return  # the authors' search never improves an open cell's g
         tentative = g[cell] + motion.step_cost(move)
         if tentative < g.get(neighbour, math.inf):
             g[neighbour] = tentative

@@ -45,6 +45,8 @@ class PruningHook:
 
 @dataclass(frozen=True)
 class LlmStepAStar(AdvisedPlanner):
+    #: "textbook" (f = g + h) or "seed" (the authors' ranking, as the paper's LLM rows were searched).
+    ranking: str = "textbook"
     name: str = "llm-astar-step"
 
     def search(self, problem: Problem, advisor: Advisor, budget: Budget, run: Run, started: float) -> None:
@@ -52,6 +54,6 @@ class LlmStepAStar(AdvisedPlanner):
         record = SearchRecord()
         try:
             hooked_astar(problem, problem.start, [problem.goal], hook, budget=budget, clock_start=started,
-                         record=record, reserve=hook.reserve)
+                         record=record, reserve=hook.reserve, seed_ranking=self.ranking == "seed")
         finally:
             run.take(record)

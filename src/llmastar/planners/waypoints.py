@@ -16,6 +16,8 @@ from llmastar.search.problem import Problem
 
 @dataclass(frozen=True)
 class LlmWaypoints(AdvisedPlanner):
+    #: "textbook" (f = g + h) or "seed" (the authors' ranking).
+    ranking: str = "textbook"
     name: str = "llm-waypoints"
 
     def search(self, problem: Problem, advisor: Advisor, budget: Budget, run: Run, started: float) -> None:
@@ -30,6 +32,6 @@ class LlmWaypoints(AdvisedPlanner):
         record = SearchRecord()
         try:
             hooked_astar(problem, problem.start, [*waypoints, problem.goal], all_valid(problem), budget=budget,
-                         clock_start=started, record=record)
+                         clock_start=started, record=record, seed_ranking=self.ranking == "seed")
         finally:
             run.take(record)

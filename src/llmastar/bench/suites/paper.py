@@ -21,6 +21,8 @@ class RowSpec:
     adaptive_value: bool = True
     #: Rows that vary with the seed run --runs times; deterministic ones run once.
     repeats: bool = False
+    #: Rows too slow for --quick (hundreds of LLM questions a map), run only in the full suite.
+    slow: bool = False
 
     @property
     def group(self) -> str:
@@ -41,13 +43,15 @@ CLASSICAL = [
 ]
 LLM_ROWS = [
     RowSpec("llm-astar-step", "llm-astar-step", repeats=True),
+    RowSpec("llm-astar-step (authors' ranking)", "llm-astar-step", ranking="seed", corner_cutting=True, repeats=True,
+            slow=True),
     RowSpec("llm-astar", "llm-astar", repeats=True),
     RowSpec("llm-astar (no adaptive value)", "llm-astar", adaptive_value=False, repeats=True),
     RowSpec("llm-greedy", "llm-greedy", repeats=True),
     RowSpec("llm-waypoints (Meng et al.)", "llm-waypoints", repeats=True),
 ]
-ORACLE_ROWS = [RowSpec(f"{r.label} [oracle bound]", r.planner, advisor="oracle", adaptive_value=r.adaptive_value)
-               for r in LLM_ROWS]
+ORACLE_ROWS = [RowSpec(f"{r.label} [oracle bound]", r.planner, advisor="oracle", ranking=r.ranking,
+                       corner_cutting=r.corner_cutting, adaptive_value=r.adaptive_value) for r in LLM_ROWS]
 PPO_ROW = RowSpec("PPO", "ppo", repeats=True)
 ROWS = [*CLASSICAL, *LLM_ROWS, PPO_ROW, *ORACLE_ROWS]
 SIZES = (24, 16, 32)
@@ -55,11 +59,12 @@ GROUPS = ("classical", "llm", "oracle", "ppo")
 
 
 def paper_jobs(runs: int, llm: dict, ppo_episodes: int, llm_maps: Sequence[str] | None = None,
-               ppo_maps: Sequence[str] | None = None, groups: Sequence[str] = GROUPS) -> list[Job]:
+               ppo_maps: Sequence[str] | None = None, groups: Sequence[str] = GROUPS,
+               skip_slow: bool = False) -> list[Job]:
     jobs = []
     for name in PAPER_MAPS:
         for spec in ROWS:
-            if spec.group not in groups:
+            if spec.group not in groups or (skip_slow and spec.slow):
                 continue
             if spec.group == "llm" and llm_maps is not None and name not in llm_maps:
                 continue
@@ -79,6 +84,9 @@ PAPER_DIFFERENCES = [
     "measure that model, not theirs.",
     "Their PPO trained 2,000 episodes from random free cells; ours uses the curriculum and the episode budget "
     "in summary.json.",
+    "llm-astar-step (authors' ranking) is the like-for-like row to their LLM A*: their ranking (and corner "
+    "cutting) in the search the adviser prunes; --quick leaves out its LLM row (it asks about 350 questions a "
+    "map) but keeps its oracle bound.",
     "Their MDT of 1 on Aisle comes from their tie-breaking; path length counts cells, start and goal included, "
     "in both.",
 ]
