@@ -109,3 +109,28 @@ def test_observations_are_float32_in_the_box():
     env = GridNavEnv("double-door-16", patch_radius=1)
     observation, _ = env.reset(seed=1)
     assert observation.dtype == np.float32 and env.observation_space.contains(observation)
+
+
+def test_one_seed_trains_the_same_policy_whatever_torchs_thread_count():
+    """The same seed must give the same policy on another machine or in a worker process, where torch may
+    see another number of threads (which changes the order of floating-point sums)."""
+    import numpy as np
+
+    from llmastar.rl.env import GridNavEnv
+
+    p = problem("aisle-24")
+    ambient = torch.get_num_threads()
+    models = []
+    try:
+        for threads in (1, 2):
+            torch.set_num_threads(threads)
+            models.append(train_ppo(p, "aisle-24", episodes=60, seed=0, progress=False)[0])
+    finally:
+        torch.set_num_threads(ambient)
+    env = GridNavEnv("aisle-24")
+    free = [tuple(int(v) for v in cell) for cell in np.argwhere(p.grid.free)]
+    observations = np.stack([env.reset(options={"start": cell})[0] for cell in free])
+    first, second = (model.predict(observations, deterministic=True)[0] for model in models)
+    assert (first == second).all()
+    for a, b in zip(models[0].policy.parameters(), models[1].policy.parameters()):
+        assert torch.equal(a, b)

@@ -100,12 +100,21 @@ def train_ppo(problem: Problem, map_name: str, episodes: int = DEFAULT_EPISODES,
         def _on_training_end(self) -> None:
             self.bar.close()
 
-    model = PPO("MlpPolicy", env, learning_rate=3e-4, n_steps=512, batch_size=64, n_epochs=10, gamma=0.99,
-                seed=seed, verbose=0, device="cpu",
-                policy_kwargs={"net_arch": {"pi": [128, 128], "vf": [128, 128]}, "activation_fn": torch.nn.Tanh})
-    started = time.perf_counter()
-    model.learn(total_timesteps=episodes * env.max_steps, callback=EpisodeCallback())
-    log.seconds = time.perf_counter() - started
+    # One torch thread: a matrix product split over a different number of threads sums in another order,
+    # and after a few hundred episodes that rounding grows into another policy (1.2e-6 apart after 60
+    # episodes on Aisle 24, 1 against 2 threads). Pinned, the same seed trains the same policy on any
+    # machine, in a worker process or not.
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        model = PPO("MlpPolicy", env, learning_rate=3e-4, n_steps=512, batch_size=64, n_epochs=10, gamma=0.99,
+                    seed=seed, verbose=0, device="cpu",
+                    policy_kwargs={"net_arch": {"pi": [128, 128], "vf": [128, 128]}, "activation_fn": torch.nn.Tanh})
+        started = time.perf_counter()
+        model.learn(total_timesteps=episodes * env.max_steps, callback=EpisodeCallback())
+        log.seconds = time.perf_counter() - started
+    finally:
+        torch.set_num_threads(threads)
     log.distinct_cells_visited = len(env.visited)
     return model, log
 
