@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import json
 import os
 import signal
 import subprocess
@@ -98,3 +99,17 @@ def test_a_results_file_with_other_columns_is_refused_not_mixed(tmp_path):
     with pytest.raises(InputError, match="not a results file of this version"):
         run_jobs([Job(suite="t", map="aisle-16", row="A*", planner="astar")], path, progress=False)
     assert path.read_text() == "row,planner,map\nA*,astar,aisle-16\n"
+
+
+def test_the_paper_tables_put_ppos_training_coverage_and_llm_astars_stage_sum_beside_their_search():
+    from llmastar.bench.suites.paper import paper_tables
+
+    def row(label, planner, name, complexity, **extras):
+        return {"row": label, "map": name, "planner": planner, "found": "True", "path_length": "30", "mdt": "0",
+                "search_complexity": str(complexity), "llm_calls": "0", "extras": json.dumps(extras)}
+
+    rows = [row("PPO", "ppo", "aisle-24", 30, training_cells_visited=373),
+            row("llm-astar [oracle bound]", "llm-astar", "aisle-24", 113, search_summed_over_stages=135)]
+    text = paper_tables(rows)
+    assert "| PPO | cells visited in training (what the paper's PPO column counts) | 373 | - | - |" in text
+    assert "| llm-astar [oracle bound] | open + closed summed over the stages" in text and "| 135 | - | - |" in text

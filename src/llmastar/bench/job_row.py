@@ -22,7 +22,8 @@ COLUMNS = ("key", "suite", "map", "query", "row", "planner", "advisor", "seed", 
            "moves", "cost", "optimum", "mdt", "search_complexity", "expanded", "llm_calls", "prompt_tokens",
            "completion_tokens", "llm_seconds", "fallbacks", "wall_s", "llm", "extras")
 EXTRA_KEYS = ("stages", "subgoals", "jump_points", "waypoints", "walk_steps", "training_cells_visited",
-              "training_episodes", "training_seconds", "search_unit", "cells_scanned", "evaluated_tokens", "move_advice")
+              "training_episodes", "training_seconds", "search_unit", "cells_scanned", "evaluated_tokens", "move_advice",
+              "search_summed_over_stages")
 
 
 def llm_settings(job: Job) -> LlmSettings:

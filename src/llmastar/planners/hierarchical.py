@@ -45,6 +45,9 @@ class HierarchicalLlmAStar(AdvisedPlanner):
     def search(self, problem: Problem, advisor: Advisor, budget: Budget, run: Run, started: float) -> None:
         run.path = [problem.start]
         run.cost = 0.0
+        # Search complexity is the union of the stages' cells (a cell searched twice counts once); the
+        # sum over stages says how much search the stages repeated.
+        run.extras["search_summed_over_stages"] = 0
         subgoals: list[Cell] = []
         jump_points: list[Cell] = []
         stages: list[dict] = []
@@ -113,6 +116,7 @@ class HierarchicalLlmAStar(AdvisedPlanner):
         record = hooked_astar(problem, current, [target], all_valid(problem), penalty, remaining, clock_start=started,
                               seed_ranking=ranking == "seed")
         run.expansion_order.extend(record.expansion_order)
+        run.extras["search_summed_over_stages"] += len(record.open_cells | record.closed_cells)
         run.closed_cells |= record.closed_cells
         run.open_cells |= record.open_cells
         jump_points.extend(c for c in record.jump_points if c not in jump_points)

@@ -83,13 +83,46 @@ PAPER_DIFFERENCES = [
     "Their LLM A* and LLM Greedy used GPT-3.5 (2024); ours use the LLM named in summary.json, so the LLM rows "
     "measure that model, not theirs.",
     "Their PPO trained 2,000 episodes from random free cells; ours uses the curriculum and the episode budget "
-    "in summary.json.",
+    "in summary.json. Their PPO search complexity (471 / 156 / 214) equals the free cells covered in training; "
+    "ours is the roll-out's cells, with the training coverage in its own table.",
+    "llm-astar's search complexity is the union of its stages' cells; the sum over stages is beside it.",
     "llm-astar-step (authors' ranking) is the like-for-like row to their LLM A*: their ranking (and corner "
     "cutting) in the search the adviser prunes; --quick leaves out its LLM row (it asks about 350 questions a "
     "map) but keeps its oracle bound.",
     "Their MDT of 1 on Aisle comes from their tie-breaking; path length counts cells, start and goal included, "
     "in both.",
 ]
+
+
+#: (extras key, what it counts) for the numbers shown beside a row's search complexity.
+COMPARABLE = {"ppo": ("training_cells_visited", "cells visited in training (what the paper's PPO column counts)"),
+              "llm-astar": ("search_summed_over_stages", "open + closed summed over the stages (cells searched "
+                                                         "again in a later stage count again)")}
+
+
+def comparable_table(rows: Sequence[dict], maps: Sequence[str]) -> list[str]:
+    """Beside PPO's and llm-astar's search complexity, the number that differs from it in kind."""
+    import json
+    import statistics
+
+    from llmastar.bench.tables import group, number
+
+    groups = group(rows)
+    lines = ["| row | counted | " + " | ".join(maps) + " |",
+             "|---|---|" + "---|" * len(maps)]
+    for spec in ROWS:
+        if spec.planner not in COMPARABLE:
+            continue
+        key, meaning = COMPARABLE[spec.planner]
+        cells = []
+        for name in maps:
+            members = groups.get((spec.label, name), [])
+            values = [number(json.loads(r.get("extras") or "{}").get(key)) for r in members]
+            found = [v for v in values if v is not None]
+            cells.append(f"{statistics.fmean(found):g}" if found else "-")
+        if any(c != "-" for c in cells):
+            lines.append(f"| {spec.label} | {meaning} | " + " | ".join(cells) + " |")
+    return lines if len(lines) > 2 else []
 
 
 def map_table(rows: Sequence[dict], name: str) -> str:
@@ -106,6 +139,9 @@ def paper_tables(rows: list[dict]) -> str:
         parts.append(f"### {size}x{size} maps, {title}: {' / '.join(maps)}\n")
         parts.append(size_table(rows, maps, labels, paper=TABLE_I_COLUMNS if size == 24 else None))
         parts.append("")
+        beside = comparable_table(rows, maps)
+        if beside:
+            parts += ["Counted differently, beside the search complexity above:\n", *beside, ""]
     parts.append("How the paper's numbers differ from ours, in one line each:\n")
     parts.extend(f"- {line}" for line in PAPER_DIFFERENCES)
     return "\n".join(parts)
