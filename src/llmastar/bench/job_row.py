@@ -36,9 +36,12 @@ def llm_settings(job: Job) -> LlmSettings:
                        move_advice=v.get("move_advice", "list"))
 
 
+def row_slug(label: str) -> str:
+    return re.sub(r"[^a-z0-9]+", "-", label.lower()).strip("-")
+
+
 def figure_name(job: Job) -> str:
-    slug = re.sub(r"[^a-z0-9]+", "-", job.row.lower()).strip("-")
-    return f"{job.map.replace(':', '-')}__{slug}__q{job.query}__s{job.seed}.png"
+    return f"{job.map.replace(':', '-')}__{row_slug(job.row)}__q{job.query}__s{job.seed}.png"
 
 
 def run_job(job: Job, figure_dir: str | None = None) -> dict[str, Any]:

@@ -70,6 +70,7 @@ def paper_command(
     executor: Executor = "local", address: Address = None, workers: Workers = None, progress: Progress = True,
 ) -> None:
     """The paper's Table I and its size ablation, every planner row, beside the paper's numbers."""
+    from llmastar.bench.paper_figures import paper_figures
     from llmastar.bench.suites.paper import map_table, paper_jobs, paper_tables
 
     with user_errors():
@@ -82,7 +83,8 @@ def paper_command(
                           ppo_maps=QUICK_MAPS if quick else None, groups=_groups(only), skip_slow=quick)
     _run("paper", jobs, out, paper_tables, {"llm": settings, "runs": runs, "quick": quick,
                                             "ppo_episodes": ppo_episodes, "groups": _groups(only)},
-         executor, address, workers, progress, figures=figures, map_table=map_table)
+         executor, address, workers, progress, figures=figures, map_table=map_table,
+         after=paper_figures if figures else None)
 
 
 @bench_app.command("movingai")
