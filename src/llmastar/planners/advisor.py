@@ -76,6 +76,9 @@ class RewardQuestion:
     current: Cell
     subgoal: Cell
     goal: Cell
+    explored: str = "nothing yet"
+    #: Tips of branches the search abandoned in earlier stages (the paper's key points).
+    key_points: tuple[Cell, ...] = ()
     steering: Steering = Steering()
 
 

@@ -5,7 +5,7 @@ planner is complete whatever the advisor says."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -21,15 +21,36 @@ from llmastar.search.result import Status
 DEFAULT_MAX_STAGES = 8
 
 
-def explored_summary(run: Run) -> str:
-    """The exploration history in one line, for the sub-goal question."""
+@dataclass
+class History:
+    """What the stages so far found, for the next sub-goal and reward questions."""
+
+    jump_points: list[Cell] = field(default_factory=list)
+    key_points: list[Cell] = field(default_factory=list)
+    #: The last stage's statistics in words ("" before the first stage).
+    last_stage: str = ""
+
+    def add(self, record: SearchRecord) -> None:
+        self.jump_points.extend(c for c in record.jump_points if c not in self.jump_points)
+        self.key_points.extend(c for c in record.key_points if c not in self.key_points)
+        searched = record.open_cells | record.closed_cells
+        still_open = record.open_cells - record.closed_cells
+        where = f"; its open list ended within {_box(still_open)}" if still_open else ""
+        self.last_stage = f"the last stage searched {len(searched)} cells{where}"
+
+
+def _box(cells: set[Cell]) -> str:
+    rows, cols = [c[0] for c in cells], [c[1] for c in cells]
+    return f"rows {min(rows)}-{max(rows)} and columns {min(cols)}-{max(cols)}"
+
+
+def explored_summary(run: Run, history: History | None = None) -> str:
+    """The exploration history in one line, for the sub-goal and reward questions."""
     searched = run.closed_cells | run.open_cells
     if not searched:
         return "nothing yet"
-    rows = [c[0] for c in searched]
-    cols = [c[1] for c in searched]
-    return (f"{len(searched)} cells searched within rows {min(rows)}-{max(rows)} and columns "
-            f"{min(cols)}-{max(cols)}; the path so far has {len(run.path)} cells")
+    stage = f"; {history.last_stage}" if history is not None and history.last_stage else ""
+    return f"{len(searched)} cells searched within {_box(searched)}; the path so far has {len(run.path)} cells{stage}"
 
 
 @dataclass(frozen=True)
@@ -49,25 +70,26 @@ class HierarchicalLlmAStar(AdvisedPlanner):
         # sum over stages says how much search the stages repeated.
         run.extras["search_summed_over_stages"] = 0
         subgoals: list[Cell] = []
-        jump_points: list[Cell] = []
+        history = History()
         stages: list[dict] = []
         try:
-            run.status = self._stages(problem, advisor, run, budget, started, subgoals, jump_points, stages)
+            run.status = self._stages(problem, advisor, run, budget, started, subgoals, history, stages)
         finally:
             run.extras.update(stages=len(stages), subgoals=[list(c) for c in subgoals],
-                              jump_points=[list(c) for c in jump_points], stage_log=stages,
+                              jump_points=[list(c) for c in history.jump_points],
+                              key_points=[list(c) for c in history.key_points], stage_log=stages,
                               adaptive_value=self.adaptive_value)
             if run.status is not Status.FOUND:
                 run.cost = float("inf")
 
     def _pick(self, problem: Problem, advisor: Advisor, run: Run, current: Cell, subgoals: list[Cell],
-              jump_points: list[Cell], last: bool) -> Cell:
+              history: History, last: bool) -> Cell:
         """The next sub-goal: the advisor's if usable, else the goal (a counted fallback). The last
         allowed stage always targets the goal."""
         if last:
             return problem.goal
         question = SubgoalQuestion(current=current, goal=problem.goal, subgoals=tuple(subgoals),
-                                   explored=explored_summary(run), key_points=tuple(jump_points))
+                                   explored=explored_summary(run, history), key_points=tuple(history.key_points))
         proposal = advisor.subgoal(question)
         if proposal is None or not usable_subgoal(problem.grid, question, proposal):
             run.fallbacks += 1
@@ -75,23 +97,25 @@ class HierarchicalLlmAStar(AdvisedPlanner):
         return proposal
 
     def _stages(self, problem: Problem, advisor: Advisor, run: Run, budget: Budget, started: float,
-                subgoals: list[Cell], jump_points: list[Cell], stages: list[dict]) -> Status:
+                subgoals: list[Cell], history: History, stages: list[dict]) -> Status:
         current = problem.start
         for stage in range(self.max_stages):
             if current == problem.goal:
                 return Status.FOUND
-            target = self._pick(problem, advisor, run, current, subgoals, jump_points,
+            target = self._pick(problem, advisor, run, current, subgoals, history,
                                 last=stage == self.max_stages - 1)
             penalty = None
             if self.adaptive_value:
-                regions = advisor.reward_layout(RewardQuestion(current, target, problem.goal)) or []
+                regions = advisor.reward_layout(RewardQuestion(
+                    current, target, problem.goal, explored=explored_summary(run, history),
+                    key_points=tuple(history.key_points))) or []
                 penalty = environment_cost(problem.grid, problem.motion, current, target, regions,
                                            self.value_settings, seed=self.seed + stage)
-            record = self._search(problem, current, target, penalty, budget, started, run, jump_points, self.ranking)
+            record = self._search(problem, current, target, penalty, budget, started, run, history, self.ranking)
             if record.status is Status.NO_PATH and target != problem.goal:
                 run.fallbacks += 1  # the sub-goal cannot be reached from here: go for the goal instead
                 target = problem.goal
-                record = self._search(problem, current, target, penalty, budget, started, run, jump_points,
+                record = self._search(problem, current, target, penalty, budget, started, run, history,
                                       self.ranking)
             if record.status is not Status.FOUND:
                 return record.status
@@ -99,7 +123,8 @@ class HierarchicalLlmAStar(AdvisedPlanner):
             run.cost += record.cost
             subgoals.append(target)
             stages.append({"target": list(target), "expanded": len(record.expansion_order),
-                           "path_cells": len(record.path), "jump_points": len(record.jump_points)})
+                           "path_cells": len(record.path), "jump_points": len(record.jump_points),
+                           "key_points": len(record.key_points)})
             current = target
             if current != problem.goal:
                 advisor.observe(StageDone(len(stages), tuple(run.path), frozenset(run.closed_cells | run.open_cells),
@@ -108,7 +133,7 @@ class HierarchicalLlmAStar(AdvisedPlanner):
 
     @staticmethod
     def _search(problem: Problem, current: Cell, target: Cell, penalty: np.ndarray | None, budget: Budget,
-                started: float, run: Run, jump_points: list[Cell], ranking: str) -> SearchRecord:
+                started: float, run: Run, history: History, ranking: str) -> SearchRecord:
         remaining = Budget(
             max_expansions=None if budget.max_expansions is None
             else max(budget.max_expansions - len(run.expansion_order), 0),
@@ -119,5 +144,5 @@ class HierarchicalLlmAStar(AdvisedPlanner):
         run.extras["search_summed_over_stages"] += len(record.open_cells | record.closed_cells)
         run.closed_cells |= record.closed_cells
         run.open_cells |= record.open_cells
-        jump_points.extend(c for c in record.jump_points if c not in jump_points)
+        history.add(record)
         return record

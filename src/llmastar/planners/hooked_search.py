@@ -40,6 +40,9 @@ class SearchRecord:
     closed_cells: set[Cell] = field(default_factory=set)
     #: Expansions whose cell is not adjacent to the cell expanded just before: the search jumped branch.
     jump_points: list[Cell] = field(default_factory=list)
+    #: The tips of the branches it jumped away from and never took up again, off the path (the paper's
+    #: key points: where the search abandoned a direction).
+    key_points: list[Cell] = field(default_factory=list)
 
 
 def all_valid(problem: Problem) -> Successors:
@@ -104,6 +107,17 @@ def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], success
             record.open_cells.add(neighbour)
             push(neighbour)
 
+    #: Cells the search jumped away from, in order: candidate key points.
+    left_behind: list[Cell] = []
+
+    def finish() -> SearchRecord:
+        """Key points: the cells the search jumped away from whose branch it never took up again (no cell
+        expanded later has one as its parent) and that the path does not use: abandoned branch tips."""
+        resumed = {parent[c] for c in record.expansion_order}
+        on_path = set(record.path)
+        record.key_points = list(dict.fromkeys(c for c in left_behind if c not in resumed and c not in on_path))
+        return record
+
     push(start)
     record.open_cells.add(start)
     previous: Cell | None = None
@@ -116,10 +130,10 @@ def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], success
             break
         if budget.max_expansions is not None and len(record.closed_cells) >= budget.max_expansions:
             record.status = Status.BUDGET_EXPANSIONS
-            return record
+            return finish()
         if budget.max_seconds is not None and time.perf_counter() - started >= budget.max_seconds:
             record.status = Status.BUDGET_SECONDS
-            return record
+            return finish()
         if stack:
             g_pushed, cell = stack.pop()
         else:
@@ -131,12 +145,13 @@ def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], success
         record.expansion_order.append(cell)
         if previous is not None and max(abs(cell[0] - previous[0]), abs(cell[1] - previous[1])) > 1:
             record.jump_points.append(cell)
+            left_behind.append(previous)
         previous = cell
         if cell == targets[-1]:
             record.status = Status.FOUND
             record.path = _trace(parent, cell)
             record.cost = g[cell]
-            return record
+            return finish()
         if targets[target_index] in record.closed_cells:
             # Skip every target already expanded (reached early, on the way to another).
             while targets[target_index] in record.closed_cells:
@@ -149,7 +164,7 @@ def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], success
         for neighbour in successors(cell, parent[cell]):
             relax(cell, neighbour)
     record.status = Status.NO_PATH
-    return record
+    return finish()
 
 
 def _trace(parent: dict[Cell, Cell | None], end: Cell) -> list[Cell]:
