@@ -37,6 +37,6 @@ def test_llm_astar_reports_key_points_and_its_questions_carry_them():
     assert result.found and isinstance(result.extras["key_points"], list)
     reward = prompts.reward_question(RewardQuestion((2, 0), (0, 4), (2, 8), explored="12 cells searched",
                                                     key_points=((2, 6),)))
-    assert "(2, 6)" in reward and "12 cells searched" in reward and "abandoned" in reward
+    assert "(2, 6)" in reward and "12 cells searched" in reward and "changed branch" in reward
     subgoal = prompts.subgoal_question(SubgoalQuestion((2, 0), (2, 8), key_points=((2, 6),)))
-    assert "tips of branches the search abandoned): (2, 6)" in subgoal
+    assert "Key points where the search changed branch: (2, 6)" in subgoal

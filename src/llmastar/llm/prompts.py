@@ -97,7 +97,7 @@ def subgoal_question(question: SubgoalQuestion) -> str:
     keys = ", ".join(_cell(c) for c in question.key_points[-12:]) or "none yet"
     return (f"The robot is at {_cell(question.current)}; the goal is {_cell(question.goal)}.\n"
             f"Sub-goals reached so far: {history}.\nExplored so far: {question.explored}.\n"
-            f"Key points (tips of branches the search abandoned): {keys}.{_steering(question.steering)}\n"
+            f"Key points where the search changed branch: {keys}.{_steering(question.steering)}\n"
             "Pick the next sub-goal: a free cell between here and the goal that the robot can reach, "
             "or the goal itself when it is near. Reply as {\"row\": R, \"col\": C, \"reason\": \"...\"}.")
 
@@ -111,8 +111,8 @@ def waypoints_question(question: WaypointQuestion) -> str:
 def reward_question(question: RewardQuestion) -> str:
     keys = ", ".join(_cell(c) for c in question.key_points[-12:]) or "none yet"
     return (f"The robot at {_cell(question.current)} is heading for the sub-goal {_cell(question.subgoal)} on the "
-            f"way to {_cell(question.goal)}.\nExplored so far: {question.explored}.\nKey points (tips of branches "
-            f"the search abandoned): {keys}.\nMark up to 6 rectangles of cells to prefer or to avoid. Reply as "
+            f"way to {_cell(question.goal)}.\nExplored so far: {question.explored}.\nKey points where the search "
+            f"changed branch: {keys}.\nMark up to 6 rectangles of cells to prefer or to avoid. Reply as "
             "{\"regions\": [{\"top\": R, \"left\": C, \"bottom\": R, \"right\": C, "
             "\"kind\": \"prefer\" or \"avoid\"}, ...]}." + _steering(question.steering))
 
