@@ -10,16 +10,17 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from llmastar.errors import InputError
 from llmastar.grid.core import Cell
 from llmastar.llm import prompts
 from llmastar.llm.client import LlmClient
 from llmastar.llm.history import Conversation
-from llmastar.errors import InputError
 from llmastar.llm.schemas import DIRECTION_DELTAS, MoveChoice, Reply, RewardLayout, SubgoalChoice, WaypointList
 from llmastar.planners.advisor import (AdvisorUsage, MoveQuestion, Progress, Region, RewardQuestion,
                                        SubgoalQuestion, WaypointQuestion)
 from llmastar.planners.move_scores import TOP_ALTERNATIVES, chosen_moves, label_shares
 from llmastar.search.problem import Problem
+
 
 class LlmAdvisor:
     def __init__(self, client: LlmClient, problem: Problem, obstacle_style: str = "auto", history: int = 0,
