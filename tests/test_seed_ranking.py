@@ -16,11 +16,16 @@ from llmastar.search import MotionModel, Problem
 REFERENCE_NAMES = {"aisle": "Aisle", "canyon": "Canyon", "double-door": "Double_door"}
 
 
-@pytest.mark.parametrize("name", list(PAPER_MAPS))
-def test_seed_ranking_reproduces_the_authors_search(name, paper_maps_dir):
+def reference_counts(name: str, paper_maps_dir) -> dict:
+    """The authors' search on a paper map, as recorded in the shared reference file."""
     kind, size = name.rsplit("-", 1)
     reference = json.loads((paper_maps_dir / "reference" / "replay_seed_kernel_all8.json").read_text())
-    expected = reference[f"{REFERENCE_NAMES[kind]}_{size}"]["seed_kernel_all8"]
+    return reference[f"{REFERENCE_NAMES[kind]}_{size}"]["seed_kernel_all8"]
+
+
+@pytest.mark.parametrize("name", list(PAPER_MAPS))
+def test_seed_ranking_reproduces_the_authors_search(name, paper_maps_dir):
+    expected = reference_counts(name, paper_maps_dir)
     paper_map = PAPER_MAPS[name]
     result = get_planner("astar", ranking="seed").plan(
         Problem(paper_map.grid(), paper_map.start, paper_map.goal, MotionModel(corner_cutting=True)))
@@ -72,9 +77,7 @@ class EveryMove(QuietAdvisor):
 
 @pytest.mark.parametrize("name", list(PAPER_MAPS))
 def test_the_advised_planners_on_the_authors_ranking_search_as_the_kernel_does(name, paper_maps_dir):
-    kind, size = name.rsplit("-", 1)
-    reference = json.loads((paper_maps_dir / "reference" / "replay_seed_kernel_all8.json").read_text())
-    expected = reference[f"{REFERENCE_NAMES[kind]}_{size}"]["seed_kernel_all8"]
+    expected = reference_counts(name, paper_maps_dir)
     paper_map = PAPER_MAPS[name]
     problem = Problem(paper_map.grid(), paper_map.start, paper_map.goal, MotionModel(corner_cutting=True))
     kernel = get_planner("astar", ranking="seed").plan(problem)

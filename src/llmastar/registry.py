@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING, Any
 from llmastar.errors import InputError
 from llmastar.llm.spec import LlmSettings
 from llmastar.planners.hierarchical import DEFAULT_MAX_STAGES
-from llmastar.search.planners import CLASSICAL, PLANNER_HELP, Planner, classical_planner
+from llmastar.search.planners import CLASSICAL, PLANNER_HELP, Planner, check_ranking, classical_planner
 from llmastar.search.problem import Problem
 
 if TYPE_CHECKING:
@@ -122,16 +122,10 @@ def _inner_factory(options: PlannerOptions) -> AdvisorFactory | None:
     return make
 
 
-def _ranking(ranking: str) -> str:
-    if ranking not in ("textbook", "seed"):
-        raise InputError(f"unknown ranking '{ranking}'; use 'textbook' or 'seed'.")
-    return ranking
-
-
 def _llm_step(o: PlannerOptions) -> Planner:
     from llmastar.planners.llm_step import LlmStepAStar
 
-    return LlmStepAStar(advisor_factory(o), ranking=_ranking(o.ranking))
+    return LlmStepAStar(advisor_factory(o), ranking=check_ranking(o.ranking))
 
 
 def _llm_greedy(o: PlannerOptions) -> Planner:
@@ -146,13 +140,13 @@ def _hierarchical(o: PlannerOptions) -> Planner:
     if o.max_stages < 1:
         raise InputError(f"--max-stages must be at least 1, not {o.max_stages}.")
     return HierarchicalLlmAStar(advisor_factory(o), max_stages=o.max_stages, adaptive_value=o.adaptive_value,
-                                seed=o.seed, ranking=_ranking(o.ranking))
+                                seed=o.seed, ranking=check_ranking(o.ranking))
 
 
 def _waypoints(o: PlannerOptions) -> Planner:
     from llmastar.planners.waypoints import LlmWaypoints
 
-    return LlmWaypoints(advisor_factory(o), ranking=_ranking(o.ranking))
+    return LlmWaypoints(advisor_factory(o), ranking=check_ranking(o.ranking))
 
 
 def _ppo(o: PlannerOptions) -> Planner:

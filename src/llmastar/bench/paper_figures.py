@@ -26,9 +26,8 @@ def _figure_file(folder: Path, map_name: str, label: str) -> Path | None:
 
 def panels(rows: Sequence[dict], figures: Path) -> list[Path]:
     """One Fig. 2-style image per map size: a row of panels per map, a column per planner row."""
-    import matplotlib
+    from llmastar.viz import save_figure  # first: it selects matplotlib's Agg backend
 
-    matplotlib.use("Agg")
     import matplotlib.image as mpimg
     import matplotlib.pyplot as plt
 
@@ -53,8 +52,7 @@ def panels(rows: Sequence[dict], figures: Path) -> list[Path]:
         figure.suptitle(f"{size}x{size} maps ({', '.join(maps)}): paths and searched cells, as the paper's Fig. 2")
         figure.tight_layout()
         path = figures / f"fig2-{size}x{size}.png"
-        figure.savefig(path)
-        plt.close(figure)
+        save_figure(figure, path)
         written.append(path)
     return written
 
@@ -67,9 +65,8 @@ def _mean(rows: Sequence[dict], key: str, found_only: bool) -> float | None:
 
 def ablation_bars(rows: Sequence[dict], figures: Path) -> Path | None:
     """Fig. 4: search complexity and path length of each row on each of the nine maps, as grouped bars."""
-    import matplotlib
+    from llmastar.viz import save_figure  # first: it selects matplotlib's Agg backend
 
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     labels = [label for label in PANEL_ROWS if any(r["row"] == label for r in rows)]
@@ -93,8 +90,7 @@ def ablation_bars(rows: Sequence[dict], figures: Path) -> Path | None:
     figure.suptitle("The size ablation, as the paper's Fig. 4")
     figure.tight_layout()
     path = figures / "fig4-ablation.png"
-    figure.savefig(path)
-    plt.close(figure)
+    save_figure(figure, path)
     return path
 
 

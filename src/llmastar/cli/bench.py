@@ -178,9 +178,9 @@ def advice_command(
     with user_errors():
         names = _advised_planners(planners)
         chosen = _accuracies(accuracies)
-        map_specs = _map_specs(maps)
-        jobs = advice_jobs(map_specs, names, chosen, seeds)
-    _run("advice", jobs, out, advice_table, {"planners": names, "accuracies": chosen, "maps": map_specs,
+        specs = map_specs(maps)
+        jobs = advice_jobs(specs, names, chosen, seeds)
+    _run("advice", jobs, out, advice_table, {"planners": names, "accuracies": chosen, "maps": specs,
                                              "seeds": seeds}, executor, address, workers, progress,
          after=write_outputs)
 
@@ -205,7 +205,7 @@ def _accuracies(text: str) -> list[float]:
     return sorted({parse_accuracy(p) for p in parts})
 
 
-def _map_specs(text: str) -> list[str]:
+def map_specs(text: str) -> list[str]:
     """Job map specs for --maps; each is resolved now, so a bad one is refused before anything runs."""
     from llmastar.bench.maps import resolve
     from llmastar.grid.builtin import PAPER_MAPS

@@ -70,14 +70,14 @@ def eval_command(
     octile-greedy answerer, and place it on the noisy-oracle curve to predict whether it pays."""
     from llmastar.bench.suite_folder import run_suite
     from llmastar.bench.suites.advice import ACCURACIES, ADVISED, advice_jobs, advice_table, write_outputs
-    from llmastar.cli.bench import _map_specs
+    from llmastar.cli.bench import map_specs
     from llmastar.evaluation import report
     from llmastar.evaluation.run import evaluate, map_questions
     from llmastar.registry import PlannerOptions, advisor_factory
 
     with user_errors():
         settings = llm.settings()
-        specs = [*_map_specs(maps), *(f"meng:{llm.seed}:{index}" for index in range(generated))]
+        specs = [*map_specs(maps), *(f"meng:{llm.seed}:{index}" for index in range(generated))]
         questions = map_questions(specs, states, llm.seed)
         make_model = advisor_factory(PlannerOptions(advisor="llm", llm=settings, obstacle_style=llm.obstacles))
         _, written = run_suite("advice", advice_jobs(specs, ADVISED, ACCURACIES, curve_seeds), out / "curve",

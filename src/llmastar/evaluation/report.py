@@ -134,9 +134,8 @@ def record(evaluation: Evaluation, found: list[dict[str, Any]], settings: dict[s
 def plot(evaluation: Evaluation, curve: dict[str, Any], found: list[dict[str, Any]], path: Path) -> Path:
     """Top: each kind's noisy-oracle score against P, with the model and octile-greedy on it. Bottom: each
     planner's advice curve with the model's predicted place marked."""
-    import matplotlib
+    from llmastar.viz import save_figure  # first: it selects matplotlib's Agg backend
 
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     planners = list(found)
@@ -168,6 +167,5 @@ def plot(evaluation: Evaluation, curve: dict[str, Any], found: list[dict[str, An
     for ax in [*axes[0][len(PLACING):], *axes[1][len(planners):]]:
         ax.axis("off")
     figure.tight_layout()
-    figure.savefig(path)
-    plt.close(figure)
+    save_figure(figure, path)
     return path

@@ -36,11 +36,19 @@ class BestFirstPlanner:
 PlannerFactory = Callable[..., Planner]
 
 
-def _astar(ranking: str = "textbook", **_: object) -> Planner:
-    if ranking == "seed":
-        return BestFirstPlanner("astar-seed", Ranking(seed=True))
-    if ranking != "textbook":
+RANKINGS = ("textbook", "seed")
+
+
+def check_ranking(ranking: str) -> str:
+    """'textbook' (f = g + h) or 'seed' (the authors' ranking); anything else is refused in one sentence."""
+    if ranking not in RANKINGS:
         raise InputError(f"unknown ranking '{ranking}'; use 'textbook' or 'seed'.")
+    return ranking
+
+
+def _astar(ranking: str = "textbook", **_: object) -> Planner:
+    if check_ranking(ranking) == "seed":
+        return BestFirstPlanner("astar-seed", Ranking(seed=True))
     return BestFirstPlanner("astar", Ranking())
 
 

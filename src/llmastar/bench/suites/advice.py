@@ -186,9 +186,8 @@ def curve_record(rows: list[Row]) -> dict[str, Any]:
 
 def plot_curves(rows: list[Row], folder: Path) -> list[Path]:
     """One figure per advised planner: search and path length against P, the baselines as lines."""
-    import matplotlib
+    from llmastar.viz import save_figure  # first: it selects matplotlib's Agg backend
 
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     baselines = baseline_ratios(rows)
@@ -222,8 +221,7 @@ def plot_curves(rows: list[Row], folder: Path) -> list[Path]:
         right.legend(fontsize=7)
         figure.tight_layout()
         path = folder / f"advice-{planner}.png"
-        figure.savefig(path)
-        plt.close(figure)
+        save_figure(figure, path)
         written.append(path)
     return written
 
