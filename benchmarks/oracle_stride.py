@@ -1,5 +1,5 @@
 """How far along the optimal path the oracle should put a sub-goal: search complexity of llm-astar
-(oracle, adaptive value off) minus textbook A*'s, on the nine paper maps, for several strides.
+(oracle, environment value off) minus textbook A*'s, on the nine paper maps, for several strides.
 
     .venv/bin/python benchmarks/oracle_stride.py
 """
@@ -19,7 +19,7 @@ def main() -> None:
     print("stride | " + " | ".join(PAPER_MAPS))
     for stride in (6, 8, 10, 12, 16, 20):
         oracle.SUBGOAL_STRIDE = stride
-        gaps = [metrics.search_complexity(HierarchicalLlmAStar(oracle.OracleAdvisor, adaptive_value=False).plan(p))
+        gaps = [metrics.search_complexity(HierarchicalLlmAStar(oracle.OracleAdvisor, env_value="off").plan(p))
                 - metrics.search_complexity(get_planner("astar").plan(p)) for p in problems]
         print(f"{stride} | " + " | ".join(map(str, gaps)))
 

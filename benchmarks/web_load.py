@@ -37,7 +37,7 @@ def resident_mib(pid: int) -> float:
 def drive(served: Served, map_name: str, mode: str = "approve-each") -> str:
     with served.client() as client:
         sid = client.post("/api/sessions", data={"map_name": map_name, "advisor": "oracle", "mode": mode,
-                                                 "adaptive_value": "false"}).json()["id"]
+                                                 "env_value": "off"}).json()["id"]
         while True:
             state = client.get(f"/api/sessions/{sid}").json()
             if state["done"]:

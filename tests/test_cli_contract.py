@@ -135,7 +135,7 @@ def test_smaller_promises(tmp_path):
 def test_a_replay_names_no_temporary_file_and_says_what_differed(tmp_path):
     path = tmp_path / "t.json"
     done = llmastar("plan", "--map", "aisle-16", "--planner", "llm-astar", "--interactive", "--mode", "auto",
-                    "--max-stages", "2", "--no-adaptive-value", "--transcript", str(path))
+                    "--max-stages", "2", "--env-value", "off", "--transcript", str(path))
     assert done.returncode == 0, done.stderr
     transcript = json.loads(path.read_text())
     bare = {**transcript, "llm_records": []}

@@ -86,7 +86,7 @@ def test_the_advised_planners_on_the_authors_ranking_search_as_the_kernel_does(n
         assert (result.stats.closed_size, result.stats.open_size) == (expected["closed"], expected["open"]), planner
         assert result.path == kernel.path
     # One stage straight to the goal (no sub-goal offered), no environment value: the authors' search again.
-    staged = get_planner("llm-astar", advisor=EveryMove, ranking="seed", adaptive_value=False).plan(problem)
+    staged = get_planner("llm-astar", advisor=EveryMove, ranking="seed", env_value="off").plan(problem)
     assert staged.path == kernel.path and metrics.search_complexity(staged) == expected["search_complexity"]
 
 

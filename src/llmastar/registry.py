@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any
 
 from llmastar.errors import InputError
 from llmastar.llm.spec import LlmSettings
+from llmastar.planners.env_value import DEFAULT_ENV_VALUE, ENV_VALUE_CHOICES
 from llmastar.planners.hierarchical import DEFAULT_MAX_STAGES
 from llmastar.search.planners import CLASSICAL, PLANNER_HELP, Planner, check_ranking, classical_planner
 from llmastar.search.problem import Problem
@@ -42,7 +43,7 @@ class PlannerOptions:
     obstacle_style: str = "auto"
     history: int = 0
     max_stages: int = DEFAULT_MAX_STAGES
-    adaptive_value: bool = True
+    env_value: str = DEFAULT_ENV_VALUE
     max_steps: int | None = None
     seed: int = 0
     model: Path | None = None
@@ -134,12 +135,18 @@ def _llm_greedy(o: PlannerOptions) -> Planner:
     return LlmGreedy(advisor_factory(o), max_steps=o.max_steps)
 
 
+def check_env_value(choice: str) -> str:
+    if choice not in ENV_VALUE_CHOICES:
+        raise InputError(f"--env-value must be one of {', '.join(ENV_VALUE_CHOICES)}, not '{choice}'.")
+    return choice
+
+
 def _hierarchical(o: PlannerOptions) -> Planner:
     from llmastar.planners.hierarchical import HierarchicalLlmAStar
 
     if o.max_stages < 1:
         raise InputError(f"--max-stages must be at least 1, not {o.max_stages}.")
-    return HierarchicalLlmAStar(advisor_factory(o), max_stages=o.max_stages, adaptive_value=o.adaptive_value,
+    return HierarchicalLlmAStar(advisor_factory(o), max_stages=o.max_stages, env_value=check_env_value(o.env_value),
                                 seed=o.seed, ranking=check_ranking(o.ranking))
 
 
@@ -175,7 +182,7 @@ REGISTRY: dict[str, PlannerEntry] = {entry.name: entry for entry in (
                  "backtracking", _llm_greedy, ADVISOR_OPTIONS | {"max_steps"}, needs_advisor=True, steerable=True,
                  walker=True, asks_moves=True),
     PlannerEntry("llm-astar", "the paper's hierarchical planner: advisor sub-goals, A* stages, jump points, "
-                 "learned value", _hierarchical, ADVISOR_OPTIONS | {"max_stages", "adaptive_value", "seed", "ranking"},
+                 "learned value", _hierarchical, ADVISOR_OPTIONS | {"max_stages", "env_value", "seed", "ranking"},
                  needs_advisor=True, steerable=True, seeded=True),
     PlannerEntry("llm-waypoints", "Meng et al.'s LLM-A* (EMNLP 2024): one call for waypoints, A* switching "
                  "targets", _waypoints, ADVISOR_OPTIONS | {"ranking"}, needs_advisor=True, steerable=True),

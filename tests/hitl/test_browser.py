@@ -47,7 +47,7 @@ def test_plan_and_steer_on_double_door_in_a_real_browser(server, browser):
     assert "token" not in page.url  # the token moved into an HttpOnly cookie
     page.select_option("#map", "double-door-16")
     page.select_option("#mode", "approve-each")
-    page.uncheck("#adaptive")
+    page.select_option("#env_value", "off")
     page.click("#run")
 
     assert wait_for_proposal_or_end(page) == "proposal"

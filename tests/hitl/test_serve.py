@@ -136,7 +136,7 @@ def drive(served: Served, map_name: str) -> dict:
     with served.client() as client:
         sid = client.post("/api/sessions", data={"map_name": map_name, "advisor": "oracle",
                                                  "planner": "llm-astar-step" if "16" in map_name else "llm-astar",
-                                                 "adaptive_value": "false"}).json()["id"]
+                                                 "env_value": "off"}).json()["id"]
         deadline = time.monotonic() + 120
         while time.monotonic() < deadline:
             state = client.get(f"/api/sessions/{sid}").json()

@@ -25,7 +25,7 @@ def session(name: str = "double-door-24", advisor: str = "oracle", mode: str = "
             planner: str = "llm-astar", start: bool = True) -> Session:
     paper_map = PAPER_MAPS[name]
     problem = Problem(paper_map.grid(), paper_map.start, paper_map.goal)
-    made = Session(problem, name, SessionSettings(planner=planner, advisor=advisor, mode=mode, adaptive_value=False))
+    made = Session(problem, name, SessionSettings(planner=planner, advisor=advisor, mode=mode, env_value="off"))
     return made.start() if start else made
 
 

@@ -24,7 +24,7 @@ def client():
 
 def start(client, **fields) -> dict:
     reply = client.post("/api/sessions", data={"map_name": "double-door-16", "advisor": "oracle",
-                                               "adaptive_value": "false", **fields})
+                                               "env_value": "off", **fields})
     assert reply.status_code == 200, reply.text
     return reply.json()
 

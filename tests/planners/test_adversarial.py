@@ -23,7 +23,8 @@ from tests.planners.adversaries import KINDS, Scripted
 COMPLETE = {
     "llm-astar-step": lambda f: LlmStepAStar(f),
     "llm-astar": lambda f: HierarchicalLlmAStar(f, max_stages=4),
-    "llm-astar-no-value": lambda f: HierarchicalLlmAStar(f, max_stages=4, adaptive_value=False),
+    "llm-astar-value-bonus": lambda f: HierarchicalLlmAStar(f, max_stages=4, env_value="bonus"),
+    "llm-astar-value-cost": lambda f: HierarchicalLlmAStar(f, max_stages=4, env_value="cost"),
     "llm-waypoints": lambda f: LlmWaypoints(f),
 }
 

@@ -14,11 +14,11 @@ from llmastar.planners.oracle import ORACLE_LABEL, OracleAdvisor
 from llmastar import get_planner
 from llmastar.search.problem import Problem
 
-#: map: (textbook A*, llm-astar-step, llm-astar without the value, llm-astar with it)
+#: map: (textbook A*, llm-astar-step, llm-astar without the value, llm-astar with the value as a bonus)
 MEASURED = {
-    "aisle-16": (84, 38, 68, 70), "canyon-16": (44, 19, 41, 41), "double-door-16": (85, 48, 65, 72),
-    "aisle-24": (181, 89, 105, 113), "canyon-24": (78, 37, 73, 81), "double-door-24": (157, 85, 102, 112),
-    "aisle-32": (314, 167, 149, 159), "canyon-32": (109, 52, 106, 101), "double-door-32": (259, 140, 146, 155),
+    "aisle-16": (84, 38, 68, 68), "canyon-16": (44, 19, 41, 41), "double-door-16": (85, 48, 65, 67),
+    "aisle-24": (181, 89, 105, 107), "canyon-24": (78, 37, 73, 73), "double-door-24": (157, 85, 102, 102),
+    "aisle-32": (314, 167, 149, 154), "canyon-32": (109, 52, 106, 108), "double-door-32": (259, 140, 146, 155),
 }
 
 
@@ -27,11 +27,14 @@ def test_oracle_advised_planners_search_fewer_cells_than_textbook_astar_at_optim
     problem = Problem(PAPER_MAPS[name].grid(), PAPER_MAPS[name].start, PAPER_MAPS[name].goal)
     astar = get_planner("astar").plan(problem)
     runs = [astar, LlmStepAStar(OracleAdvisor).plan(problem),
-            HierarchicalLlmAStar(OracleAdvisor, adaptive_value=False).plan(problem),
-            HierarchicalLlmAStar(OracleAdvisor).plan(problem)]
+            HierarchicalLlmAStar(OracleAdvisor, env_value="off").plan(problem),
+            HierarchicalLlmAStar(OracleAdvisor, env_value="bonus").plan(problem)]
     assert tuple(metrics.search_complexity(r) for r in runs) == MEASURED[name]
-    for result in runs[1:]:
+    for result in runs[1:3]:
         assert result.cost == pytest.approx(astar.cost)
+    # The value prices moves by zeta = d + l, so its stages may take a path a little longer in distance.
+    assert runs[3].found and runs[3].cost < 1.1 * astar.cost
+    for result in runs[1:]:
         assert result.extras["advisor"] == ORACLE_LABEL and result.stats.llm_calls == 0
     assert metrics.search_complexity(runs[1]) < metrics.search_complexity(astar)
     assert metrics.search_complexity(runs[2]) < metrics.search_complexity(astar)

@@ -55,7 +55,7 @@ def run_job(job: Job, figure_dir: str | None = None) -> dict[str, Any]:
     problem = Problem(grid, start, goal, MotionModel(corner_cutting=job.corner_cutting))
     options = PlannerOptions(ranking=job.ranking, advisor=job.advisor, llm=llm_settings(job),
                              obstacle_style=job.llm.get("obstacles", "auto"), history=job.llm.get("history", 0),
-                             adaptive_value=job.adaptive_value, seed=job.seed, ppo_episodes=job.ppo_episodes)
+                             env_value=job.env_value, seed=job.seed, ppo_episodes=job.ppo_episodes)
     result = build_planner(job.planner, options).plan(problem, trace=figure_dir is not None)
     if result.status is Status.LLM_FAILED:
         # Not a row: the suite stops here, and a rerun (the server back, the record complete) does this job again.

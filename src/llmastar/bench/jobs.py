@@ -7,6 +7,8 @@ import hashlib
 import json
 from dataclasses import asdict, dataclass, field
 
+from llmastar.planners.env_value import DEFAULT_ENV_VALUE
+
 
 LLM_OPTIONS_IN_KEY = ("max_calls", "max_tokens", "max_seconds", "obstacles", "history", "move_advice")
 #: An option at one of these values is left out of the key, so results files older than it keep theirs.
@@ -28,7 +30,7 @@ class Job:
     advisor: str = "llm"
     ranking: str = "textbook"
     corner_cutting: bool = False
-    adaptive_value: bool = True
+    env_value: str = DEFAULT_ENV_VALUE
     ppo_episodes: int = 2000
     #: The known optimal cost (MovingAI scen files carry it), for cost relative to optimal.
     optimum: float | None = None

@@ -17,6 +17,7 @@ from llmastar.errors import InputError, LlmastarError
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.core import parse_cell
 from llmastar.grid.load import load_map
+from llmastar.planners.env_value import DEFAULT_ENV_VALUE
 from llmastar.registry import DEFAULT_MAX_STAGES, REGISTRY, PlannerEntry, PlannerOptions, build_planner, planner_entry
 from llmastar.search.budget import Budget
 from llmastar.search.motion import MotionModel
@@ -54,7 +55,9 @@ def plan_command(
     advisor: Annotated[str, typer.Option(help=ADVISOR_HELP)] = "llm",
     max_stages: Annotated[int, typer.Option(help="For llm-astar: stages at most; the last one targets the goal.")]
     = DEFAULT_MAX_STAGES,
-    adaptive_value: Annotated[bool, typer.Option(help="For llm-astar: the learned environment value.")] = True,
+    env_value: Annotated[str, typer.Option(help="For llm-astar: the environment value learned while searching: "
+                                                "off, bonus (pixel change rewarded) or cost (penalised).")]
+    = DEFAULT_ENV_VALUE,
     max_steps: Annotated[Optional[int], typer.Option(min=1, help="For llm-greedy: steps before it stops as "
                                                                  "stalled (default 4x the perimeter).")] = None,
     model: Annotated[Optional[Path], typer.Option(help="For ppo: a model from `llmastar train-ppo`.")] = None,
@@ -81,7 +84,7 @@ def plan_command(
             raise InputError(f"--cost must be 'octile' or 'manhattan', not '{cost}'.")
         entry = planner_entry(planner)
         given = {"ranking": ranking != "textbook", "weight": weight != 2.0, "advisor": advisor != "llm",
-                 "max_stages": max_stages != DEFAULT_MAX_STAGES, "adaptive_value": not adaptive_value,
+                 "max_stages": max_stages != DEFAULT_MAX_STAGES, "env_value": env_value != DEFAULT_ENV_VALUE,
                  "max_steps": max_steps is not None, "model": model is not None,
                  "ppo_episodes": ppo_episodes != DEFAULT_PPO_EPISODES}
         _refuse_unused(entry, [name for name, changed in given.items() if changed], llm, advisor, interactive,
@@ -94,7 +97,7 @@ def plan_command(
         settings = llm.settings()
         options = PlannerOptions(ranking=ranking, weight=weight, advisor=advisor, llm=settings,
                                  obstacle_style=llm.obstacles, history=llm.history, max_stages=max_stages,
-                                 adaptive_value=adaptive_value, max_steps=max_steps, seed=llm.seed, model=model,
+                                 env_value=env_value, max_steps=max_steps, seed=llm.seed, model=model,
                                  ppo_episodes=ppo_episodes)
         motion = MotionModel(connectivity=connectivity, corner_cutting=corner_cutting or ranking == "seed",  # type: ignore[arg-type]
                              cost=cost)  # type: ignore[arg-type]
@@ -138,7 +141,7 @@ def _refuse_unused(entry: PlannerEntry, changed: list[str], llm: LlmChoice, advi
     """An option the chosen planner would ignore is refused in one sentence, never accepted in silence."""
     for option in changed:
         if option not in entry.options:
-            flag = "--no-adaptive-value" if option == "adaptive_value" else f"--{option.replace('_', '-')}"
+            flag = f"--{option.replace('_', '-')}"
             raise InputError(f"{flag} has no effect on {entry.name}; it is for {_users(option)}.")
     llm_flags = llm.changed()
     from llmastar.planners.noisy_oracle import is_noisy_oracle
@@ -170,7 +173,7 @@ def _interactive(problem: Problem, map_name: str, planner: str, mode: str, trans
                          "stop it yourself with 'stop'.")
     session = Session(problem, map_name, SessionSettings(
         planner=planner, advisor=str(options.advisor), llm=options.llm, mode=mode,  # type: ignore[arg-type]
-        max_stages=options.max_stages, adaptive_value=options.adaptive_value, seed=options.seed,
+        max_stages=options.max_stages, env_value=options.env_value, seed=options.seed,
         obstacle_style=options.obstacle_style, history=options.history, max_steps=options.max_steps,
         ranking=options.ranking))
     try:

@@ -26,6 +26,7 @@ from llmastar.hitl.decisions import edit_problem
 from llmastar.hitl.events import finished_event, proposal_event
 from llmastar.hitl.script import Script
 from llmastar.llm.spec import LlmSettings
+from llmastar.planners.env_value import DEFAULT_ENV_VALUE
 from llmastar.planners.advisor import Expanded, Progress, StageDone
 from llmastar.planners.steering import Decision, Proposal, StopPlanning
 from llmastar.registry import PlannerOptions, build_planner
@@ -35,7 +36,7 @@ from llmastar.search.result import Result
 
 Mode = Literal["auto", "approve-each", "on-request"]
 MODES: tuple[str, ...] = ("auto", "approve-each", "on-request")
-TRANSCRIPT_VERSION = 2
+TRANSCRIPT_VERSION = 3
 log = logging.getLogger("llmastar.session")
 
 
@@ -48,7 +49,7 @@ class SessionSettings:
     llm: LlmSettings = LlmSettings()
     mode: Mode = "approve-each"
     max_stages: int = 8
-    adaptive_value: bool = True
+    env_value: str = DEFAULT_ENV_VALUE
     seed: int = 0
     obstacle_style: str = "auto"
     history: int = 0
@@ -89,7 +90,7 @@ class Session:
         llm = dataclasses.replace(settings.llm, cache=self._record, replay=llm_records is not None)
         self._planner = build_planner(settings.planner, PlannerOptions(
             advisor=settings.advisor, llm=llm, obstacle_style=settings.obstacle_style, history=settings.history,
-            max_stages=settings.max_stages, adaptive_value=settings.adaptive_value, seed=settings.seed,
+            max_stages=settings.max_stages, env_value=settings.env_value, seed=settings.seed,
             max_steps=settings.max_steps, ranking=settings.ranking, person=self))
         self._thread: threading.Thread | None = None
         self._started = time.time()

@@ -1,43 +1,60 @@
-"""The paper's self-adaptive environment value, l_theta(s) = V_theta(s), as a per-cell cost.
+"""The paper's self-adaptive environment value (Section III-B), learned online while the stages search.
 
-Our reading of Section III-B, which leaves the details open:
-- the reward of a move s -> s' is the pixel-control reward, the mean absolute difference between the
-  occupancy patches around s and s' (large where the surroundings change, near walls and openings),
-  plus the initial reward layout the advisor gives at the start of a stage (cells to avoid cost +1,
-  cells to prefer -1);
-- V is learned by TD(0), V(s) <- V(s) + alpha (r + gamma V(s') - V(s)), over the valid moves of the
-  stage's region (the box around the stage's start and sub-goal);
-- a small value network V_theta (a one-hidden-layer MLP on the patch and the layout value, written
-  with numpy: torch is only an optional extra) is fitted by minimising 1/2 (V(s) - V_theta(s))^2;
-- V_theta is scaled to [0, weight] over the region, and the stage's A* ranks open cells by
-  g + h + that cost (a learned preference among cells, not a change to move costs, so paths stay valid).
+Our reading, equation by equation (numbers are the paper's):
+- (4) zeta_theta(s) = d(s) + l_theta(s): entering a cell costs its move's distance plus l_theta of the cell,
+  so g accumulates zeta along the path (`cost`, used by `hooked_astar` when it relaxes a move); h stays
+  the distance heuristic, the part of the cost-to-go we can bound.
+- (5) l_theta(s) = V_theta(s): the value network's output, mapped to a cost. A high value means "learn
+  more here", so it lowers the cost: l = -weight * tanh((V_theta(s) - mu) / sigma), where mu and sigma are
+  the mean and spread of the values learned so far. The map is centred so that a cell the value knows
+  nothing about, and every cell outside the stage's box, costs exactly d(s) (l = 0, neutral), and it is
+  bounded by `weight` < 1 so that every move's zeta stays positive.
+- (7) V(s) := V(s) + alpha (r + gamma V(s') - V(s)), TD(0), on the transitions (s, s') the stage's A*
+  actually makes: each time it expands s, for every successor s' it generates (`learn`). The stage's
+  sub-goal is terminal (no bootstrap beyond it). A successor the table has not learned bootstraps from
+  the network's V_theta(s'), the critic of the paper's "semi-A2C" (the actor is A* itself).
+- r(s, s') = sign * pixel(s, s') + layout(s'): the pixel-control reward is the mean absolute change of the
+  5x5 occupancy patch between s and s' (large where walls begin or end: edges, doorways). `sign` is the
+  choice the paper leaves open and we ablate: +1 rewards "unprecedented experience" (a bonus, the paper's
+  wording), -1 treats the change as a cost. layout is the advisor's initial reward layout for the stage
+  (Section III-C): +1 in regions to prefer, -1 in regions to avoid.
+- (6) J(theta) = 1/2 (V(s) - V_theta(s))^2: every `refit_every` expansions the network (one tanh hidden
+  layer, numpy; features: the cell's patch and its layout value) takes `fit_steps` gradient steps on the
+  cells learned so far, and the box's costs are recomputed from it; between refits theta is fixed, the
+  "fixed V(s) calculated by the value network" the search uses.
+- The table V, the network and its scaling live for the whole plan: what one stage learned shapes the
+  next (self-adaptive). Only the box (the stage's start and sub-goal, plus `margin`) gets a cost.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
 from llmastar.grid.core import Cell, Grid
 from llmastar.planners.advisor import Region
-from llmastar.search.motion import MotionModel
 
 PATCH_RADIUS = 2
-#: Regions larger than this are not learned (the value stays 0): the cost grows with the region.
-MAX_REGION_CELLS = 96 * 96
+#: "off" (no value), "bonus" (pixel change rewarded, the paper's wording), "cost" (pixel change penalised).
+ENV_VALUE_CHOICES = ("off", "bonus", "cost")
+#: Off: neither sign beat no value in the ablation (BENCHMARKS.md, "Environment value").
+DEFAULT_ENV_VALUE = "off"
+Sign = Literal["bonus", "cost"]
 
 
 @dataclass(frozen=True)
 class ValueSettings:
     gamma: float = 0.9
     alpha: float = 0.5
-    sweeps: int = 30
     hidden: int = 16
-    fit_steps: int = 300
+    fit_steps: int = 20
+    refit_every: int = 16
     learning_rate: float = 0.05
-    weight: float = 2.0
+    #: The most a cell's cost can move away from its distance; below 1 so that every move's zeta stays positive.
+    weight: float = 0.5
     margin: int = 3
 
 
@@ -51,86 +68,141 @@ def occupancy_patches(grid: Grid) -> np.ndarray:
 
 
 def layout_values(grid: Grid, regions: Sequence[Region]) -> np.ndarray:
-    """Cost seed per cell: +1 in regions to avoid, -1 in regions to prefer (later regions win)."""
+    """The layout reward per cell: +1 in regions to prefer, -1 in regions to avoid (later regions win)."""
     values = np.zeros(grid.shape)
     for region in regions:
         top, bottom = max(region.top, 0), min(region.bottom, grid.height - 1)
         left, right = max(region.left, 0), min(region.right, grid.width - 1)
         if top <= bottom and left <= right:
-            values[top:bottom + 1, left:right + 1] = -region.value
+            values[top:bottom + 1, left:right + 1] = region.value
     return values
 
 
-def stage_region(grid: Grid, a: Cell, b: Cell, margin: int) -> tuple[slice, slice]:
+def stage_box(grid: Grid, a: Cell, b: Cell, margin: int) -> tuple[slice, slice]:
     return (slice(max(min(a[0], b[0]) - margin, 0), min(max(a[0], b[0]) + margin, grid.height - 1) + 1),
             slice(max(min(a[1], b[1]) - margin, 0), min(max(a[1], b[1]) + margin, grid.width - 1) + 1))
 
 
-def td_values(grid: Grid, motion: MotionModel, rows: slice, cols: slice, patches: np.ndarray,
-              seed_costs: np.ndarray, settings: ValueSettings) -> tuple[np.ndarray, np.ndarray]:
-    """Tabular TD(0) over every valid move inside the region; returns (V, mask of cells learned)."""
-    free = grid.free[rows, cols]
-    height, width = free.shape
-    values = np.zeros((height, width))
-    sources, targets, rewards = [], [], []
-    local_patches = patches[rows, cols]
-    local_seed = seed_costs[rows, cols]
-    for di, dj in motion.moves:
-        for i, j in zip(*np.nonzero(free)):
-            ni, nj = i + di, j + dj
-            if 0 <= ni < height and 0 <= nj < width and free[ni, nj] and motion.is_valid_move(
-                    grid, (rows.start + i, cols.start + j), (di, dj)):
-                sources.append(i * width + j)
-                targets.append(ni * width + nj)
-                pixel = float(np.abs(local_patches[i, j] - local_patches[ni, nj]).mean())
-                rewards.append(pixel + local_seed[ni, nj])
-    if not sources:
-        return values, free
-    src, dst, reward = np.array(sources), np.array(targets), np.array(rewards)
-    flat = values.reshape(-1)
-    counts = np.bincount(src, minlength=flat.size).clip(min=1)
-    for _ in range(settings.sweeps):
-        td_error = reward + settings.gamma * flat[dst] - flat[src]
-        flat += settings.alpha * np.bincount(src, weights=td_error, minlength=flat.size) / counts
-    return values, free
+def td_update(value: float, reward: float, next_value: float, terminal: bool, alpha: float, gamma: float) -> float:
+    """Equation (7): one TD(0) step; a terminal successor contributes its reward only."""
+    target = reward if terminal else reward + gamma * next_value
+    return value + alpha * (target - value)
 
 
-def fit_value_network(features: np.ndarray, targets: np.ndarray, settings: ValueSettings,
-                      rng: np.random.Generator) -> np.ndarray:
-    """Fit V_theta to the TD values by gradient descent on 1/2 (V - V_theta)^2; returns V_theta(features)."""
-    n, d = features.shape
-    w1 = rng.normal(0.0, 1.0 / np.sqrt(d), (d, settings.hidden))
-    b1 = np.zeros(settings.hidden)
-    w2 = rng.normal(0.0, 1.0 / np.sqrt(settings.hidden), settings.hidden)
-    b2 = float(targets.mean())
-    for _ in range(settings.fit_steps):
-        hidden = np.tanh(features @ w1 + b1)
-        error = hidden @ w2 + b2 - targets
-        grad_w2 = hidden.T @ error / n
-        grad_hidden = np.outer(error, w2) * (1.0 - hidden ** 2)
-        w1 -= settings.learning_rate * features.T @ grad_hidden / n
-        b1 -= settings.learning_rate * grad_hidden.mean(axis=0)
-        w2 -= settings.learning_rate * grad_w2
-        b2 -= settings.learning_rate * float(error.mean())
-    return np.tanh(features @ w1 + b1) @ w2 + b2
+def value_to_cost(values: np.ndarray, mu: float, sigma: float, weight: float) -> np.ndarray:
+    """Equation (5) as a cost: high value, low cost; the values' mean costs nothing; |l| < weight."""
+    return -weight * np.tanh((values - mu) / sigma)
 
 
-def environment_cost(grid: Grid, motion: MotionModel, a: Cell, b: Cell, regions: Sequence[Region],
-                     settings: ValueSettings = ValueSettings(), seed: int = 0) -> np.ndarray:
-    """V_theta(s) scaled to [0, weight] on the cells of the stage's region, 0 elsewhere."""
-    cost = np.zeros(grid.shape)
-    rows, cols = stage_region(grid, a, b, settings.margin)
-    if (rows.stop - rows.start) * (cols.stop - cols.start) > MAX_REGION_CELLS:
-        return cost
-    patches = occupancy_patches(grid)
-    seed_costs = layout_values(grid, regions)
-    values, learned = td_values(grid, motion, rows, cols, patches, seed_costs, settings)
-    if not learned.any():
-        return cost
-    features = np.concatenate([patches[rows, cols][learned], seed_costs[rows, cols][learned][:, None]], axis=1)
-    fitted = fit_value_network(features, values[learned], settings, np.random.default_rng(seed))
-    spread = float(fitted.max() - fitted.min())
-    scaled = (fitted - fitted.min()) / spread if spread > 1e-12 else np.zeros_like(fitted)
-    region = cost[rows, cols]
-    region[learned] = settings.weight * scaled
-    return cost
+class ValueNetwork:
+    """V_theta: one tanh hidden layer, trained by gradient steps on equation (6); kept across refits."""
+
+    def __init__(self, inputs: int, hidden: int, rng: np.random.Generator) -> None:
+        self.w1 = rng.normal(0.0, 1.0 / np.sqrt(inputs), (inputs, hidden))
+        self.b1 = np.zeros(hidden)
+        self.w2 = rng.normal(0.0, 1.0 / np.sqrt(hidden), hidden)
+        self.b2 = 0.0
+
+    def __call__(self, features: np.ndarray) -> np.ndarray:
+        return np.tanh(features @ self.w1 + self.b1) @ self.w2 + self.b2
+
+    def fit(self, features: np.ndarray, targets: np.ndarray, steps: int, learning_rate: float) -> None:
+        n = len(targets)
+        for _ in range(steps):
+            hidden = np.tanh(features @ self.w1 + self.b1)
+            error = hidden @ self.w2 + self.b2 - targets
+            grad_hidden = np.outer(error, self.w2) * (1.0 - hidden ** 2)
+            self.w2 -= learning_rate * hidden.T @ error / n
+            self.b2 -= learning_rate * float(error.mean())
+            self.w1 -= learning_rate * features.T @ grad_hidden / n
+            self.b1 -= learning_rate * grad_hidden.mean(axis=0)
+
+
+class EnvironmentValue:
+    """The value for one plan: call `begin_stage` before each stage's search, which then calls `cost` when
+    it relaxes a move and `learn` after each expansion."""
+
+    def __init__(self, grid: Grid, sign: Sign, settings: ValueSettings = ValueSettings(), seed: int = 0) -> None:
+        if sign not in ("bonus", "cost"):
+            raise ValueError(f"the environment value's sign is 'bonus' or 'cost', not {sign!r}")
+        self.grid, self.settings = grid, settings
+        self.pixel_sign = 1.0 if sign == "bonus" else -1.0
+        self.patches = occupancy_patches(grid)
+        self.network = ValueNetwork(self.patches.shape[2] + 1, settings.hidden, np.random.default_rng(seed))
+        #: The TD table V(s), and the features each cell had when it was learned (the network's data).
+        self.table: dict[Cell, float] = {}
+        self.features: dict[Cell, np.ndarray] = {}
+        self.fitted = False
+        self.refits = 0
+        self.layout = np.zeros(grid.shape)
+        self.costs = np.zeros(grid.shape)
+        self.box: tuple[slice, slice] = (slice(0, 0), slice(0, 0))
+        self.terminal: Cell | None = None
+        self._since_refit = 0
+
+    def begin_stage(self, start: Cell, subgoal: Cell, regions: Sequence[Region]) -> None:
+        """A new box, a new terminal and the advisor's layout; what was learned stays."""
+        self.layout = layout_values(self.grid, regions)
+        self.box = stage_box(self.grid, start, subgoal, self.settings.margin)
+        self.terminal = subgoal
+        self._refresh_costs()
+
+    def cost(self, cell: Cell) -> float:
+        """l_theta(cell), added to the move's distance: zeta = d + l (equation 4)."""
+        return float(self.costs[cell])
+
+    def reward(self, cell: Cell, successor: Cell) -> float:
+        pixel = float(np.abs(self.patches[cell] - self.patches[successor]).mean())
+        return self.pixel_sign * pixel + float(self.layout[successor])
+
+    def bootstrap(self, cell: Cell) -> float:
+        """V(s') for the TD target: the table's where it learned s', else the critic's V_theta(s')."""
+        if cell in self.table:
+            return self.table[cell]
+        return float(self.network(self._features(cell)[None, :])[0]) if self.fitted else 0.0
+
+    def learn(self, cell: Cell, successors: Sequence[Cell]) -> None:
+        """TD(0) on each transition (cell, successor) the expansion generated (equation 7)."""
+        s = self.settings
+        value = self.table.get(cell, 0.0)
+        for successor in successors:
+            value = td_update(value, self.reward(cell, successor), self.bootstrap(successor),
+                              successor == self.terminal, s.alpha, s.gamma)
+        self.table[cell] = value
+        self.features[cell] = self._features(cell)
+        self._since_refit += 1
+        if self._since_refit >= s.refit_every:
+            self.refit()
+
+    def refit(self) -> None:
+        """Gradient steps on equation (6) over every cell learned so far, then the box's costs anew."""
+        self._since_refit = 0
+        if not self.table:
+            return
+        cells = list(self.table)
+        targets = np.array([self.table[c] for c in cells])
+        if not self.fitted:
+            self.network.b2 = float(targets.mean())
+        self.network.fit(np.stack([self.features[c] for c in cells]), targets, self.settings.fit_steps,
+                         self.settings.learning_rate)
+        self.fitted = True
+        self.refits += 1
+        self._refresh_costs()
+
+    def _features(self, cell: Cell) -> np.ndarray:
+        return np.append(self.patches[cell], self.layout[cell])
+
+    def _refresh_costs(self) -> None:
+        """l over the box from the network as it is now; zero (neutral) outside the box and before any fit."""
+        self.costs = np.zeros(self.grid.shape)
+        rows, cols = self.box
+        if not self.fitted or rows.stop <= rows.start or cols.stop <= cols.start:
+            return
+        features = np.concatenate([self.patches[rows, cols], self.layout[rows, cols][..., None]], axis=2)
+        predicted = self.network(features.reshape(-1, features.shape[2])).reshape(features.shape[:2])
+        learned = np.array(list(self.table.values()))
+        spread = float(learned.std())
+        if spread < 1e-9:
+            return
+        box_costs = value_to_cost(predicted, float(learned.mean()), spread, self.settings.weight)
+        self.costs[rows, cols] = np.where(self.grid.free[rows, cols], box_costs, 0.0)

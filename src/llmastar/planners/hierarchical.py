@@ -1,18 +1,17 @@
 """The paper's hierarchical LLM A* (Section III): the advisor picks sub-goals from the exploration
-history, A* reaches each one, jump points are remembered for the next stage, and an optional learned
-environment value shapes each stage's search. The last allowed stage always targets the goal, so the
+history, A* reaches each one, key points are remembered for the next stage, and an optional environment
+value, learned online from the transitions the stages make and kept from one stage to the next, shapes
+each stage's cost (env_value.py). The last allowed stage always targets the goal, so the
 planner is complete whatever the advisor says."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-import numpy as np
-
 from llmastar.grid.core import Cell
 from llmastar.planners.advisor import Advisor, RewardQuestion, StageDone, SubgoalQuestion, usable_subgoal
 from llmastar.planners.base import AdvisedPlanner, Run
-from llmastar.planners.env_value import ValueSettings, environment_cost
+from llmastar.planners.env_value import DEFAULT_ENV_VALUE, EnvironmentValue, ValueSettings
 from llmastar.planners.hooked_search import SearchRecord, all_valid, hooked_astar
 from llmastar.search.budget import Budget
 from llmastar.search.problem import Problem
@@ -56,7 +55,8 @@ def explored_summary(run: Run, history: History | None = None) -> str:
 @dataclass(frozen=True)
 class HierarchicalLlmAStar(AdvisedPlanner):
     max_stages: int = DEFAULT_MAX_STAGES
-    adaptive_value: bool = True
+    #: "off", "bonus" or "cost": the environment value and the sign of its pixel-change reward.
+    env_value: str = DEFAULT_ENV_VALUE
     value_settings: ValueSettings = ValueSettings()
     seed: int = 0
     #: "textbook" (f = g + h) or "seed" (the authors' ranking) for every stage's search.
@@ -78,7 +78,7 @@ class HierarchicalLlmAStar(AdvisedPlanner):
             run.extras.update(stages=len(stages), subgoals=[list(c) for c in subgoals],
                               jump_points=[list(c) for c in history.jump_points],
                               key_points=[list(c) for c in history.key_points], stage_log=stages,
-                              adaptive_value=self.adaptive_value)
+                              env_value=self.env_value)
             if run.status is not Status.FOUND:
                 run.cost = float("inf")
 
@@ -99,23 +99,25 @@ class HierarchicalLlmAStar(AdvisedPlanner):
     def _stages(self, problem: Problem, advisor: Advisor, run: Run, budget: Budget, started: float,
                 subgoals: list[Cell], history: History, stages: list[dict]) -> Status:
         current = problem.start
+        value = (EnvironmentValue(problem.grid, self.env_value, self.value_settings, seed=self.seed)  # type: ignore[arg-type]
+                 if self.env_value != "off" else None)
         for stage in range(self.max_stages):
             if current == problem.goal:
                 return Status.FOUND
             target = self._pick(problem, advisor, run, current, subgoals, history,
                                 last=stage == self.max_stages - 1)
-            penalty = None
-            if self.adaptive_value:
+            if value is not None:
                 regions = advisor.reward_layout(RewardQuestion(
                     current, target, problem.goal, explored=explored_summary(run, history),
                     key_points=tuple(history.key_points))) or []
-                penalty = environment_cost(problem.grid, problem.motion, current, target, regions,
-                                           self.value_settings, seed=self.seed + stage)
-            record = self._search(problem, current, target, penalty, budget, started, run, history, self.ranking)
+                value.begin_stage(current, target, regions)
+            record = self._search(problem, current, target, value, budget, started, run, history, self.ranking)
             if record.status is Status.NO_PATH and target != problem.goal:
                 run.fallbacks += 1  # the sub-goal cannot be reached from here: go for the goal instead
                 target = problem.goal
-                record = self._search(problem, current, target, penalty, budget, started, run, history,
+                if value is not None:
+                    value.begin_stage(current, target, regions)
+                record = self._search(problem, current, target, value, budget, started, run, history,
                                       self.ranking)
             if record.status is not Status.FOUND:
                 return record.status
@@ -124,7 +126,8 @@ class HierarchicalLlmAStar(AdvisedPlanner):
             subgoals.append(target)
             stages.append({"target": list(target), "expanded": len(record.expansion_order),
                            "path_cells": len(record.path), "jump_points": len(record.jump_points),
-                           "key_points": len(record.key_points)})
+                           "key_points": len(record.key_points),
+                           **({"value_cells": len(value.table), "value_refits": value.refits} if value else {})})
             current = target
             if current != problem.goal:
                 advisor.observe(StageDone(len(stages), tuple(run.path), frozenset(run.closed_cells | run.open_cells),
@@ -132,13 +135,13 @@ class HierarchicalLlmAStar(AdvisedPlanner):
         return Status.FOUND if current == problem.goal else Status.NO_PATH
 
     @staticmethod
-    def _search(problem: Problem, current: Cell, target: Cell, penalty: np.ndarray | None, budget: Budget,
+    def _search(problem: Problem, current: Cell, target: Cell, value: EnvironmentValue | None, budget: Budget,
                 started: float, run: Run, history: History, ranking: str) -> SearchRecord:
         remaining = Budget(
             max_expansions=None if budget.max_expansions is None
             else max(budget.max_expansions - len(run.expansion_order), 0),
             max_seconds=budget.max_seconds)
-        record = hooked_astar(problem, current, [target], all_valid(problem), penalty, remaining, clock_start=started,
+        record = hooked_astar(problem, current, [target], all_valid(problem), value, remaining, clock_start=started,
                               seed_ranking=ranking == "seed")
         run.expansion_order.extend(record.expansion_order)
         run.extras["search_summed_over_stages"] += len(record.open_cells | record.closed_cells)

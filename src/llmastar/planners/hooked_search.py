@@ -13,8 +13,7 @@ import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-
-import numpy as np
+from typing import Protocol
 
 from llmastar.grid.core import Cell
 from llmastar.search.budget import Budget
@@ -26,6 +25,18 @@ from llmastar.search.result import Status
 Successors = Callable[[Cell, Cell | None], Sequence[Cell]]
 #: When the open list runs dry: the (cell, neighbour) moves a hook held back, to admit after all.
 Reserve = Callable[[], Sequence[tuple[Cell, Cell]]]
+
+
+class Shaping(Protocol):
+    """A cost on entering cells that is learned while the search runs (the environment value)."""
+
+    def cost(self, cell: Cell) -> float:
+        """Added to the distance of every move into `cell`."""
+        ...
+
+    def learn(self, cell: Cell, successors: Sequence[Cell]) -> None:
+        """Told each expansion and the successors it generated."""
+        ...
 
 
 @dataclass
@@ -50,12 +61,12 @@ def all_valid(problem: Problem) -> Successors:
 
 
 def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], successors: Successors,
-                 penalty: np.ndarray | None = None, budget: Budget = Budget(),
+                 shaping: Shaping | None = None, budget: Budget = Budget(),
                  clock_start: float | None = None, record: SearchRecord | None = None,
                  reserve: Reserve | None = None, seed_ranking: bool = False) -> SearchRecord:
     """A* from `start` through `targets` in turn (the last is the goal of this search).
 
-    Open cells are ranked by g + h(target) + penalty[cell]; when the current target is expanded the
+    Open cells are ranked by g + h(target); when the current target is expanded the
     next one not yet expanded takes over and the open list is re-ranked (Meng et al.'s target
     switching; one target is plain A*). The search ends when the last target is expanded, whichever
     target is current, so a target that cannot be reached only costs expansions. Ties are broken as
@@ -63,7 +74,10 @@ def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], success
     moves passes `reserve`, so the search stays complete: pruned moves are admitted when nothing else is
     left. With `seed_ranking` open cells are ranked as the authors' code ranked them and as the kernel's
     `--ranking seed` does: |h(start) - h(n)| + h(n) with the Manhattan h to the current target, first in
-    first out on ties, and a cell keeps the g it was first reached with.
+    first out on ties, and a cell keeps the g it was first reached with. With `shaping` a move into a cell
+    costs its distance plus `shaping.cost(cell)` (so g sums the paper's zeta = d + l; under the seed
+    ranking, which ignores g, l is added to the key instead), `shaping.learn` is told every expansion, and
+    the record's cost is the path's distance.
     """
     grid, motion = problem.grid, problem.motion
     record = record if record is not None else SearchRecord()
@@ -82,13 +96,13 @@ def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], success
         return float(abs(cell[0] - target[0]) + abs(cell[1] - target[1]))
 
     def push(cell: Cell) -> None:
-        extra = float(penalty[cell]) if penalty is not None else 0.0
         if seed_ranking:
             h_seed = manhattan(cell)
+            extra = shaping.cost(cell) if shaping is not None else 0.0
             heapq.heappush(heap, ((abs(manhattan(start) - h_seed) + h_seed + extra, 0.0, next(counter)), g[cell], cell))
             return
         h = motion.heuristic(cell, targets[target_index])
-        f = g[cell] + h + extra
+        f = g[cell] + h
         if f <= f_now + TIE_EPSILON:
             stack.append((g[cell], cell))
         else:
@@ -101,6 +115,8 @@ def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], success
         if seed_ranking and neighbour in g:
             return  # the authors' search never improves an open cell's g
         tentative = g[cell] + motion.step_cost(move)
+        if shaping is not None and not seed_ranking:
+            tentative += shaping.cost(neighbour)
         if tentative < g.get(neighbour, math.inf):
             g[neighbour] = tentative
             parent[neighbour] = cell
@@ -150,7 +166,7 @@ def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], success
         if cell == targets[-1]:
             record.status = Status.FOUND
             record.path = _trace(parent, cell)
-            record.cost = g[cell]
+            record.cost = g[cell] if shaping is None else motion.path_cost(record.path)
             return finish()
         if targets[target_index] in record.closed_cells:
             # Skip every target already expanded (reached early, on the way to another).
@@ -161,8 +177,12 @@ def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], success
             f_now = -math.inf
             for open_cell in sorted(record.open_cells):
                 push(open_cell)
-        for neighbour in successors(cell, parent[cell]):
+        generated = successors(cell, parent[cell])
+        for neighbour in generated:
             relax(cell, neighbour)
+        if shaping is not None:
+            shaping.learn(cell, [n for n in generated if motion.is_valid_move(grid, cell, (n[0] - cell[0], n[1] - cell[1]))
+                                 and n not in record.closed_cells])
     record.status = Status.NO_PATH
     return finish()
 

@@ -9,6 +9,7 @@ from llmastar.bench.jobs import Job
 from llmastar.bench.paper_numbers import TABLE_I
 from llmastar.bench.tables import size_table
 from llmastar.grid.builtin import PAPER_MAPS
+from llmastar.planners.env_value import DEFAULT_ENV_VALUE
 
 
 @dataclass(frozen=True)
@@ -18,7 +19,7 @@ class RowSpec:
     advisor: str = "llm"
     ranking: str = "textbook"
     corner_cutting: bool = False
-    adaptive_value: bool = True
+    env_value: str = DEFAULT_ENV_VALUE
     #: Rows that vary with the seed run --runs times; deterministic ones run once.
     repeats: bool = False
     #: Rows too slow for --quick (hundreds of LLM questions a map), run only in the full suite.
@@ -46,12 +47,12 @@ LLM_ROWS = [
     RowSpec("llm-astar-step (authors' ranking)", "llm-astar-step", ranking="seed", corner_cutting=True, repeats=True,
             slow=True),
     RowSpec("llm-astar", "llm-astar", repeats=True),
-    RowSpec("llm-astar (no adaptive value)", "llm-astar", adaptive_value=False, repeats=True),
+    RowSpec("llm-astar (environment value: bonus)", "llm-astar", env_value="bonus", repeats=True),
     RowSpec("llm-greedy", "llm-greedy", repeats=True),
     RowSpec("llm-waypoints (Meng et al.)", "llm-waypoints", repeats=True),
 ]
 ORACLE_ROWS = [RowSpec(f"{r.label} [oracle bound]", r.planner, advisor="oracle", ranking=r.ranking,
-                       corner_cutting=r.corner_cutting, adaptive_value=r.adaptive_value) for r in LLM_ROWS]
+                       corner_cutting=r.corner_cutting, env_value=r.env_value) for r in LLM_ROWS]
 PPO_ROW = RowSpec("PPO", "ppo", repeats=True)
 ROWS = [*CLASSICAL, *LLM_ROWS, PPO_ROW, *ORACLE_ROWS]
 SIZES = (24, 16, 32)
@@ -73,7 +74,7 @@ def paper_jobs(runs: int, llm: dict, ppo_episodes: int, llm_maps: Sequence[str] 
             for seed in range(runs if spec.repeats else 1):
                 jobs.append(Job(suite="paper", map=name, row=spec.label, planner=spec.planner, seed=seed,
                                 advisor=spec.advisor, ranking=spec.ranking, corner_cutting=spec.corner_cutting,
-                                adaptive_value=spec.adaptive_value, ppo_episodes=ppo_episodes, llm=llm))
+                                env_value=spec.env_value, ppo_episodes=ppo_episodes, llm=llm))
     return jobs
 
 
