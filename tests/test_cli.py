@@ -145,14 +145,14 @@ def test_bench_paper_refuses_an_unknown_group(tmp_path):
 
 
 def test_llm_astar_json_has_stages_subgoals_jump_points_and_fallbacks():
-    result = run("plan", "--map", "double-door-24", "--planner", "llm-astar", "--advisor", "oracle", "--json")
+    result = run("plan", "--map", "canyon-24", "--planner", "llm-astar", "--advisor", "oracle", "--json")
     assert result.exit_code == 0, result.output
     record = json.loads(result.stdout)
     assert {"llm_calls", "prompt_tokens", "completion_tokens", "fallbacks", "stages", "subgoals",
             "jump_points"} <= set(record)
     assert record["advisor"] == "oracle (upper bound, not an LLM)"
     assert record["stages"] == len(record["subgoals"]) >= 2 and record["subgoals"][-1] == record["goal"]
-    assert record["jump_points"] and record["fallbacks"] == 0
+    assert record["jump_points"] and record["key_points"] and record["fallbacks"] == 0
 
 
 def test_an_llm_server_that_is_down_is_one_sentence_and_exit_5():

@@ -9,6 +9,7 @@ from collections.abc import Sequence
 import pytest
 
 from llmastar import get_planner
+from llmastar.errors import InputError
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.movingai import load_movingai, load_scen
 from llmastar.planners.advisor import Progress
@@ -83,6 +84,10 @@ def test_advised_planners_pass_the_checker_whoever_advises(planner, advisor, nam
     options = dict(ADVISORS[advisor])
     if "person" in options:
         options["person"] = ScriptedPerson()  # a fresh person for each run
+        if not REGISTRY[planner].steerable:
+            with pytest.raises(InputError, match="does not use the option 'person'"):
+                get_planner(planner, **options)
+            return
     result = get_planner(planner, **options).plan(problem, trace=True)
     check_result(problem, result)
     if not REGISTRY[planner].walker:

@@ -38,9 +38,9 @@ def test_an_advisor_object_or_factory_the_caller_made_is_used():
 def test_capabilities_are_data():
     assert {n for n, e in REGISTRY.items() if e.steerable} == {"llm-astar", "llm-astar-step", "llm-greedy",
                                                                "llm-waypoints"}
-    assert {n for n, e in REGISTRY.items() if e.walker} == {"llm-greedy", "ppo"}
+    assert {n for n, e in REGISTRY.items() if e.walker} == {"llm-greedy", "ppo", "llm-direct"}
     assert {n for n, e in REGISTRY.items() if e.needs_advisor} == {"llm-astar", "llm-astar-step", "llm-greedy",
-                                                                   "llm-waypoints"}
+                                                                   "llm-waypoints", "llm-direct"}
     assert {"astar", "dijkstra", "wastar", "gbfs", "ppo"} <= set(REGISTRY)
 
 

@@ -156,6 +156,12 @@ def _waypoints(o: PlannerOptions) -> Planner:
     return LlmWaypoints(advisor_factory(o), ranking=check_ranking(o.ranking))
 
 
+def _direct(o: PlannerOptions) -> Planner:
+    from llmastar.planners.llm_direct import LlmDirect
+
+    return LlmDirect(advisor_factory(o))
+
+
 def _ppo(o: PlannerOptions) -> Planner:
     from llmastar.rl.planner import PpoPlanner
 
@@ -186,6 +192,9 @@ REGISTRY: dict[str, PlannerEntry] = {entry.name: entry for entry in (
                  needs_advisor=True, steerable=True, seeded=True),
     PlannerEntry("llm-waypoints", "Meng et al.'s LLM-A* (EMNLP 2024): one call for waypoints, A* switching "
                  "targets", _waypoints, ADVISOR_OPTIONS | {"ranking"}, needs_advisor=True, steerable=True),
+    PlannerEntry("llm-direct", "the pure-LLM baseline (the paper's Fig. 1): the LLM writes the whole path in "
+                 "one reply, checked move by move and not repaired", _direct, ADVISOR_OPTIONS - {"person"},
+                 needs_advisor=True, walker=True),
     PlannerEntry("ppo", "the paper's PPO baseline: the greedy roll-out of --model MODEL.zip (or trained on the "
                  "fly)", _ppo, frozenset({"model", "ppo_episodes", "seed"}), walker=True, seeded=True),
 )}

@@ -1,5 +1,5 @@
 """End to end in a real headless Chromium (Debian's package, driven by Playwright): load a map, run in
-approve-each mode with the embedded LLM, accept, decline with a reason, edit by clicking, finish."""
+approve-each mode with the embedded LLM, decline with a reason, edit by clicking, accept, finish."""
 
 from __future__ import annotations
 
@@ -50,8 +50,8 @@ def test_plan_and_steer_on_double_door_in_a_real_browser(server, browser):
     page.select_option("#env_value", "off")
     page.click("#run")
 
-    assert wait_for_proposal_or_end(page) == "proposal"
-    page.click("#accept")                                   # accept one
+    # Decline first and edit next: a declined sub-goal is asked again and an edited one is a stage of its
+    # own, so the order holds whatever the model proposes; accepting comes after.
     assert wait_for_proposal_or_end(page) == "proposal"
     page.fill("#reason", "keep away from the left wall")
     page.click("#decline")                                  # decline one, with a reason
@@ -59,6 +59,8 @@ def test_plan_and_steer_on_double_door_in_a_real_browser(server, browser):
     page.click("#grid", position={"x": 12 * 40 + 20, "y": 12 * 40 + 20})  # edit: move it to (12, 12)
     page.wait_for_function("() => document.getElementById('message').textContent !== 'decline sent.'", timeout=10_000)
     assert page.locator("#message").inner_text() == "edit sent."
+    assert wait_for_proposal_or_end(page) == "proposal"
+    page.click("#accept")                                   # accept one
     while wait_for_proposal_or_end(page) == "proposal":
         page.click("#accept")
 
@@ -78,9 +80,9 @@ def test_plan_and_steer_on_double_door_in_a_real_browser(server, browser):
 
     transcript = json.loads(saved.read_text())
     actions = [d["action"] for d in transcript["decisions"]]
-    assert actions[:3] == ["accept", "decline", "edit"] and transcript["result"]["found"]
-    assert transcript["decisions"][1]["text"] == "keep away from the left wall"
-    assert transcript["decisions"][2]["cell"] == [12, 12]
+    assert actions[:3] == ["decline", "edit", "accept"] and transcript["result"]["found"]
+    assert transcript["decisions"][0]["text"] == "keep away from the left wall"
+    assert transcript["decisions"][1]["cell"] == [12, 12]
     page.evaluate("window.scrollTo(0, 0)")
     page.screenshot(path=str(ARTIFACTS / "web-session.png"), full_page=True)
     page.close()

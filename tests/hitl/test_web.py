@@ -95,11 +95,20 @@ def test_a_text_map_can_be_uploaded(client):
     ({}, {"map_name": "double-door-16", "mode": "yolo"}, "mode must be one of"),
     ({}, {"map_name": "nowhere"}, "nowhere"),
     ({}, {}, "pick a map or upload"),
+    ({}, {"map_name": "double-door-16", "history": "forever"}, "history must be 'reset' or 'window:N'"),
+    ({}, {"map_name": "double-door-16", "history": "window:4"}, "the LLM history has no effect"),
+    ({}, {"map_name": "double-door-16", "env_value": "maybe"}, "env_value must be one of off, bonus, cost"),
 ])
 def test_bad_requests_get_a_sentence_and_the_server_keeps_serving(client, files, data, message):
     reply = client.post("/api/sessions", data={"advisor": "oracle", **data}, files=files or None)
     assert reply.status_code == 400 and message in reply.json()["error"]
     assert client.get("/api/maps").status_code == 200
+
+
+def test_the_llm_history_chosen_on_the_page_reaches_the_session(client):
+    sid = start(client, advisor="llm", history="window:4")["id"]
+    assert client.get(f"/api/sessions/{sid}/transcript").json()["settings"]["history"] == 4
+    client.post(f"/api/sessions/{sid}/decision", json={"action": "stop"})
 
 
 def test_bad_decisions_and_unknown_sessions(client):

@@ -18,6 +18,10 @@ from llmastar.llm import obstacles, prompts
 from llmastar.llm.cache import RecordingBackend
 from llmastar.llm.history import Conversation, parse_history
 from llmastar.llm.types import ChatReply, ChatRequest
+from llmastar.planners.advisor import RewardQuestion, move_question
+from llmastar.planners.hierarchical import History
+from llmastar.planners.hooked_search import all_valid, hooked_astar
+from llmastar.search.motion import MotionModel
 from tests.llm_layer.questions import paper_problem
 
 
@@ -72,6 +76,33 @@ def test_the_prompt_states_size_convention_start_goal_moves_and_rules():
     for part in ("24 rows and 24 columns", "(row, column)", "starts at (1, 22)", "goal at (19, 1)",
                  "NE (-1,+1)", "diagonal move costs sqrt(2)", "never move into an obstacle"):
         assert part in text
+
+
+def test_the_prompt_states_the_cost_model_and_the_heuristic_as_iv_c_asks():
+    octile = prompts.system_prompt(paper_problem("aisle-24"))
+    assert "lowest f = g + h is expanded next" in octile and "h is the octile distance" in octile
+    four = paper_problem("aisle-24")
+    four = four.__class__(four.grid, four.start, four.goal, MotionModel(connectivity=4))
+    assert "h is the Manhattan distance" in prompts.system_prompt(four)
+
+
+def test_the_move_question_gives_every_valid_candidate_its_g_h_and_f():
+    problem = paper_problem("aisle-24")
+    question = move_question(problem, (5, 5), (4, 4), 7.1)
+    text = prompts.move_question(question)
+    assert len(question.candidates) == 8 == text.count("; ") + 1
+    # S: one straight step from g 7.1 to (6, 5); octile distance to the goal (21, 2) is 15 + 3 (sqrt 2 - 1).
+    assert f"S: g 8.1, h {15 + 3 * (2 ** 0.5 - 1):.1f}, f {8.1 + 15 + 3 * (2 ** 0.5 - 1):.1f}" in text
+    assert "NE: g 8.5" in text  # a diagonal adds sqrt(2)
+
+
+def test_the_next_questions_carry_the_previous_stages_result():
+    history = History()
+    record = hooked_astar(paper_problem("aisle-16"), (1, 13), [(10, 8)], all_valid(paper_problem("aisle-16")))
+    history.add(record)
+    assert history.last_stage.startswith(f"the last stage went from (1, 13) to (10, 8) in {len(record.path) - 1} moves")
+    reward = prompts.reward_question(RewardQuestion((10, 8), (12, 4), (14, 1), explored=history.last_stage))
+    assert "went from (1, 13) to (10, 8)" in reward
 
 
 def test_an_unknown_style_is_bad_input():

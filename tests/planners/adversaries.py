@@ -7,7 +7,7 @@ import random
 from collections.abc import Sequence
 
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import (MoveQuestion, QuietAdvisor, Region, RewardQuestion, SubgoalQuestion,
+from llmastar.planners.advisor import (MoveQuestion, PathQuestion, QuietAdvisor, Region, RewardQuestion, SubgoalQuestion,
                                        WaypointQuestion)
 from llmastar.search.problem import Problem
 
@@ -48,6 +48,9 @@ class Scripted(QuietAdvisor):
 
     def waypoints(self, question: WaypointQuestion) -> Sequence[Cell] | None:
         return self._cells(self.problem.start)
+
+    def path(self, question: PathQuestion) -> Sequence[Cell] | None:
+        return self._cells(question.start)
 
     def reward_layout(self, question: RewardQuestion) -> Sequence[Region] | None:
         if self.kind == "nothing":

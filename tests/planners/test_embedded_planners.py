@@ -19,7 +19,8 @@ pytestmark = pytest.mark.slow
 
 #: llm-astar-step asks once per expansion (about 0.9 s each here), so it runs live on one map only.
 RUNS = [("canyon-24", "llm-astar-step")] + [(m, p) for m in ("aisle-24", "canyon-24", "double-door-24")
-                                            for p in ("llm-greedy", "llm-astar", "llm-waypoints")]
+                                            for p in ("llm-greedy", "llm-astar", "llm-waypoints")] + [
+    ("aisle-24", "llm-direct")]
 
 
 def problem(name: str) -> Problem:
@@ -44,14 +45,18 @@ def test_the_embedded_model_gives_a_valid_path_or_a_partial_walk_with_a_status(l
     p = problem(run[0])
     assert result.stats.llm_calls > 0 and result.stats.prompt_tokens > 0 and result.stats.completion_tokens > 0
     assert result.extras["advisor"].startswith("embedded:SmolLM2")
-    if run[1] == "llm-greedy":
-        assert result.status in (Status.FOUND, Status.STALLED)
+    if run[1] in ("llm-greedy", "llm-direct"):
+        assert result.status in (Status.FOUND, Status.STALLED if run[1] == "llm-greedy" else Status.INVALID_PATH)
         assert result.path[0] == p.start and result.stats.accessed >= len(set(result.path))
         for a, b in zip(result.path, result.path[1:]):
             assert p.motion.is_valid_move(p.grid, a, (b[0] - a[0], b[1] - a[1]))
     else:
         assert result.status is Status.FOUND
         assert path_violation(p, result.path) is None
+    if run[1] == "llm-direct":
+        assert result.extras["written_cells"] >= 1 and result.extras["invalid_moves"] >= 0
+        assert (result.status is Status.FOUND) == (result.extras["invalid_moves"] == 0
+                                                   and result.extras["reaches_goal"])
     if run[1] == "llm-astar":
         assert 1 <= result.extras["stages"] <= 4 and len(result.extras["subgoals"]) == result.extras["stages"]
 

@@ -12,7 +12,7 @@ from llmastar.bench.tables import is_found, number
 
 #: The rows drawn, in the paper's order, where the suite ran them.
 PANEL_ROWS = ("A* (textbook)", "A* (authors' ranking)", "llm-astar-step", "llm-astar", "llm-greedy", "PPO",
-              "llm-astar-step [oracle bound]", "llm-astar [oracle bound]")
+              "llm-direct (Fig. 1)", "llm-astar-step [oracle bound]", "llm-astar [oracle bound]")
 SIZES = (16, 24, 32)
 
 

@@ -46,7 +46,7 @@ def exit_code(status: Status) -> int:
         return EXIT_NO_PATH
     if status is Status.LLM_FAILED:
         return EXIT_LLM
-    if status.ended_early:
+    if status.ended_early or status is Status.INVALID_PATH:
         return EXIT_ENDED_EARLY
     return EXIT_BAD_INPUT
 
@@ -63,6 +63,8 @@ STATUS_SENTENCES: dict[Status, Callable[[Problem], str]] = {
     Status.STALLED: lambda p: "the walk looped or ran out of steps before reaching the goal.",
     Status.STOPPED: lambda p: "the run was stopped before reaching the goal.",
     Status.LLM_FAILED: lambda p: "the LLM failed before a path was found.",
+    Status.INVALID_PATH: lambda p: "the path the LLM wrote is not a valid path to the goal; it is reported as "
+                                   "written (its valid start is the path), not repaired.",
 }
 
 
@@ -70,4 +72,9 @@ def status_sentence(status: Status, problem: Problem, extras: dict) -> str:
     """The sentence for a run that found no path; an LLM failure says what failed."""
     if status is Status.LLM_FAILED and extras.get("llm_error"):
         return str(extras["llm_error"])
+    if status is Status.INVALID_PATH and "invalid_moves" in extras:
+        ending = "" if extras.get("reaches_goal") else ("" if not extras["invalid_moves"] else " and") + \
+            " does not end at the goal"
+        moves = f" has {extras['invalid_moves']} invalid moves" if extras["invalid_moves"] else ""
+        return f"the path the LLM wrote{moves}{ending}; it is reported as written, not repaired."
     return STATUS_SENTENCES[status](problem)

@@ -6,11 +6,15 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import (MoveQuestion, QuietAdvisor, Region, RewardQuestion, SubgoalQuestion,
-                                       WaypointQuestion)
+from llmastar.planners.advisor import (MoveQuestion, PathQuestion, QuietAdvisor, Region, RewardQuestion,
+                                       SubgoalQuestion, WaypointQuestion)
 from llmastar.search.problem import Problem
 
 OCTILE_LABEL = "octile-greedy (the move that most reduces the octile distance; no map knowledge)"
+
+
+def _sign(value: int) -> int:
+    return (value > 0) - (value < 0)
 
 
 class OctileGreedyAdvisor(QuietAdvisor):
@@ -33,6 +37,14 @@ class OctileGreedyAdvisor(QuietAdvisor):
 
     def waypoints(self, question: WaypointQuestion) -> Sequence[Cell] | None:
         return []
+
+    def path(self, question: PathQuestion) -> Sequence[Cell] | None:
+        """Straight at the goal, diagonally first, walls ignored."""
+        cell, written = question.start, [question.start]
+        while cell != question.goal:
+            cell = (cell[0] + _sign(question.goal[0] - cell[0]), cell[1] + _sign(question.goal[1] - cell[1]))
+            written.append(cell)
+        return written
 
     def reward_layout(self, question: RewardQuestion) -> Sequence[Region] | None:
         return []

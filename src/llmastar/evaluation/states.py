@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import MoveQuestion, SubgoalQuestion, WaypointQuestion
+from llmastar.planners.advisor import MoveQuestion, SubgoalQuestion, WaypointQuestion, move_question
 from llmastar.planners.hooked_search import hooked_astar
 from llmastar.search.problem import Problem
 
@@ -27,13 +27,16 @@ class MapQuestions:
     waypoints: tuple[WaypointQuestion, ...]
 
 
-def expanded_states(problem: Problem) -> list[tuple[Cell, Cell | None]]:
-    """(cell, parent) for every cell A* expands, in expansion order, the goal left out."""
-    seen: list[tuple[Cell, Cell | None]] = []
+State = tuple[Cell, Cell | None, float]
 
-    def record(cell: Cell, parent: Cell | None) -> list[Cell]:
+
+def expanded_states(problem: Problem) -> list[State]:
+    """(cell, parent, g) for every cell A* expands, in expansion order, the goal left out."""
+    seen: list[State] = []
+
+    def record(cell: Cell, parent: Cell | None, g: float) -> list[Cell]:
         if cell != problem.goal:
-            seen.append((cell, parent))
+            seen.append((cell, parent, g))
         return problem.motion.neighbours(problem.grid, cell)
 
     hooked_astar(problem, problem.start, [problem.goal], record)
@@ -45,15 +48,13 @@ def sample_questions(name: str, problem: Problem, states: int, seed: int) -> Map
     replacement from A*'s expansions (all of them when there are fewer), and the map's waypoint question."""
     pool = expanded_states(problem)
     rng = np.random.default_rng([seed, *map(ord, name)])
-    grid, motion = problem.grid, problem.motion
 
-    def draw(count: int) -> list[tuple[Cell, Cell | None]]:
+    def draw(count: int) -> list[State]:
         if not pool:
             return []
         picks = rng.choice(len(pool), size=min(count, len(pool)), replace=False)
         return [pool[int(k)] for k in sorted(picks)]
 
-    moves = tuple(MoveQuestion(cell, parent, problem.goal, tuple(motion.neighbours(grid, cell)))
-                  for cell, parent in draw(states))
-    subgoals = tuple(SubgoalQuestion(cell, problem.goal) for cell, _ in draw(max(1, states // MOVES_PER_SUBGOAL)))
+    moves = tuple(move_question(problem, cell, parent, g) for cell, parent, g in draw(states))
+    subgoals = tuple(SubgoalQuestion(cell, problem.goal) for cell, _, _ in draw(max(1, states // MOVES_PER_SUBGOAL)))
     return MapQuestions(name, problem, moves, subgoals, (WaypointQuestion(problem.start, problem.goal),))

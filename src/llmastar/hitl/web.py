@@ -27,7 +27,7 @@ from fastapi import FastAPI, File, Form, HTTPException, Request, UploadFile
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import HTMLResponse, JSONResponse, RedirectResponse, Response, StreamingResponse
 
-from llmastar.errors import LlmastarError
+from llmastar.errors import InputError, LlmastarError
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.core import parse_cell
 from llmastar.grid.load import MapSpec, load_map
@@ -37,6 +37,7 @@ from llmastar.hitl.guard import COOKIE, guard, presented_token, token_matches
 from llmastar.hitl.server_config import ServerConfig
 from llmastar.hitl.session import MODES, Session, SessionSettings
 from llmastar.hitl.session_store import SessionStore, StoreFull
+from llmastar.llm.history import parse_history
 from llmastar.planners.env_value import DEFAULT_ENV_VALUE, ENV_VALUE_CHOICES
 from llmastar.registry import ADVISOR_NAMES, REGISTRY
 from llmastar.search.problem import Problem
@@ -186,7 +187,7 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
     @app.post("/api/sessions")
     async def create(map_name: str = Form(""), start: str = Form(""), goal: str = Form(""),
                      planner: str = Form("llm-astar"), advisor: str = Form("llm"), llm: str = Form(""),
-                     mode: str = Form("approve-each"), env_value: str = Form(DEFAULT_ENV_VALUE), max_stages: int = Form(8),
+                     mode: str = Form("approve-each"), env_value: str = Form(DEFAULT_ENV_VALUE), history: str = Form("reset"), max_stages: int = Form(8),
                      file: UploadFile | None = File(None), image: UploadFile | None = File(None)) -> dict[str, Any]:
         if mode not in MODES:
             raise BadRequest(f"mode must be one of {', '.join(MODES)}.")
@@ -196,6 +197,12 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
             raise BadRequest(f"advisor must be one of {', '.join(ADVISOR_NAMES)}.")
         if env_value not in ENV_VALUE_CHOICES:
             raise BadRequest(f"env_value must be one of {', '.join(ENV_VALUE_CHOICES)}.")
+        try:
+            kept = parse_history(history[:40])
+        except InputError as error:
+            raise BadRequest(str(error).replace("--llm-history", "history")) from None
+        if kept and advisor != "llm":
+            raise BadRequest(f"the LLM history has no effect with the advisor '{advisor}'; it asks no LLM.")
         if not 1 <= max_stages <= 32:
             raise BadRequest("max stages must be between 1 and 32.")
         chosen_llm = llm or next(iter(config.llms))
@@ -230,7 +237,7 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
             raise BadRequest(f"cannot plan: {invalid.value.replace('_', ' ')}.")
         session = Session(problem, name, SessionSettings(planner=planner, advisor=advisor, llm=config.llms[chosen_llm],
                                                          mode=mode,  # type: ignore[arg-type]
-                                                         max_stages=max_stages, env_value=env_value))
+                                                         max_stages=max_stages, env_value=env_value, history=kept))
         store.add(session_id, session, folder)
         session.start()
         return {"id": session_id, "map": name, "rows": format_text(grid).splitlines(),

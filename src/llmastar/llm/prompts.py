@@ -8,7 +8,8 @@ from __future__ import annotations
 from llmastar.grid.core import Cell
 from llmastar.llm.obstacles import describe_obstacles
 from llmastar.llm.schemas import DIRECTION_DELTAS
-from llmastar.planners.advisor import MoveQuestion, RewardQuestion, Steering, SubgoalQuestion, WaypointQuestion
+from llmastar.planners.advisor import (MoveQuestion, PathQuestion, RewardQuestion, Steering, SubgoalQuestion,
+                                       WaypointQuestion)
 from llmastar.search.problem import Problem
 
 Message = dict[str, str]
@@ -21,6 +22,8 @@ def _moves_text() -> str:
 def system_prompt(problem: Problem, obstacle_style: str = "auto") -> str:
     grid, motion = problem.grid, problem.motion
     diagonal = "sqrt(2)" if motion.cost == "octile" else "2"
+    heuristic = ("the Manhattan distance" if motion.heuristic_code == 1 else
+                 "the octile distance (diagonal steps cost sqrt(2))")
     corner = ("A diagonal move may pass a blocked corner." if motion.corner_cutting
               else "A diagonal move is allowed only if it does not pass between two obstacles at a corner.")
     return "\n".join([
@@ -31,6 +34,8 @@ def system_prompt(problem: Problem, obstacle_style: str = "auto") -> str:
         describe_obstacles(grid, obstacle_style),
         f"Moves, as (row change, column change): {_moves_text()}.",
         f"A straight move costs 1 and a diagonal move costs {diagonal}. {corner}",
+        f"The search is A*: g is the cost of the path from the start, h is {heuristic} to the goal, and the "
+        "cell with the lowest f = g + h is expanded next.",
         "Objective: a short collision-free path from start to goal.",
         "Rules: never move into an obstacle or off the map; move toward the goal, or where the person "
         "guiding you says; prefer choices that let the search finish quickly.",
@@ -54,11 +59,27 @@ def _steering(steering: Steering) -> str:
     return parts
 
 
+def _number(value: float) -> str:
+    return f"{value:.1f}"
+
+
+def _candidates(question: MoveQuestion) -> str:
+    """Each valid move with its g, h and f, as the paper's prompt gives them (IV-C); one decimal, the
+    move's name only (its cell follows from the move table), to keep the question short."""
+    if not question.candidates:
+        return ""
+    cell = question.cell
+    names = {(di, dj): name for name, (di, dj) in DIRECTION_DELTAS.items()}
+    listed = "; ".join(f"{names[(c.cell[0] - cell[0], c.cell[1] - cell[1])]}: g {_number(c.g)}, h {_number(c.h)}, "
+                       f"f {_number(c.f)}" for c in question.candidates)
+    return f" Valid moves: {listed}."
+
+
 def move_question(question: MoveQuestion) -> str:
     came = f", arrived from {_cell(question.parent)}" if question.parent is not None else ""
-    return (f"The robot is at {_cell(question.cell)}{came}. The goal is {_cell(question.goal)}. Which moves are "
-            f"worth taking from here? Reply as {{\"moves\": [...]}} with names from N, S, W, E, NW, NE, SW, SE."
-            f"{_steering(question.steering)}")
+    return (f"The robot is at {_cell(question.cell)}{came}. The goal is {_cell(question.goal)}."
+            f"{_candidates(question)} Which moves are worth taking from here? Reply as {{\"moves\": [...]}} with "
+            f"names from N, S, W, E, NW, NE, SW, SE.{_steering(question.steering)}")
 
 
 #: The letter of each move in scores mode: fixed, so the question's start is the same at every cell.
@@ -106,6 +127,12 @@ def waypoints_question(question: WaypointQuestion) -> str:
     return (f"List waypoints (free cells) for a path from {_cell(question.start)} to {_cell(question.goal)} that "
             "goes around the obstacles, in order, without the start and goal. Reply as "
             "{\"waypoints\": [{\"row\": R, \"col\": C}, ...]}." + _steering(question.steering))
+
+
+def path_question(question: PathQuestion) -> str:
+    return (f"Write the whole path from {_cell(question.start)} to {_cell(question.goal)}: every cell in order, "
+            "each one move from the one before, starting with the start and ending with the goal, never on an "
+            "obstacle. Reply as {\"path\": [{\"row\": R, \"col\": C}, ...]}." + _steering(question.steering))
 
 
 def reward_question(question: RewardQuestion) -> str:

@@ -50,6 +50,16 @@ class WaypointList(Reply):
     waypoints: list[Point] = Field(max_length=8)
 
 
+#: The longest path a reply may write (the paper maps' paths are under 50 cells).
+MAX_WRITTEN_PATH = 160
+
+
+class WrittenPath(Reply):
+    """A whole path from start to goal, cell by cell (the paper's Fig. 1: the LLM plans alone)."""
+
+    path: list[Point] = Field(min_length=1, max_length=MAX_WRITTEN_PATH)
+
+
 class RewardRegion(Reply):
     """A rectangle of cells (inclusive bounds) to prefer or avoid. A word rather than a number because
     grammar-constrained decoding enforces a choice of words everywhere, numeric ranges not always."""

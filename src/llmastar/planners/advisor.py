@@ -38,14 +38,40 @@ class Steering:
 
 
 @dataclass(frozen=True)
+class Candidate:
+    """A valid move's neighbour with the search's numbers for it (the paper's prompt gives them, IV-C)."""
+
+    cell: Cell
+    #: Cost from the start through the expanded cell.
+    g: float
+    #: The heuristic's distance to the goal.
+    h: float
+
+    @property
+    def f(self) -> float:
+        return self.g + self.h
+
+
+@dataclass(frozen=True)
 class MoveQuestion:
-    """Which moves from `cell` are worth taking? `valid` are the moves the map allows."""
+    """Which moves from `cell` are worth taking? `valid` are the moves the map allows; `candidates`
+    (the same cells, with g and h) when the planner knows its cost so far."""
 
     cell: Cell
     parent: Cell | None
     goal: Cell
     valid: tuple[Cell, ...]
     steering: Steering = Steering()
+    candidates: tuple[Candidate, ...] = ()
+
+
+def move_question(problem: Problem, cell: Cell, parent: Cell | None, g: float) -> MoveQuestion:
+    """The move question at `cell`, reached at cost `g`, with every valid neighbour's g, h and f."""
+    motion = problem.motion
+    valid = tuple(motion.neighbours(problem.grid, cell))
+    candidates = tuple(Candidate(n, g + motion.step_cost((n[0] - cell[0], n[1] - cell[1])),
+                                 motion.heuristic(n, problem.goal)) for n in valid)
+    return MoveQuestion(cell, parent, problem.goal, valid, candidates=candidates)
 
 
 @dataclass(frozen=True)
@@ -70,6 +96,15 @@ class WaypointQuestion:
 
 
 @dataclass(frozen=True)
+class PathQuestion:
+    """The whole path, every cell from start to goal, in one reply (the pure-LLM baseline)."""
+
+    start: Cell
+    goal: Cell
+    steering: Steering = Steering()
+
+
+@dataclass(frozen=True)
 class RewardQuestion:
     """Rectangles to prefer or avoid on the way from `current` to `subgoal` (the environment value)."""
 
@@ -82,7 +117,7 @@ class RewardQuestion:
     steering: Steering = Steering()
 
 
-Question = MoveQuestion | SubgoalQuestion | WaypointQuestion | RewardQuestion
+Question = MoveQuestion | SubgoalQuestion | WaypointQuestion | RewardQuestion | PathQuestion
 
 
 def with_steering(question: Question, steering: Steering) -> Question:
@@ -132,6 +167,10 @@ class Advisor(Protocol):
     def waypoints(self, question: WaypointQuestion) -> Sequence[Cell] | None: ...
 
     def reward_layout(self, question: RewardQuestion) -> Sequence[Region] | None: ...
+
+    def path(self, question: PathQuestion) -> Sequence[Cell] | None:
+        """Every cell from start to goal, as written: the planner checks it, it does not trust it."""
+        ...
 
     def observe(self, progress: Progress) -> None:
         """Told what the planner did since the last question; most advisors ignore it."""

@@ -35,7 +35,13 @@ class History:
         searched = record.open_cells | record.closed_cells
         still_open = record.open_cells - record.closed_cells
         where = f"; its open list ended within {_box(still_open)}" if still_open else ""
-        self.last_stage = f"the last stage searched {len(searched)} cells{where}"
+        reached = (f"went from {_cell(record.path[0])} to {_cell(record.path[-1])} in {len(record.path) - 1} moves "
+                   f"(cost {record.cost:.1f}) and " if record.path else "")
+        self.last_stage = f"the last stage {reached}searched {len(searched)} cells{where}"
+
+
+def _cell(cell: Cell) -> str:
+    return f"({cell[0]}, {cell[1]})"
 
 
 def _box(cells: set[Cell]) -> str:

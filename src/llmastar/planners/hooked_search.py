@@ -21,8 +21,9 @@ from llmastar.search.kernel import TIE_EPSILON
 from llmastar.search.problem import Problem
 from llmastar.search.result import Status
 
-#: Given a cell and its parent, the neighbours worth entering (the hook may ask an advisor).
-Successors = Callable[[Cell, Cell | None], Sequence[Cell]]
+#: Given a cell, its parent and the cost g it was reached with, the neighbours worth entering (the hook
+#: may ask an advisor).
+Successors = Callable[[Cell, Cell | None, float], Sequence[Cell]]
 #: When the open list runs dry: the (cell, neighbour) moves a hook held back, to admit after all.
 Reserve = Callable[[], Sequence[tuple[Cell, Cell]]]
 
@@ -57,7 +58,7 @@ class SearchRecord:
 
 
 def all_valid(problem: Problem) -> Successors:
-    return lambda cell, _parent: problem.motion.neighbours(problem.grid, cell)
+    return lambda cell, _parent, _g: problem.motion.neighbours(problem.grid, cell)
 
 
 def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], successors: Successors,
@@ -177,7 +178,7 @@ def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], success
             f_now = -math.inf
             for open_cell in sorted(record.open_cells):
                 push(open_cell)
-        generated = successors(cell, parent[cell])
+        generated = successors(cell, parent[cell], g[cell])
         for neighbour in generated:
             relax(cell, neighbour)
         if shaping is not None:

@@ -15,8 +15,9 @@ from llmastar.grid.core import Cell
 from llmastar.llm import prompts
 from llmastar.llm.client import LlmClient
 from llmastar.llm.history import Conversation
-from llmastar.llm.schemas import DIRECTION_DELTAS, MoveChoice, Reply, RewardLayout, SubgoalChoice, WaypointList
-from llmastar.planners.advisor import (AdvisorUsage, MoveQuestion, Progress, Region, RewardQuestion,
+from llmastar.llm.schemas import (DIRECTION_DELTAS, MoveChoice, Reply, RewardLayout, SubgoalChoice, WaypointList,
+                                   WrittenPath)
+from llmastar.planners.advisor import (AdvisorUsage, MoveQuestion, PathQuestion, Progress, Region, RewardQuestion,
                                        SubgoalQuestion, WaypointQuestion)
 from llmastar.planners.move_scores import TOP_ALTERNATIVES, chosen_moves, label_shares
 from llmastar.search.problem import Problem
@@ -97,6 +98,10 @@ class LlmAdvisor:
     def waypoints(self, question: WaypointQuestion) -> Sequence[Cell] | None:
         reply = self._ask(prompts.waypoints_question(question), WaypointList)
         return None if reply is None else [(p.row, p.col) for p in reply.waypoints]  # type: ignore[attr-defined]
+
+    def path(self, question: PathQuestion) -> Sequence[Cell] | None:
+        reply = self._ask(prompts.path_question(question), WrittenPath)
+        return None if reply is None else [(p.row, p.col) for p in reply.path]  # type: ignore[attr-defined]
 
     def reward_layout(self, question: RewardQuestion) -> Sequence[Region] | None:
         reply = self._ask(prompts.reward_question(question), RewardLayout)

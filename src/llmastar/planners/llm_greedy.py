@@ -7,7 +7,7 @@ import time
 from dataclasses import dataclass
 
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import Advisor, Expanded, MoveQuestion
+from llmastar.planners.advisor import Advisor, Expanded, move_question
 from llmastar.planners.base import AdvisedPlanner, Run
 from llmastar.search.budget import Budget
 from llmastar.search.problem import Problem
@@ -47,9 +47,10 @@ class LlmGreedy(AdvisedPlanner):
                     run.status = Status.BUDGET_SECONDS
                     break
                 seen_states.add((cell, parent))
-                valid = motion.neighbours(grid, cell)
+                question = move_question(problem, cell, parent, motion.path_cost(walk))
+                valid = list(question.valid)
                 advisor.observe(Expanded(cell))
-                proposed = set(advisor.moves(MoveQuestion(cell, parent, problem.goal, tuple(valid))) or [])
+                proposed = set(advisor.moves(question) or [])
                 options = [n for n in valid if n in proposed]
                 if not options:
                     run.fallbacks += 1

@@ -7,7 +7,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import Advisor, Expanded, MoveQuestion
+from llmastar.planners.advisor import Advisor, Expanded, move_question
 from llmastar.planners.base import AdvisedPlanner, Run
 from llmastar.planners.hooked_search import SearchRecord, hooked_astar
 from llmastar.search.budget import Budget
@@ -25,14 +25,15 @@ class PruningHook:
     run: Run
     held_back: list[tuple[Cell, Cell]] = field(default_factory=list)
 
-    def __call__(self, cell: Cell, parent: Cell | None) -> Sequence[Cell]:
-        valid = self.problem.motion.neighbours(self.problem.grid, cell)
+    def __call__(self, cell: Cell, parent: Cell | None, g: float) -> Sequence[Cell]:
+        question = move_question(self.problem, cell, parent, g)
+        valid = question.valid
         self.advisor.observe(Expanded(cell))
-        proposed = set(self.advisor.moves(MoveQuestion(cell, parent, self.problem.goal, tuple(valid))) or [])
+        proposed = set(self.advisor.moves(question) or [])
         chosen = [n for n in valid if n in proposed]
         if not chosen:
             self.run.fallbacks += 1
-            chosen = valid
+            chosen = list(valid)
         self.held_back.extend((cell, n) for n in valid if n not in chosen)
         return chosen
 

@@ -14,8 +14,10 @@ import numpy as np
 
 from llmastar.errors import InputError
 from llmastar.grid.core import Cell
+from llmastar.llm.schemas import DIRECTION_DELTAS
 from llmastar.planners.advisor import (
     MoveQuestion,
+    PathQuestion,
     QuietAdvisor,
     Region,
     RewardQuestion,
@@ -89,6 +91,23 @@ class NoisyOracleAdvisor(QuietAdvisor):
         if self._truthful():
             return self._oracle.waypoints(question)
         return self._random_cells(int(self._rng.integers(1, MAX_WAYPOINTS + 1)))
+
+    def path(self, question: PathQuestion) -> Sequence[Cell] | None:
+        """Cell by cell from the start: each step the oracle's best move with probability P, else any of
+        the eight (so it may run into a wall); at most twice the optimal length."""
+        optimal = self._oracle.optimal_path(question.start)
+        limit = 2 * max(len(optimal), 2)
+        grid, cell, written = self.problem.grid, question.start, [question.start]
+        deltas = list(DIRECTION_DELTAS.values())
+        while cell != question.goal and len(written) < limit:
+            best = self._oracle.optimal_path(cell) if grid.is_free(cell) else []
+            if self._truthful() and len(best) > 1:
+                cell = best[1]
+            else:
+                di, dj = deltas[int(self._rng.integers(len(deltas)))]
+                cell = (cell[0] + di, cell[1] + dj)
+            written.append(cell)
+        return written
 
     def reward_layout(self, question: RewardQuestion) -> Sequence[Region] | None:
         if self._truthful():

@@ -9,8 +9,8 @@ from collections.abc import Sequence
 import numpy as np
 
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import (MoveQuestion, QuietAdvisor, Region, RewardQuestion, SubgoalQuestion,
-                                       WaypointQuestion)
+from llmastar.planners.advisor import (MoveQuestion, PathQuestion, QuietAdvisor, Region, RewardQuestion,
+                                       SubgoalQuestion, WaypointQuestion)
 from llmastar.search.distance import cost_to_goal
 from llmastar.search.problem import Problem
 
@@ -62,6 +62,9 @@ class OracleAdvisor(QuietAdvisor):
                  if (b[0] - a[0], b[1] - a[1]) != (c[0] - b[0], c[1] - b[1])]
         step = max(1, math.ceil(len(turns) / 8))
         return turns[::step][:8]
+
+    def path(self, question: PathQuestion) -> Sequence[Cell] | None:
+        return self.optimal_path(question.start) or None
 
     def reward_layout(self, question: RewardQuestion) -> Sequence[Region] | None:
         """Prefer the bounding box of the optimal path to the sub-goal."""

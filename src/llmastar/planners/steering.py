@@ -15,7 +15,7 @@ from typing import Literal, Protocol
 
 from llmastar.grid.core import Cell
 from llmastar.llm.schemas import DIRECTION_DELTAS
-from llmastar.planners.advisor import (Advisor, AdvisorUsage, MoveQuestion, Progress, Question, Region,
+from llmastar.planners.advisor import (Advisor, AdvisorUsage, MoveQuestion, PathQuestion, Progress, Question, Region,
                                        RewardQuestion, Steering, SubgoalQuestion, WaypointQuestion, usable_subgoal,
                                        with_steering)
 from llmastar.search.problem import Problem
@@ -165,6 +165,11 @@ class Reviewed:
                 continue
             return proposed or None
         return None
+
+    def path(self, question: PathQuestion) -> Sequence[Cell] | None:
+        """Not reviewed (llm-direct is not steerable), but what the person said goes with it."""
+        asked: PathQuestion = self._steer(question)  # type: ignore[assignment]
+        return self.inner.path(asked) if self.inner is not None else None
 
     def reward_layout(self, question: RewardQuestion) -> Sequence[Region] | None:
         asked: RewardQuestion = self._steer(question)  # type: ignore[assignment]

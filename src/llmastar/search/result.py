@@ -30,6 +30,8 @@ class Status(str, Enum):
     STOPPED = "stopped"
     #: The LLM failed part-way (a server died, a replay missed); the work done until then is reported.
     LLM_FAILED = "llm_failed"
+    #: A path written whole by the LLM (llm-direct) has an invalid move or does not reach the goal.
+    INVALID_PATH = "invalid_path"
 
     @property
     def is_invalid_query(self) -> bool:

@@ -50,6 +50,7 @@ LLM_ROWS = [
     RowSpec("llm-astar (environment value: bonus)", "llm-astar", env_value="bonus", repeats=True),
     RowSpec("llm-greedy", "llm-greedy", repeats=True),
     RowSpec("llm-waypoints (Meng et al.)", "llm-waypoints", repeats=True),
+    RowSpec("llm-direct (Fig. 1)", "llm-direct", repeats=True),
 ]
 ORACLE_ROWS = [RowSpec(f"{r.label} [oracle bound]", r.planner, advisor="oracle", ranking=r.ranking,
                        corner_cutting=r.corner_cutting, env_value=r.env_value) for r in LLM_ROWS]
@@ -90,6 +91,11 @@ PAPER_DIFFERENCES = [
     "llm-astar-step (authors' ranking) is the like-for-like row to their LLM A*: their ranking (and corner "
     "cutting) in the search the adviser prunes; --quick leaves out its LLM row (it asks about 350 questions a "
     "map) but keeps its oracle bound.",
+    "llm-direct is the paper's Fig. 1 baseline: the LLM writes the whole path and nothing is searched; a path "
+    "with an invalid move or short of the goal counts as not found (invalid_path), and its search complexity is "
+    "the cells of its valid beginning.",
+    "llm-astar's environment value is off by default (it did not help in our ablation, BENCHMARKS.md); the "
+    "'environment value: bonus' row is the paper's value with the pixel change as a bonus.",
     "Their MDT of 1 on Aisle comes from their tie-breaking; path length counts cells, start and goal included, "
     "in both.",
 ]
