@@ -50,6 +50,12 @@ class PlannerOptions:
     ppo_episodes: int = 2000
     #: A person reviewing every proposal (a session engine); the advisor is wrapped with Reviewed.
     person: Person | None = None
+    #: Terrain not seen yet: the robot senses cells within this many cells as it moves and replans.
+    sensing: int | None = None
+    #: "square" (every cell within the radius) or "sight" (within the radius and in line of sight).
+    sensing_model: str = "square"
+    #: A map of what the robot believed before it started (possibly wrong), with --sensing.
+    prior: Path | None = None
 
 
 @dataclass(frozen=True)
@@ -71,6 +77,8 @@ class PlannerEntry:
 
 #: `seed` seeds the LLM's sampling and the noisy oracle's draws.
 ADVISOR_OPTIONS = frozenset({"advisor", "llm", "obstacle_style", "history", "person", "seed"})
+#: Every planner but PPO can walk terrain it has not seen.
+SENSING_OPTIONS = frozenset({"sensing", "sensing_model", "prior"})
 
 
 def advisor_factory(options: PlannerOptions) -> AdvisorFactory:
@@ -172,7 +180,13 @@ def _ppo(o: PlannerOptions) -> Planner:
 
 def _classical(name: str, reads: frozenset[str]) -> PlannerEntry:
     return PlannerEntry(name, PLANNER_HELP[name],
-                        lambda o: classical_planner(name, **{k: getattr(o, k) for k in reads}), reads)
+                        lambda o: classical_planner(name, **{k: getattr(o, k) for k in reads}), reads | SENSING_OPTIONS)
+
+
+def _dstar_lite(o: PlannerOptions) -> Planner:
+    from llmastar.unknown.planner import DStarLitePlanner
+
+    return DStarLitePlanner()
 
 
 REGISTRY: dict[str, PlannerEntry] = {entry.name: entry for entry in (
@@ -181,19 +195,24 @@ REGISTRY: dict[str, PlannerEntry] = {entry.name: entry for entry in (
     _classical("wastar", frozenset({"weight"})),
     _classical("gbfs", frozenset()),
     _classical("jps", frozenset()),
+    PlannerEntry("dstar-lite", "D* Lite (Koenig and Likhachev 2002): with --sensing it repairs its last search "
+                 "as the robot sees new cells; on a known map it is one backward search", _dstar_lite,
+                 SENSING_OPTIONS),
     PlannerEntry("llm-astar-step", "the paper's LLM A*: the advisor names the moves worth taking at each "
-                 "expanded cell", _llm_step, ADVISOR_OPTIONS | {"ranking"}, needs_advisor=True, steerable=True,
+                 "expanded cell", _llm_step, ADVISOR_OPTIONS | SENSING_OPTIONS | {"ranking"}, needs_advisor=True, steerable=True,
                  asks_moves=True),
     PlannerEntry("llm-greedy", "the paper's LLM Greedy: step to the proposed neighbour nearest the goal, no "
-                 "backtracking", _llm_greedy, ADVISOR_OPTIONS | {"max_steps"}, needs_advisor=True, steerable=True,
+                 "backtracking", _llm_greedy, ADVISOR_OPTIONS | SENSING_OPTIONS | {"max_steps"}, needs_advisor=True, steerable=True,
                  walker=True, asks_moves=True),
     PlannerEntry("llm-astar", "the paper's hierarchical planner: advisor sub-goals, A* stages, jump points, "
-                 "learned value", _hierarchical, ADVISOR_OPTIONS | {"max_stages", "env_value", "seed", "ranking"},
+                 "learned value", _hierarchical,
+                 ADVISOR_OPTIONS | SENSING_OPTIONS | {"max_stages", "env_value", "seed", "ranking"},
                  needs_advisor=True, steerable=True, seeded=True),
     PlannerEntry("llm-waypoints", "Meng et al.'s LLM-A* (EMNLP 2024): one call for waypoints, A* switching "
-                 "targets", _waypoints, ADVISOR_OPTIONS | {"ranking"}, needs_advisor=True, steerable=True),
+                 "targets", _waypoints, ADVISOR_OPTIONS | SENSING_OPTIONS | {"ranking"}, needs_advisor=True, steerable=True),
     PlannerEntry("llm-direct", "the pure-LLM baseline (the paper's Fig. 1): the LLM writes the whole path in "
-                 "one reply, checked move by move and not repaired", _direct, ADVISOR_OPTIONS - {"person"},
+                 "one reply, checked move by move and not repaired", _direct,
+                 (ADVISOR_OPTIONS | SENSING_OPTIONS) - {"person"},
                  needs_advisor=True, walker=True),
     PlannerEntry("ppo", "the paper's PPO baseline: the greedy roll-out of --model MODEL.zip (or trained on the "
                  "fly)", _ppo, frozenset({"model", "ppo_episodes", "seed"}), walker=True, seeded=True),
@@ -220,7 +239,16 @@ def build_planner(name: str, options: PlannerOptions = PlannerOptions()) -> Plan
     if options.person is not None and not entry.steerable:
         steerable = ", ".join(e.name for e in REGISTRY.values() if e.steerable)
         raise InputError(f"{name} cannot be steered by a person; choose one of {steerable}.")
-    return entry.build(options)
+    if options.sensing is None:
+        if options.prior is not None or options.sensing_model != "square":
+            raise InputError("--prior and --sensing-model describe what the robot senses: add --sensing R.")
+        return entry.build(options)
+    if "sensing" not in entry.options:
+        raise InputError(f"{name} cannot plan with --sensing; it needs the whole map before it starts.")
+    from llmastar.unknown.planner import SensingPlanner
+    from llmastar.unknown.sensing import SensingModel
+
+    return SensingPlanner(name, options, SensingModel(options.sensing, options.sensing_model))  # type: ignore[arg-type]
 
 
 _OPTION_NAMES = frozenset(f.name for f in dataclasses.fields(PlannerOptions))

@@ -63,6 +63,16 @@ def plan_command(
     model: Annotated[Optional[Path], typer.Option(help="For ppo: a model from `llmastar train-ppo`.")] = None,
     ppo_episodes: Annotated[int, typer.Option(min=1, help="For ppo without --model: train on the fly for this "
                                                           "many episodes first.")] = DEFAULT_PPO_EPISODES,
+    sensing: Annotated[Optional[int], typer.Option(min=1, help="Terrain not seen yet: the robot knows only the cells "
+                                                              "within this radius of where it has been, moves "
+                                                              "and replans.")] = None,
+    sensing_model: Annotated[str, typer.Option(help="With --sensing: 'square' (every cell within the radius) or "
+                                                    "'sight' (within it and in line of sight).")] = "square",
+    prior: Annotated[Optional[Path], typer.Option(help="With --sensing: a map of what the robot believed before it "
+                                                       "started (may be wrong); without it unseen cells are "
+                                                       "believed free.")] = None,
+    animation: Annotated[Optional[Path], typer.Option(help="With --sensing: write the walk as a GIF (and its last "
+                                                           "frame beside it as .png).")] = None,
     interactive: Annotated[bool, typer.Option(help="Steer an llm-* planner yourself: accept, decline, edit, "
                                                    "guide or stop each proposal (type 'help').")] = False,
     mode: Annotated[str, typer.Option(help="With --interactive: approve-each, on-request or auto.")] = "approve-each",
@@ -86,9 +96,16 @@ def plan_command(
         given = {"ranking": ranking != "textbook", "weight": weight != 2.0, "advisor": advisor != "llm",
                  "max_stages": max_stages != DEFAULT_MAX_STAGES, "env_value": env_value != DEFAULT_ENV_VALUE,
                  "max_steps": max_steps is not None, "model": model is not None,
-                 "ppo_episodes": ppo_episodes != DEFAULT_PPO_EPISODES}
+                 "ppo_episodes": ppo_episodes != DEFAULT_PPO_EPISODES, "sensing": sensing is not None,
+                 "sensing_model": sensing_model != "square", "prior": prior is not None}
         _refuse_unused(entry, [name for name, changed in given.items() if changed], llm, advisor, interactive,
                        mode, transcript)
+        if animation is not None and sensing is None:
+            raise InputError("--animation draws a walk in unseen terrain: add --sensing R.")
+        if animation is not None and animation.suffix.lower() != ".gif":
+            raise InputError(f"the animation must end in .gif, not '{animation.suffix}'.")
+        if prior is not None and not prior.exists():
+            raise InputError(f"the prior map {prior} does not exist.")
         spec = load_map(map_spec, unknown_is_free=unknown_free, image_threshold=image_threshold)
         start_cell = parse_cell(start, "--start") if start else spec.start
         goal_cell = parse_cell(goal, "--goal") if goal else spec.goal
@@ -98,7 +115,7 @@ def plan_command(
         options = PlannerOptions(ranking=ranking, weight=weight, advisor=advisor, llm=settings,
                                  obstacle_style=llm.obstacles, history=llm.history, max_stages=max_stages,
                                  env_value=env_value, max_steps=max_steps, seed=llm.seed, model=model,
-                                 ppo_episodes=ppo_episodes)
+                                 ppo_episodes=ppo_episodes, sensing=sensing, sensing_model=sensing_model, prior=prior)
         motion = MotionModel(connectivity=connectivity, corner_cutting=corner_cutting or ranking == "seed",  # type: ignore[arg-type]
                              cost=cost)  # type: ignore[arg-type]
         problem = Problem(spec.grid, start_cell, goal_cell, motion)
@@ -107,7 +124,8 @@ def plan_command(
         if interactive:
             result = _interactive(problem, map_label, planner, mode, transcript, options, budget, echo)
         else:
-            result = build_planner(planner, options).plan(problem, budget, trace=figure is not None or show)
+            result = build_planner(planner, options).plan(problem, budget,
+                                                          trace=figure is not None or show or animation is not None)
     record = result_record(result, problem, map_label)
     if as_json:
         typer.echo(json.dumps(record))
@@ -119,6 +137,8 @@ def plan_command(
         echo(render_text(problem.grid, problem.start, problem.goal, result, color=sys.stdout.isatty() and not as_json))
     if figure is not None:
         _write_figure(problem, result, map_label, figure)
+    if animation is not None:
+        _write_animation(problem, result, map_label, animation)
     if not result.found:
         fail(status_sentence(result.status, problem, result.extras), exit_code(result.status))
 
@@ -173,7 +193,8 @@ def _interactive(problem: Problem, map_name: str, planner: str, mode: str, trans
                          "stop it yourself with 'stop'.")
     session = Session(problem, map_name, SessionSettings(
         planner=planner, advisor=str(options.advisor), llm=options.llm, mode=mode,  # type: ignore[arg-type]
-        max_stages=options.max_stages, env_value=options.env_value, seed=options.seed,
+        max_stages=options.max_stages, env_value=options.env_value, seed=options.seed, sensing=options.sensing,
+        sensing_model=options.sensing_model, prior=str(options.prior) if options.prior is not None else None,
         obstacle_style=options.obstacle_style, history=options.history, max_steps=options.max_steps,
         ranking=options.ranking))
     try:
@@ -203,7 +224,13 @@ def _print_summary(record: dict) -> None:
         typer.echo(f"  partial path {record['path_length']} cells, from {tuple(record['path'][0])} to "
                    f"{tuple(record['path'][-1])} (in the JSON with --json)")
     entry = REGISTRY.get(record["planner"])
-    if entry is not None and entry.walker:
+    walked = record.get("sensing")
+    if walked:
+        prior = f", prior {record['prior']}" if record.get("prior") else ""
+        typer.echo(f"  walked in unseen terrain (sensing {walked['radius']}, {walked['model']}{prior}): "
+                   f"{record['replans']} replans, {record['plans']} plans searching {record['search_effort']} "
+                   f"cells in all, {record['cells_known']} cells seen")
+    if entry is not None and entry.walker and not walked:
         searched = f"{record['search_complexity']} cells accessed"
     else:
         unit = f" {record['search_unit']}" if "search_unit" in record else ""
@@ -218,6 +245,15 @@ def _print_summary(record: dict) -> None:
         typer.echo(f"  advisor {record['advisor']}: {record['llm_calls']} calls, {record['prompt_tokens']} prompt + "
                    f"{record['completion_tokens']} completion tokens{evaluated}, {record['llm_seconds']:.2f} s, "
                    f"{record['fallbacks']} fallbacks{mode}")
+
+
+def _write_animation(problem: Problem, result: Result, map_name: str, animation: Path) -> None:
+    from llmastar.unknown.animation import write_walk_figures
+
+    try:
+        write_walk_figures(problem, result, animation, f"{result.planner} on {map_name}")
+    except OSError as error:
+        fail(f"cannot write the animation {animation} ({error.strerror or error}).")
 
 
 def _write_figure(problem: Problem, result: Result, map_name: str, figure: Path) -> None:

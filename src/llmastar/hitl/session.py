@@ -56,6 +56,10 @@ class SessionSettings:
     max_steps: int | None = None
     #: "textbook" or "seed" (the authors' ranking) for the A*-based planners; llm-greedy takes only "textbook".
     ranking: str = "textbook"
+    #: Unseen terrain: the sensing radius, model and prior map (see PlannerOptions).
+    sensing: int | None = None
+    sensing_model: str = "square"
+    prior: str | None = None
 
 
 class Session:
@@ -91,7 +95,8 @@ class Session:
         self._planner = build_planner(settings.planner, PlannerOptions(
             advisor=settings.advisor, llm=llm, obstacle_style=settings.obstacle_style, history=settings.history,
             max_stages=settings.max_stages, env_value=settings.env_value, seed=settings.seed,
-            max_steps=settings.max_steps, ranking=settings.ranking, person=self))
+            max_steps=settings.max_steps, ranking=settings.ranking, person=self, sensing=settings.sensing,
+            sensing_model=settings.sensing_model, prior=Path(settings.prior) if settings.prior else None))
         self._thread: threading.Thread | None = None
         self._started = time.time()
 

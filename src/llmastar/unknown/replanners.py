@@ -29,6 +29,8 @@ from llmastar.search.result import Result, Status
 from llmastar.unknown.graph import TIE, FreeArray, canonical_path, edges
 
 INF = math.inf
+#: D* Lite's keys are compared to this many decimals (far above the sums' rounding noise).
+KEY_DIGITS = 9
 
 
 @dataclass
@@ -109,8 +111,9 @@ class DStarLite:
         self._started = True
 
     def _key(self, cell: Cell, at: Cell) -> tuple[float, float]:
+        """Rounded, so that keys equal but for the last bits of their sums are equal in the heap too."""
         best = min(self.g.get(cell, INF), self.rhs.get(cell, INF))
-        return (best + self.motion.heuristic(cell, at) + self.km, best)
+        return (round(best + self.motion.heuristic(cell, at) + self.km, KEY_DIGITS), round(best, KEY_DIGITS))
 
     def _push(self, cell: Cell, key: tuple[float, float]) -> None:
         self.queued[cell] = key
@@ -140,11 +143,11 @@ class DStarLite:
             start_key = self._key(at, at)
             consistent = math.isclose(self.g.get(at, INF), self.rhs.get(at, INF), abs_tol=TIE) or \
                 self.g.get(at, INF) == self.rhs.get(at, INF)
-            if top is None or (not _at_most(top[0], start_key) and consistent):
+            if top is None or (top[0] > start_key and consistent):
                 return expanded
             key, cell = top
             new_key = self._key(cell, at)
-            if _less(key, new_key):
+            if key < new_key:
                 self._push(cell, new_key)
                 continue
             del self.queued[cell]
@@ -187,12 +190,6 @@ class DStarLite:
         return Replan(path, expanded, len(touched), closed, touched)
 
 
-def _less(a: tuple[float, float], b: tuple[float, float]) -> bool:
-    return a[0] < b[0] - TIE or (abs(a[0] - b[0]) <= TIE and a[1] < b[1] - TIE)
-
-
-def _at_most(a: tuple[float, float], b: tuple[float, float]) -> bool:
-    return not _less(b, a)
 
 
 @dataclass
@@ -207,9 +204,13 @@ class PlannerReplanner:
         planner = self.build()
         result: Result = planner.plan(Problem(Grid(free, "belief"), at, goal, self.motion),  # type: ignore[attr-defined]
                                       trace=True)
-        closed = {tuple(c) for c in (result.trace.expansion_order.tolist() if result.trace is not None else [])}
+        closed: set[Cell] = set()
+        opened: set[Cell] = set()
+        if result.trace is not None:
+            closed = {(int(i), int(j)) for i, j in np.argwhere(result.trace.closed_mask)}
+            opened = {(int(i), int(j)) for i, j in np.argwhere(result.trace.open_mask)}
         searched = result.stats.open_size + result.stats.closed_size
         if result.stats.accessed is not None:
             searched = result.stats.accessed
         path = list(result.path) if result.found else None
-        return Replan(path, result.stats.expanded, searched, closed, set(), result, result.status)  # type: ignore[arg-type]
+        return Replan(path, result.stats.expanded, searched, closed, opened, result, result.status)

@@ -4,6 +4,8 @@ Two sensing models, chosen on purpose: `square` sees every cell within Chebyshev
 sensor that sees through walls, the usual grid-world benchmark model), `sight` sees a cell within
 Euclidean distance R only when the straight line from the robot's cell centre to the cell's centre passes
 no blocked cell (Bresenham's line, ends excluded; a blocked cell itself is seen, so walls are found).
+Either way the eight neighbours are always sensed, so every move the robot makes is checked against the
+true map (the corner rule needs the diagonal's two sides).
 Unsensed cells are believed free (the free-space assumption) unless a prior map says otherwise.
 """
 
@@ -40,7 +42,8 @@ class SensingModel:
         if self.kind == "square":
             return [(i, j) for i in rows for j in cols]
         return [(i, j) for i in rows for j in cols
-                if (i - at[0]) ** 2 + (j - at[1]) ** 2 <= r * r and _line_is_clear(truth, at, (i, j))]
+                if max(abs(i - at[0]), abs(j - at[1])) <= 1
+                or ((i - at[0]) ** 2 + (j - at[1]) ** 2 <= r * r and _line_is_clear(truth, at, (i, j)))]
 
 
 def _line_is_clear(truth: Grid, a: Cell, b: Cell) -> bool:

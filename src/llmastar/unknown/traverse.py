@@ -1,0 +1,160 @@
+"""A robot that senses as it moves: it plans on its belief, follows the plan one move at a time, senses,
+and plans again when the rest of its plan runs into an obstacle it has just seen. The whole walk is one
+Result: the cells travelled (the path, its length, MDT and cost), the replans, the search summed over all
+plans, the LLM's calls and tokens, and a step-by-step trace for figures."""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from llmastar.grid.core import Cell
+from llmastar.planners.base import make_trace
+from llmastar.search.budget import Budget
+from llmastar.search.problem import Problem
+from llmastar.search.result import Result, SearchStats, Status
+from llmastar.unknown.graph import FreeArray
+from llmastar.unknown.replanners import Replan, Replanner
+from llmastar.unknown.sensing import Belief, SensingModel
+
+
+@dataclass
+class Effort:
+    """Summed over every plan of a walk."""
+
+    plans: int = 0
+    expanded: int = 0
+    searched: int = 0
+    closed: set[Cell] = field(default_factory=set)
+    touched: set[Cell] = field(default_factory=set)
+    llm_calls: int = 0
+    prompt_tokens: int = 0
+    completion_tokens: int = 0
+    evaluated_tokens: int = 0
+    llm_seconds: float = 0.0
+    fallbacks: int = 0
+    subgoals: list[list[int]] = field(default_factory=list)
+
+    def add(self, replan: Replan) -> None:
+        self.plans += 1
+        self.expanded += replan.expanded
+        self.searched += replan.searched
+        self.closed |= replan.closed
+        self.touched |= replan.touched | replan.closed
+        if replan.result is not None:
+            s = replan.result.stats
+            self.llm_calls += s.llm_calls
+            self.prompt_tokens += s.prompt_tokens
+            self.completion_tokens += s.completion_tokens
+            self.evaluated_tokens += s.evaluated_tokens
+            self.llm_seconds += s.llm_seconds
+            self.fallbacks += s.fallbacks
+            self.subgoals.extend(replan.result.extras.get("subgoals", []))
+
+
+def plan_still_good(motion, free: np.ndarray, plan: list[Cell]) -> bool:
+    """Every move of the rest of the plan is still valid on the belief (the corner rule included)."""
+    grid = FreeArray(free)
+    return all(motion.is_valid_move(grid, a, (b[0] - a[0], b[1] - a[1])) for a, b in zip(plan, plan[1:]))
+
+
+@dataclass
+class Traversal:
+    """Walks `problem` (whose grid is the true map) with `replanner`, sensing with `sensing`."""
+
+    replanner: Replanner
+    sensing: SensingModel
+    prior: np.ndarray | None = None
+    prior_name: str = ""
+    #: Called after every move, with the step's record (the session and figures watch this).
+    on_step: Callable[[dict], None] | None = None
+
+    def run(self, problem: Problem, budget: Budget = Budget(), trace: bool = False) -> Result:
+        started = time.perf_counter()
+        truth, motion = problem.grid, problem.motion
+        name = self.replanner.name
+        if not truth.in_bounds(problem.start) or not truth.in_bounds(problem.goal):
+            invalid = problem.invalid_status()
+            return Result(name, invalid or Status.NO_PATH, stats=SearchStats(wall_s=time.perf_counter() - started))
+        if not truth.is_free(problem.start):
+            return Result(name, Status.START_BLOCKED, stats=SearchStats(wall_s=time.perf_counter() - started))
+        belief = Belief(truth, self.prior) if self.prior is not None else Belief.free_space(truth)
+        belief.free[problem.start] = True  # the robot stands there
+        effort = Effort()
+        planned_on = belief.free.copy()
+        steps: list[dict] = []
+        at, walk, replans = problem.start, [problem.start], 0
+        seen = belief.sense(self.sensing.visible(truth, at))
+
+        def replan() -> Replan:
+            nonlocal planned_on
+            for optimistic in (False, True):
+                free = belief.free | ~belief.known if optimistic else belief.free.copy()
+                changed = [tuple(int(x) for x in c) for c in np.argwhere(free != planned_on)]
+                planned_on = free
+                made = self.replanner.plan(free, at, problem.goal, changed)
+                effort.add(made)
+                # A prior that blocks unsensed cells may be wrong: with no path, plan through them too.
+                if made.path is not None or self.prior is None or not (~belief.free & ~belief.known).any():
+                    return made
+            return made
+
+        made = replan()
+        plan = made.path
+        status = Status.FOUND
+        limit = 4 * truth.free_count() + 4
+        while at != problem.goal:
+            if plan is None:
+                status = made.status if made.status is not Status.FOUND else Status.NO_PATH
+                break
+            if len(walk) > limit:
+                status = Status.STALLED
+                break
+            if budget.max_seconds is not None and time.perf_counter() - started >= budget.max_seconds:
+                status = Status.BUDGET_SECONDS
+                break
+            if budget.max_expansions is not None and effort.expanded >= budget.max_expansions:
+                status = Status.BUDGET_EXPANSIONS
+                break
+            at = plan[1]
+            walk.append(at)
+            plan = plan[1:]
+            seen = belief.sense(self.sensing.visible(truth, at))
+            replanned = False
+            if at != problem.goal and not plan_still_good(motion, belief.free, plan):
+                made = replan()
+                plan, replans, replanned = made.path, replans + 1, True
+            step = {"at": list(at), "seen": [list(c) for c in seen], "replanned": replanned,
+                    "plan": [list(c) for c in plan] if plan is not None else []}
+            if trace:
+                steps.append(step)
+            if self.on_step is not None:
+                self.on_step(step)
+        found = status is Status.FOUND
+        wall = time.perf_counter() - started
+        # The plans searched the belief; figures and counts keep the cells that are free on the true map.
+        closed = {c for c in effort.closed if truth.free[c]}
+        opened = {c for c in effort.touched if truth.free[c]} - closed
+        stats = SearchStats(expanded=effort.expanded, open_size=len(opened), closed_size=len(closed), search_s=max(wall - effort.llm_seconds, 0.0), wall_s=wall,
+                            llm_calls=effort.llm_calls, prompt_tokens=effort.prompt_tokens,
+                            completion_tokens=effort.completion_tokens, llm_seconds=effort.llm_seconds,
+                            evaluated_tokens=effort.evaluated_tokens, fallbacks=effort.fallbacks,
+                            accessed=None)
+        extras = {"sensing": {"radius": self.sensing.radius, "model": self.sensing.kind},
+                  "prior": self.prior_name or None, "replans": replans, "plans": effort.plans,
+                  "search_effort": effort.searched, "expanded_summed": effort.expanded,
+                  "cells_known": int(belief.known.sum()), "travelled_cost": motion.path_cost(walk)}
+        if effort.subgoals:
+            extras["subgoals"] = effort.subgoals
+        if made.result is not None and "advisor" in made.result.extras:
+            extras["advisor"] = made.result.extras["advisor"]
+        search_trace = None
+        if trace:
+            extras["steps"] = steps
+            search_trace = make_trace(truth, sorted(closed), opened)
+        return Result(name, status, tuple(walk), motion.path_cost(walk) if found else math.inf, stats, search_trace,
+                      extras)
