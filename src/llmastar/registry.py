@@ -15,6 +15,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+import numpy as np
+
 from llmastar.errors import InputError
 from llmastar.llm.spec import LlmSettings
 from llmastar.planners.env_value import DEFAULT_ENV_VALUE, ENV_VALUE_CHOICES
@@ -54,8 +56,8 @@ class PlannerOptions:
     sensing: int | None = None
     #: "square" (every cell within the radius) or "sight" (within the radius and in line of sight).
     sensing_model: str = "square"
-    #: A map of what the robot believed before it started (possibly wrong), with --sensing.
-    prior: Path | None = None
+    #: What the robot believed before it started (possibly wrong), with --sensing: a map file or its free cells.
+    prior: Path | np.ndarray | None = None
 
 
 @dataclass(frozen=True)

@@ -7,7 +7,10 @@ import re
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from llmastar.bench.jobs import Job
+from llmastar.grid.core import Grid
 from llmastar.bench.maps import resolve
 from llmastar.errors import InputError, LlmError
 from llmastar.llm.client import LlmBudget
@@ -23,7 +26,8 @@ COLUMNS = ("key", "suite", "map", "query", "row", "planner", "advisor", "seed", 
            "completion_tokens", "llm_seconds", "fallbacks", "wall_s", "llm", "extras")
 EXTRA_KEYS = ("stages", "subgoals", "jump_points", "waypoints", "walk_steps", "training_cells_visited",
               "training_episodes", "training_seconds", "search_unit", "cells_scanned", "evaluated_tokens", "move_advice",
-              "search_summed_over_stages")
+              "search_summed_over_stages", "sensing", "prior", "replans", "plans", "search_effort", "expanded_summed",
+              "cells_known", "travelled_cost")
 
 
 def llm_settings(job: Job) -> LlmSettings:
@@ -34,6 +38,14 @@ def llm_settings(job: Job) -> LlmSettings:
                        budget=LlmBudget(max_calls=v.get("max_calls"), max_tokens=v.get("max_tokens"),
                                         max_seconds=v.get("max_seconds")),
                        move_advice=v.get("move_advice", "list"))
+
+
+def job_prior(job: Job, grid: Grid) -> np.ndarray | None:
+    if not job.prior:
+        return None
+    from llmastar.bench.suites.unknown import stale_prior
+
+    return stale_prior(grid, int(job.prior.removeprefix("stale:")))
 
 
 def row_slug(label: str) -> str:
@@ -55,7 +67,8 @@ def run_job(job: Job, figure_dir: str | None = None) -> dict[str, Any]:
     problem = Problem(grid, start, goal, MotionModel(corner_cutting=job.corner_cutting))
     options = PlannerOptions(ranking=job.ranking, advisor=job.advisor, llm=llm_settings(job),
                              obstacle_style=job.llm.get("obstacles", "auto"), history=job.llm.get("history", 0),
-                             env_value=job.env_value, seed=job.seed, ppo_episodes=job.ppo_episodes)
+                             env_value=job.env_value, seed=job.seed, ppo_episodes=job.ppo_episodes,
+                             sensing=job.sensing, sensing_model=job.sensing_model, prior=job_prior(job, grid))
     result = build_planner(job.planner, options).plan(problem, trace=figure_dir is not None)
     if result.status is Status.LLM_FAILED:
         # Not a row: the suite stops here, and a rerun (the server back, the record complete) does this job again.

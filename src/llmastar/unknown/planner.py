@@ -29,10 +29,12 @@ if TYPE_CHECKING:
 TRUE_MAP_ORACLE_LABEL = "oracle (knows the true map; upper bound, not an LLM)"
 
 
-def load_prior(path: Path | None) -> tuple[np.ndarray | None, str]:
+def load_prior(path: Path | np.ndarray | None) -> tuple[np.ndarray | None, str]:
     """The prior map's free cells (what the robot believed before it started) and its name."""
     if path is None:
         return None, ""
+    if isinstance(path, np.ndarray):
+        return path.astype(bool), "given"
     from llmastar.grid.load import load_map
 
     return load_map(str(path)).grid.free, Path(path).name
@@ -91,7 +93,8 @@ class SensingPlanner:
             return DStarLite(problem.motion)
         from llmastar.registry import build_planner
 
-        options = true_map_advisor(dataclasses.replace(self.options, sensing=None), problem)
+        options = true_map_advisor(dataclasses.replace(self.options, sensing=None, sensing_model="square", prior=None),
+                                   problem)
         build_planner(self.planner, options)  # refuse a bad option before the robot moves
         return PlannerReplanner(lambda: build_planner(self.planner, options), problem.motion, self.planner)
 

@@ -1,0 +1,122 @@
+"""The `unknown` suite: walks in terrain the robot has not seen, on the paper maps and MovingAI maps, at
+several sensing radii, with and without a prior. Travelled cost is compared with the optimal cost on the
+fully known map; search effort is summed over every plan of a walk."""
+
+from __future__ import annotations
+
+import statistics
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from llmastar.bench.jobs import Job
+from llmastar.bench.tables import is_found, number
+from llmastar.grid.builtin import PAPER_MAPS
+from llmastar.grid.core import Grid
+from llmastar.grid.movingai import load_movingai, load_scen
+from llmastar.search.problem import Problem
+
+#: The share of cells a stale prior has wrong.
+STALE_SHARE = 0.1
+#: The MovingAI queries walked: the first of these scen buckets (optimal lengths about 20 and 40).
+MOVINGAI_BUCKETS = (5, 10)
+
+
+def stale_prior(grid: Grid, seed: int) -> np.ndarray:
+    """A prior that is the true map with STALE_SHARE of its cells flipped at random (seeded): mostly right,
+    wrong in places, as a map drawn some time ago."""
+    rng = np.random.default_rng(seed)
+    flip = rng.random(grid.shape) < STALE_SHARE
+    return np.where(flip, ~grid.free, grid.free)
+
+
+def _label(planner: str, advisor: str, radius: int, prior: bool) -> str:
+    from llmastar.registry import planner_entry
+
+    name = f"{planner} [{advisor}]" if planner_entry(planner).needs_advisor else planner
+    return f"{name} | R={radius} | {'stale prior' if prior else 'no prior'}"
+
+
+def _optimum(grid: Grid, start, goal) -> float:
+    from llmastar import get_planner
+
+    return get_planner("astar").plan(Problem(grid, start, goal)).cost
+
+
+def unknown_jobs(planners: Sequence[str], radii: Sequence[int], priors: Sequence[bool], llm: dict, advisor: str,
+                 maps: Sequence[str], movingai: Path | None, sensing_model: str = "square") -> list[Job]:
+    queries: list[tuple[str, tuple[int, int], tuple[int, int], float, int]] = []
+    for name in maps:
+        m = PAPER_MAPS[name]
+        queries.append((name, m.start, m.goal, _optimum(m.grid(), m.start, m.goal), 0))
+    for map_path in sorted(movingai.glob("*.map")) if movingai is not None else []:
+        scen = map_path.with_name(map_path.name + ".scen")
+        if not scen.is_file():
+            continue
+        scenarios = load_scen(scen)
+        grid = load_movingai(map_path)
+        for bucket in MOVINGAI_BUCKETS:
+            index = next((k for k, s in enumerate(scenarios) if s.bucket == bucket), None)
+            if index is not None:
+                s = scenarios[index]
+                queries.append((f"file:{map_path.resolve()}", s.start, s.goal, _optimum(grid, s.start, s.goal), index))
+    jobs = []
+    for spec, start, goal, optimum, query in queries:
+        for radius in radii:
+            for prior in priors:
+                for planner in planners:
+                    jobs.append(Job(suite="unknown", map=spec, row=_label(planner, advisor, radius, prior),
+                                    planner=planner, query=query, start=start, goal=goal, optimum=optimum,
+                                    advisor=advisor, llm=llm, sensing=radius, sensing_model=sensing_model,
+                                    prior="stale:0" if prior else ""))
+    return jobs
+
+
+def _extra(row: dict, key: str) -> float | None:
+    import json
+
+    return number(json.loads(row.get("extras") or "{}").get(key))
+
+
+def _mean(values: list[float], digits: int) -> str:
+    return f"{statistics.mean(values):.{digits}f}" if values else "-"
+
+
+def unknown_table(rows: list[dict]) -> str:
+    """Per row (planner, radius, prior), pooled over the maps: walks that reached the goal, travelled cost
+    over the optimal cost on the known map, search effort and expansions summed over a walk's plans
+    (relative to repeated A*'s on the same walk), replans and LLM calls."""
+    reference = {(r["map"], r["query"], r["row"].split(" | ", 1)[1]): r for r in rows if r["planner"] == "astar"}
+    groups: dict[str, list[dict]] = {}
+    for row in rows:
+        groups.setdefault(row["row"], []).append(row)
+    lines = ["| planner | R | prior | found | travelled / optimal | search effort | / repeated A* | expanded "
+             "| / repeated A* | replans | LLM calls |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for label in sorted(groups):
+        members = groups[label]
+        planner, radius, prior = label.split(" | ")
+        found = [r for r in members if is_found(r)]
+        travelled = [c / o for r in found if (c := number(r["cost"])) is not None and (o := number(r["optimum"]))]
+        effort = [e for r in members if (e := _extra(r, "search_effort")) is not None]
+        expanded = [e for r in members if (e := number(r["expanded"])) is not None]
+
+        def relative(key: str, row_value) -> list[float]:
+            out = []
+            for r in members:
+                base = reference.get((r["map"], r["query"], f"{radius} | {prior}"))
+                value, ref = row_value(r), (row_value(base) if base is not None else None)
+                if value is not None and ref:
+                    out.append(value / ref)
+            return out
+
+        effort_ratio = relative("search_effort", lambda r: _extra(r, "search_effort"))
+        expanded_ratio = relative("expanded", lambda r: number(r["expanded"]))
+        replans = [e for r in members if (e := _extra(r, "replans")) is not None]
+        calls = [c for r in members if (c := number(r["llm_calls"])) is not None]
+        llm = _mean(calls, 1) if any(calls) else "-"
+        lines.append(f"| {planner} | {radius.removeprefix('R=')} | {prior} | {len(found)}/{len(members)} | "
+                     f"{_mean(travelled, 3)} | {_mean(effort, 0)} | {_mean(effort_ratio, 3)} | {_mean(expanded, 0)} | "
+                     f"{_mean(expanded_ratio, 3)} | {_mean(replans, 1)} | {llm} |")
+    return "\n".join(lines + ["", "Means over the walks of each row (maps and queries pooled); the ratios are to "
+                                  "repeated A* on the same map, query, radius and prior."])

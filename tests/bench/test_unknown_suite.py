@@ -1,0 +1,76 @@
+"""`llmastar bench unknown`: walks in unseen terrain on the paper maps and MovingAI maps, resumable, on Ray."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from llmastar.bench.suites.unknown import STALE_SHARE, stale_prior
+from llmastar.cli import app
+from llmastar.grid.builtin import PAPER_MAPS
+from tests.bench.test_advice import read_rows
+from tests.conftest import MOVINGAI_DIR
+
+runner = CliRunner()
+BASE = ["bench", "unknown", "--maps", "aisle-16,double-door-16", "--radii", "1,3", "--planners",
+        "astar,dstar-lite,llm-astar", "--no-progress"]
+
+
+def test_the_suite_walks_every_row_resumes_and_dstar_lite_travels_as_repeated_astar(tmp_path):
+    first = runner.invoke(app, [*BASE, "--out", str(tmp_path)])
+    assert first.exit_code == 0, first.output
+    rows = read_rows(tmp_path / "results.csv")
+    assert len(rows) == 2 * 2 * 2 * 3  # maps x radii x priors x planners
+    by = {(r["map"], r["row"].split(" | ", 1)[1], r["planner"]): r for r in rows}
+    for (name, condition, planner), row in by.items():
+        assert row["found"] == "True" and float(row["cost"]) >= float(row["optimum"]) - 1e-9
+        if planner == "dstar-lite":
+            again = by[(name, condition, "astar")]
+            assert (row["path_length"], row["cost"]) == (again["path_length"], again["cost"])
+    assert "| llm-astar [oracle] | 3 | stale prior | 2/2 |" in first.output
+    assert "| dstar-lite | 1 | no prior | 2/2 |" in first.output
+    rerun = runner.invoke(app, [*BASE, "--out", str(tmp_path)])
+    assert rerun.exit_code == 0 and read_rows(tmp_path / "results.csv") == rows
+
+
+def test_movingai_maps_add_two_queries_each_at_the_scen_optimum(tmp_path):
+    done = runner.invoke(app, ["bench", "unknown", "--maps", "aisle-16", "--radii", "2", "--priors", "none",
+                               "--planners", "dstar-lite", "--movingai", str(MOVINGAI_DIR), "--out", str(tmp_path),
+                               "--no-progress"])
+    assert done.exit_code == 0, done.output
+    rows = read_rows(tmp_path / "results.csv")
+    walked = [r for r in rows if r["map"].startswith("file:")]
+    assert len(walked) == 2 * len(list(MOVINGAI_DIR.glob("*.map.scen")))
+    assert all(r["found"] == "True" and float(r["cost"]) >= float(r["optimum"]) - 1e-6 for r in walked)
+
+
+def test_on_ray_the_rows_equal_the_local_ones(tmp_path):
+    base = ["bench", "unknown", "--maps", "canyon-16", "--radii", "2", "--planners", "astar,dstar-lite",
+            "--no-progress"]
+    local = runner.invoke(app, [*base, "--out", str(tmp_path / "local")])
+    on_ray = runner.invoke(app, [*base, "--out", str(tmp_path / "ray"), "--executor", "ray"])
+    assert local.exit_code == 0 and on_ray.exit_code == 0, on_ray.output
+
+    def comparable(folder):
+        return sorted((r["key"], r["cost"], r["extras"]) for r in read_rows(folder / "results.csv"))
+
+    assert comparable(tmp_path / "ray") == comparable(tmp_path / "local")
+
+
+def test_a_stale_prior_is_the_map_with_a_tenth_of_its_cells_wrong():
+    grid = PAPER_MAPS["aisle-24"].grid()
+    prior = stale_prior(grid, 0)
+    wrong = np.mean(prior != grid.free)
+    assert abs(wrong - STALE_SHARE) < 0.03 and np.array_equal(prior, stale_prior(grid, 0))
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--planners", "ppo"], "ppo cannot walk unseen terrain"),
+    (["--radii", "0"], "--sensing must be at least 1"),
+    (["--priors", "fresh"], "--priors takes 'none', 'stale' or both"),
+    (["--maps", "nowhere"], "--maps takes paper map names"),
+])
+def test_bad_input_is_one_sentence(tmp_path, args, message):
+    result = runner.invoke(app, ["bench", "unknown", "--out", str(tmp_path), "--no-progress", *args])
+    assert result.exit_code == 2 and message in result.output and "Traceback" not in result.output
