@@ -64,15 +64,16 @@ def _number(value: float) -> str:
 
 
 def _candidates(question: MoveQuestion) -> str:
-    """Each valid move with its g, h and f, as the paper's prompt gives them (IV-C); one decimal, the
-    move's name only (its cell follows from the move table), to keep the question short."""
+    """Each valid move with its g, h and f, as the paper's prompt gives them (IV-C), written "N 8.1 + 18.2 =
+    26.3": one decimal and the move's name only (its cell follows from the move table), so the list costs
+    about 13 tokens a move."""
     if not question.candidates:
         return ""
     cell = question.cell
     names = {(di, dj): name for name, (di, dj) in DIRECTION_DELTAS.items()}
-    listed = "; ".join(f"{names[(c.cell[0] - cell[0], c.cell[1] - cell[1])]}: g {_number(c.g)}, h {_number(c.h)}, "
-                       f"f {_number(c.f)}" for c in question.candidates)
-    return f" Valid moves: {listed}."
+    listed = ", ".join(f"{names[(c.cell[0] - cell[0], c.cell[1] - cell[1])]} {_number(c.g)} + {_number(c.h)} = "
+                       f"{_number(c.f)}" for c in question.candidates)
+    return f" Valid moves as g + h = f: {listed}."
 
 
 def move_question(question: MoveQuestion) -> str:
