@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
-from llmastar.bench.suites.unknown import STALE_SHARE, stale_prior
+from llmastar.bench.suites.unknown import STALE_PATCHES, stale_prior
 from llmastar.cli import app
 from llmastar.grid.builtin import PAPER_MAPS
 from tests.bench.test_advice import read_rows
@@ -58,11 +58,12 @@ def test_on_ray_the_rows_equal_the_local_ones(tmp_path):
     assert comparable(tmp_path / "ray") == comparable(tmp_path / "local")
 
 
-def test_a_stale_prior_is_the_map_with_a_tenth_of_its_cells_wrong():
+def test_a_stale_prior_is_the_map_wrong_in_a_few_square_patches():
     grid = PAPER_MAPS["aisle-24"].grid()
     prior = stale_prior(grid, 0)
-    wrong = np.mean(prior != grid.free)
-    assert abs(wrong - STALE_SHARE) < 0.03 and np.array_equal(prior, stale_prior(grid, 0))
+    wrong = np.argwhere(prior != grid.free)
+    assert 0 < len(wrong) <= STALE_PATCHES * 3 * 3 and np.array_equal(prior, stale_prior(grid, 0))
+    assert not np.array_equal(prior, stale_prior(grid, 1))
 
 
 @pytest.mark.parametrize("args, message", [

@@ -98,6 +98,7 @@ def test_a_text_map_can_be_uploaded(client):
     ({}, {"map_name": "double-door-16", "history": "forever"}, "history must be 'reset' or 'window:N'"),
     ({}, {"map_name": "double-door-16", "history": "window:4"}, "the LLM history has no effect"),
     ({}, {"map_name": "double-door-16", "env_value": "maybe"}, "env_value must be one of off, bonus, cost"),
+    ({}, {"map_name": "double-door-16", "sensing": "far"}, "the sensing radius must be a whole number"),
 ])
 def test_bad_requests_get_a_sentence_and_the_server_keeps_serving(client, files, data, message):
     reply = client.post("/api/sessions", data={"advisor": "oracle", **data}, files=files or None)
@@ -109,6 +110,16 @@ def test_the_llm_history_chosen_on_the_page_reaches_the_session(client):
     sid = start(client, advisor="llm", history="window:4")["id"]
     assert client.get(f"/api/sessions/{sid}/transcript").json()["settings"]["history"] == 4
     client.post(f"/api/sessions/{sid}/decision", json={"action": "stop"})
+
+
+def test_a_session_can_walk_unseen_terrain(client):
+    sid = start(client, planner="llm-astar", sensing="2", mode="auto")["id"]
+    state = wait_pending(client, sid)
+    while not state["done"]:
+        state = wait_pending(client, sid)
+    finished = client.get(f"/api/sessions/{sid}/transcript").json()
+    assert finished["settings"]["sensing"] == 2 and finished["result"]["found"]
+    assert finished["result"]["sensing"] == {"radius": 2, "model": "square"} and "replans" in finished["result"]
 
 
 def test_bad_decisions_and_unknown_sessions(client):

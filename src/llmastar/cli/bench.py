@@ -164,8 +164,8 @@ def scale_command(
 def unknown_command(
     llm: LlmChoice, out: Out = None, planners: Planners = "astar,dstar-lite,llm-astar,llm-astar-step,llm-greedy",
     radii: Annotated[str, typer.Option(help="Comma-separated sensing radii (cells).")] = "1,3,5",
-    priors: Annotated[str, typer.Option(help="'none', 'stale' (the true map with 10% of its cells flipped, "
-                                             "seeded) or 'none,stale'.")] = "none,stale",
+    priors: Annotated[str, typer.Option(help="'none', 'stale' (the true map but for six square patches cleared "
+                                             "or filled, seeded) or 'none,stale'.")] = "none,stale",
     sensing_model: Annotated[str, typer.Option(help="'square' or 'sight' (line of sight).")] = "square",
     maps: Annotated[str, typer.Option(help="Comma-separated paper map names (default: all nine).")] = "",
     movingai: Annotated[Optional[Path], typer.Option(help="A folder of MovingAI .map files with their .scen "

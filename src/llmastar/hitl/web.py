@@ -187,7 +187,8 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
     @app.post("/api/sessions")
     async def create(map_name: str = Form(""), start: str = Form(""), goal: str = Form(""),
                      planner: str = Form("llm-astar"), advisor: str = Form("llm"), llm: str = Form(""),
-                     mode: str = Form("approve-each"), env_value: str = Form(DEFAULT_ENV_VALUE), history: str = Form("reset"), max_stages: int = Form(8),
+                     mode: str = Form("approve-each"), env_value: str = Form(DEFAULT_ENV_VALUE), history: str = Form("reset"),
+                     sensing: str = Form(""), max_stages: int = Form(8),
                      file: UploadFile | None = File(None), image: UploadFile | None = File(None)) -> dict[str, Any]:
         if mode not in MODES:
             raise BadRequest(f"mode must be one of {', '.join(MODES)}.")
@@ -203,6 +204,11 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
             raise BadRequest(str(error).replace("--llm-history", "history")) from None
         if kept and advisor != "llm":
             raise BadRequest(f"the LLM history has no effect with the advisor '{advisor}'; it asks no LLM.")
+        radius = None
+        if sensing.strip():
+            if not sensing.strip().isdigit() or not 1 <= int(sensing) <= MAX_SIDE:
+                raise BadRequest(f"the sensing radius must be a whole number of cells from 1 to {MAX_SIDE}.")
+            radius = int(sensing)
         if not 1 <= max_stages <= 32:
             raise BadRequest("max stages must be between 1 and 32.")
         chosen_llm = llm or next(iter(config.llms))
@@ -237,7 +243,8 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
             raise BadRequest(f"cannot plan: {invalid.value.replace('_', ' ')}.")
         session = Session(problem, name, SessionSettings(planner=planner, advisor=advisor, llm=config.llms[chosen_llm],
                                                          mode=mode,  # type: ignore[arg-type]
-                                                         max_stages=max_stages, env_value=env_value, history=kept))
+                                                         max_stages=max_stages, env_value=env_value, history=kept,
+                                                         sensing=radius))
         store.add(session_id, session, folder)
         session.start()
         return {"id": session_id, "map": name, "rows": format_text(grid).splitlines(),

@@ -17,18 +17,23 @@ from llmastar.grid.core import Grid
 from llmastar.grid.movingai import load_movingai, load_scen
 from llmastar.search.problem import Problem
 
-#: The share of cells a stale prior has wrong.
-STALE_SHARE = 0.1
+#: A stale prior differs from the true map in this many square patches, each an eighth of the map's side.
+STALE_PATCHES = 6
 #: The MovingAI queries walked: the first of these scen buckets (optimal lengths about 20 and 40).
 MOVINGAI_BUCKETS = (5, 10)
 
 
 def stale_prior(grid: Grid, seed: int) -> np.ndarray:
-    """A prior that is the true map with STALE_SHARE of its cells flipped at random (seeded): mostly right,
-    wrong in places, as a map drawn some time ago."""
+    """What a map drawn some time ago would say (seeded): the true map but for STALE_PATCHES square patches,
+    each either cleared (obstacles since built are missing) or filled (space since opened is shown blocked)."""
     rng = np.random.default_rng(seed)
-    flip = rng.random(grid.shape) < STALE_SHARE
-    return np.where(flip, ~grid.free, grid.free)
+    prior = grid.free.copy()
+    side = max(2, min(grid.shape) // 8)
+    for _ in range(STALE_PATCHES):
+        top = int(rng.integers(0, max(grid.height - side, 0) + 1))
+        left = int(rng.integers(0, max(grid.width - side, 0) + 1))
+        prior[top:top + side, left:left + side] = bool(rng.random() < 0.5)
+    return prior
 
 
 def _label(planner: str, advisor: str, radius: int, prior: bool) -> str:
