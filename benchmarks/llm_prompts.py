@@ -7,6 +7,7 @@ MovingAI map in each obstacle description style. Writes BENCHMARKS.md between th
 from __future__ import annotations
 
 import argparse
+import statistics
 import sys
 from pathlib import Path
 
@@ -17,7 +18,8 @@ from markers import write_block  # noqa: E402
 from llmastar.grid.builtin import PAPER_MAPS  # noqa: E402
 from llmastar.grid.movingai import load_movingai  # noqa: E402
 from llmastar.llm import prompts  # noqa: E402
-from llmastar.planners.advisor import MoveQuestion  # noqa: E402
+from llmastar.evaluation.states import expanded_states  # noqa: E402
+from llmastar.planners.advisor import MoveQuestion, move_question  # noqa: E402
 from llmastar.llm.embedded import CONTEXT_TOKENS  # noqa: E402
 from llmastar.llm.obstacles import choose_style  # noqa: E402
 from llmastar.llm.schemas import MoveChoice  # noqa: E402
@@ -25,6 +27,8 @@ from llmastar.llm.spec import LlmSettings, build_client  # noqa: E402
 from llmastar.search.problem import Problem  # noqa: E402
 
 STYLES = ("rectangles", "grid", "coarse")
+#: The move question's size is the mean over A*'s first expansions (it lists each valid move's g, h and f).
+QUESTION_STATES = 40
 
 
 def main() -> None:
@@ -37,8 +41,8 @@ def main() -> None:
     free = [tuple(c) for c in zip(*big.free.nonzero())]
     problems.append(("random512-10-0", Problem(big, free[0], free[-1])))
     client = build_client(LlmSettings())
-    rows = ["| map | auto picks | " + " | ".join(f"{s}: prompt tokens / s per reply" for s in STYLES) + " |",
-            "|---|---|" + "---|" * len(STYLES)]
+    rows = ["| map | auto picks | " + " | ".join(f"{s}: prompt tokens / s per reply" for s in STYLES)
+            + " | move question tokens |", "|---|---|" + "---|" * (len(STYLES) + 1)]
     for name, problem in problems:
         cells = []
         for style in STYLES:
@@ -53,11 +57,17 @@ def main() -> None:
             client.ask([{"role": "system", "content": text}, {"role": "user", "content": question}], MoveChoice)
             seconds = client.usage.call_seconds[before]
             cells.append(f"{tokens} / {seconds:.2f}")
-        rows.append(f"| {name} | {choose_style(problem.grid, 'auto')} | " + " | ".join(cells) + " |")
+        states = expanded_states(problem)[:QUESTION_STATES]
+        question_tokens = statistics.mean(
+            client.backend.count_tokens(prompts.move_question(move_question(problem, cell, parent, g)))  # type: ignore[attr-defined]
+            for cell, parent, g in states)
+        rows.append(f"| {name} | {choose_style(problem.grid, 'auto')} | " + " | ".join(cells)
+                    + f" | {question_tokens:.0f} |")
         print(rows[-1], flush=True)
     header = ("Embedded SmolLM2-135M (Q4_1, llama.cpp, 2 threads), one move question per cell, context reset "
               "before each so the whole prompt is evaluated; tokens counted with the model's own tokenizer for "
-              "the system prompt. Command: `.venv/bin/python benchmarks/llm_prompts.py`.\n\n")
+              "the system prompt; the move question's tokens are the mean over A*'s first 40 expansions. Command: "
+              "`.venv/bin/python benchmarks/llm_prompts.py`.\n\n")
     write_block("llm-prompts", header + "\n".join(rows))
 
 

@@ -25,7 +25,7 @@ class LlmGreedy(AdvisedPlanner):
     name: str = "llm-greedy"
 
     def search(self, problem: Problem, advisor: Advisor, budget: Budget, run: Run, started: float) -> None:
-        grid, motion = problem.grid, problem.motion
+        motion = problem.motion
         limit = self.max_steps or default_step_limit(problem)
         if budget.max_expansions is not None:
             limit = min(limit, budget.max_expansions)

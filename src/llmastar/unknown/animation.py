@@ -29,7 +29,7 @@ def _known_masks(problem: Problem, result: Result) -> list[np.ndarray]:
     known = np.zeros(problem.grid.shape, dtype=bool)
     masks = []
     for cell in result.path:
-        for seen in model.visible(problem.grid, tuple(cell)):
+        for seen in model.visible(problem.grid, (int(cell[0]), int(cell[1]))):
             known[seen] = True
         masks.append(known.copy())
     return masks

@@ -7,8 +7,8 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -70,8 +70,6 @@ class Traversal:
     sensing: SensingModel
     prior: np.ndarray | None = None
     prior_name: str = ""
-    #: Called after every move, with the step's record (the session and figures watch this).
-    on_step: Callable[[dict], None] | None = None
 
     def run(self, problem: Problem, budget: Budget = Budget(), trace: bool = False) -> Result:
         started = time.perf_counter()
@@ -88,13 +86,13 @@ class Traversal:
         planned_on = belief.free.copy()
         steps: list[dict] = []
         at, walk, replans = problem.start, [problem.start], 0
-        seen = belief.sense(self.sensing.visible(truth, at))
+        belief.sense(self.sensing.visible(truth, at))
 
         def replan() -> Replan:
             nonlocal planned_on
             for optimistic in (False, True):
                 free = belief.free | ~belief.known if optimistic else belief.free.copy()
-                changed = [tuple(int(x) for x in c) for c in np.argwhere(free != planned_on)]
+                changed = [(int(i), int(j)) for i, j in np.argwhere(free != planned_on)]
                 planned_on = free
                 made = self.replanner.plan(free, at, problem.goal, changed)
                 effort.add(made)
@@ -128,12 +126,9 @@ class Traversal:
             if at != problem.goal and not plan_still_good(motion, belief.free, plan):
                 made = replan()
                 plan, replans, replanned = made.path, replans + 1, True
-            step = {"at": list(at), "seen": [list(c) for c in seen], "replanned": replanned,
-                    "plan": [list(c) for c in plan] if plan is not None else []}
             if trace:
-                steps.append(step)
-            if self.on_step is not None:
-                self.on_step(step)
+                steps.append({"at": list(at), "seen": [list(c) for c in seen], "replanned": replanned,
+                              "plan": [list(c) for c in plan] if plan is not None else []})
         found = status is Status.FOUND
         wall = time.perf_counter() - started
         # The plans searched the belief; figures and counts keep the cells that are free on the true map.
@@ -144,7 +139,7 @@ class Traversal:
                             completion_tokens=effort.completion_tokens, llm_seconds=effort.llm_seconds,
                             evaluated_tokens=effort.evaluated_tokens, fallbacks=effort.fallbacks,
                             accessed=None)
-        extras = {"sensing": {"radius": self.sensing.radius, "model": self.sensing.kind},
+        extras: dict[str, Any] = {"sensing": {"radius": self.sensing.radius, "model": self.sensing.kind},
                   "prior": self.prior_name or None, "replans": replans, "plans": effort.plans,
                   "search_effort": effort.searched, "expanded_summed": effort.expanded,
                   "cells_known": int(belief.known.sum()), "travelled_cost": motion.path_cost(walk)}
