@@ -58,6 +58,9 @@ class PlannerOptions:
     sensing_model: str = "square"
     #: What the robot believed before it started (possibly wrong), with --sensing: a map file or its free cells.
     prior: Path | np.ndarray | None = None
+    #: astar with --sensing: "backward" (from the goal; walks as D* Lite does) or "forward" (textbook A* from
+    #: the robot, stopping at the goal: the search most users would repeat).
+    replan_search: str = "backward"
 
 
 @dataclass(frozen=True)
@@ -181,8 +184,9 @@ def _ppo(o: PlannerOptions) -> Planner:
 
 
 def _classical(name: str, reads: frozenset[str]) -> PlannerEntry:
+    kernel = reads - {"replan_search"}
     return PlannerEntry(name, PLANNER_HELP[name],
-                        lambda o: classical_planner(name, **{k: getattr(o, k) for k in reads}), reads | SENSING_OPTIONS)
+                        lambda o: classical_planner(name, **{k: getattr(o, k) for k in kernel}), reads | SENSING_OPTIONS)
 
 
 def _dstar_lite(o: PlannerOptions) -> Planner:
@@ -192,7 +196,7 @@ def _dstar_lite(o: PlannerOptions) -> Planner:
 
 
 REGISTRY: dict[str, PlannerEntry] = {entry.name: entry for entry in (
-    _classical("astar", frozenset({"ranking"})),
+    _classical("astar", frozenset({"ranking", "replan_search"})),
     _classical("dijkstra", frozenset()),
     _classical("wastar", frozenset({"weight"})),
     _classical("gbfs", frozenset()),
@@ -242,8 +246,9 @@ def build_planner(name: str, options: PlannerOptions = PlannerOptions()) -> Plan
         steerable = ", ".join(e.name for e in REGISTRY.values() if e.steerable)
         raise InputError(f"{name} cannot be steered by a person; choose one of {steerable}.")
     if options.sensing is None:
-        if options.prior is not None or options.sensing_model != "square":
-            raise InputError("--prior and --sensing-model describe what the robot senses: add --sensing R.")
+        if options.prior is not None or options.sensing_model != "square" or options.replan_search != "backward":
+            raise InputError("--prior, --sensing-model and --replan-search are for a robot that senses as it moves: "
+                             "add --sensing R.")
         return entry.build(options)
     if "sensing" not in entry.options:
         raise InputError(f"{name} cannot plan with --sensing; it needs the whole map before it starts.")

@@ -33,7 +33,7 @@ WALL_PROBLEM = Problem(grid_of(HIDDEN_WALL, "hidden-wall"), (3, 0), (3, 14))
 
 #: Planners whose first plan is made on the belief alone; the advised ones with advisers that do not know
 #: the true map (the embedded model is slow per move question, so llm-astar-step gets the seeded random answers of noisy-oracle:0).
-REPLANNERS = [("astar", {}), ("dstar-lite", {}), ("dijkstra", {}), ("wastar", {}), ("gbfs", {}), ("jps", {}),
+REPLANNERS = [("astar", {}), ("astar", {"replan_search": "forward"}), ("dstar-lite", {}), ("dijkstra", {}), ("wastar", {}), ("gbfs", {}), ("jps", {}),
               ("llm-astar", {"advisor": "llm"}), ("llm-waypoints", {"advisor": "llm"}),
               ("llm-astar-step", {"advisor": "noisy-oracle:0"})]
 
@@ -43,7 +43,7 @@ def test_the_hidden_wall_map_is_what_the_tests_say():
     assert WALL_PROBLEM.grid.free.sum() == 7 * 15 - 6
 
 
-@pytest.mark.parametrize("planner,options", REPLANNERS, ids=[p for p, _ in REPLANNERS])
+@pytest.mark.parametrize("planner,options", REPLANNERS, ids=[f"{p}-{'-'.join(map(str, o.values()))}" for p, o in REPLANNERS])
 def test_every_planner_walks_round_the_hidden_wall_with_a_replan(planner, options):
     result = get_planner(planner, sensing=2, **options).plan(WALL_PROBLEM, trace=True)
     assert result.found, result.status
@@ -157,7 +157,10 @@ def test_the_command_line_walks_animates_and_refuses_what_has_no_effect(tmp_path
 
     assert Image.open(gif).n_frames == record["path_length"]
     for args, message in [(("--planner", "ppo", "--sensing", "2"), "--sensing has no effect on ppo"),
-                          (("--sensing-model", "sight"), "describe what the robot senses: add --sensing R"),
+                          (("--sensing-model", "sight"), "senses as it moves: add --sensing R"),
+                          (("--replan-search", "forward"), "senses as it moves: add --sensing R"),
+                          (("--planner", "dijkstra", "--sensing", "2", "--replan-search", "forward"),
+                           "--replan-search has no effect on dijkstra"),
                           (("--animation", str(gif)), "add --sensing R"),
                           (("--sensing", "2", "--sensing-model", "radar"), "--sensing-model must be one of"),
                           (("--sensing", "2", "--animation", str(tmp_path / "a.mp4")), "must end in .gif")]:

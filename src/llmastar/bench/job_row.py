@@ -68,7 +68,8 @@ def run_job(job: Job, figure_dir: str | None = None) -> dict[str, Any]:
     options = PlannerOptions(ranking=job.ranking, advisor=job.advisor, llm=llm_settings(job),
                              obstacle_style=job.llm.get("obstacles", "auto"), history=job.llm.get("history", 0),
                              env_value=job.env_value, seed=job.seed, ppo_episodes=job.ppo_episodes,
-                             sensing=job.sensing, sensing_model=job.sensing_model, prior=job_prior(job, grid))
+                             sensing=job.sensing, sensing_model=job.sensing_model, prior=job_prior(job, grid),
+                             replan_search=job.replan_search)
     result = build_planner(job.planner, options).plan(problem, trace=figure_dir is not None)
     if result.status is Status.LLM_FAILED:
         # Not a row: the suite stops here, and a rerun (the server back, the record complete) does this job again.

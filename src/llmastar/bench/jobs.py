@@ -10,7 +10,7 @@ from dataclasses import asdict, dataclass, field
 from llmastar.planners.env_value import DEFAULT_ENV_VALUE
 
 
-UNSEEN_DEFAULTS = {"sensing": None, "sensing_model": "square", "prior": ""}
+UNSEEN_DEFAULTS = {"sensing": None, "sensing_model": "square", "prior": "", "replan_search": "backward"}
 LLM_OPTIONS_IN_KEY = ("max_calls", "max_tokens", "max_seconds", "obstacles", "history", "move_advice")
 #: An option at one of these values is left out of the key, so results files older than it keep theirs.
 DEFAULT_VALUES = (None, "auto", 0, "list")
@@ -37,6 +37,7 @@ class Job:
     sensing: int | None = None
     sensing_model: str = "square"
     prior: str = ""
+    replan_search: str = "backward"
     #: The known optimal cost (MovingAI scen files carry it), for cost relative to optimal.
     optimum: float | None = None
     llm: dict = field(default_factory=dict, compare=False, hash=False)

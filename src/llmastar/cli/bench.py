@@ -162,7 +162,10 @@ def scale_command(
 @bench_app.command("unknown")
 @bench_llm_options
 def unknown_command(
-    llm: LlmChoice, out: Out = None, planners: Planners = "astar,dstar-lite,llm-astar,llm-astar-step,llm-greedy",
+    llm: LlmChoice, out: Out = None,
+    planners: Annotated[str, typer.Option(help="Comma-separated planner names; 'astar-forward' is textbook A* "
+                                               "repeated from the robot.")]
+    = "astar,astar-forward,dstar-lite,llm-astar,llm-astar-step,llm-greedy",
     radii: Annotated[str, typer.Option(help="Comma-separated sensing radii (cells).")] = "1,3,5",
     priors: Annotated[str, typer.Option(help="'none', 'stale' (the true map but for six square patches cleared "
                                              "or filled, seeded) or 'none,stale'.")] = "none,stale",
@@ -185,7 +188,10 @@ def unknown_command(
 
     with user_errors():
         settings = _llm(llm)
-        names = _planners(planners, advisor or "llm", llm)  # the default is refused nowhere, a given one where unused
+        forward = "astar-forward" in [p.strip() for p in planners.split(",")]
+        names = _planners(",".join(p for p in planners.split(",") if p.strip() != "astar-forward") or "astar",
+                          advisor or "llm", llm)  # the default is refused nowhere, a given one where unused
+        names += ["astar-forward"] if forward else []
         advisor = advisor or "oracle"
         if "ppo" in names:
             raise InputError("ppo cannot walk unseen terrain; it needs the whole map to train on.")

@@ -71,6 +71,9 @@ def plan_command(
     prior: Annotated[Optional[Path], typer.Option(help="With --sensing: a map of what the robot believed before it "
                                                        "started (may be wrong); without it unseen cells are "
                                                        "believed free.")] = None,
+    replan_search: Annotated[str, typer.Option(help="For astar with --sensing: 'backward' (from the goal, the walk "
+                                                    "D* Lite makes) or 'forward' (textbook A* from the robot).")]
+    = "backward",
     animation: Annotated[Optional[Path], typer.Option(help="With --sensing: write the walk as a GIF (and its last "
                                                            "frame beside it as .png).")] = None,
     interactive: Annotated[bool, typer.Option(help="Steer an llm-* planner yourself: accept, decline, edit, "
@@ -97,7 +100,8 @@ def plan_command(
                  "max_stages": max_stages != DEFAULT_MAX_STAGES, "env_value": env_value != DEFAULT_ENV_VALUE,
                  "max_steps": max_steps is not None, "model": model is not None,
                  "ppo_episodes": ppo_episodes != DEFAULT_PPO_EPISODES, "sensing": sensing is not None,
-                 "sensing_model": sensing_model != "square", "prior": prior is not None}
+                 "sensing_model": sensing_model != "square", "prior": prior is not None,
+                 "replan_search": replan_search != "backward"}
         _refuse_unused(entry, [name for name, changed in given.items() if changed], llm, advisor, interactive,
                        mode, transcript)
         if animation is not None and sensing is None:
@@ -115,7 +119,8 @@ def plan_command(
         options = PlannerOptions(ranking=ranking, weight=weight, advisor=advisor, llm=settings,
                                  obstacle_style=llm.obstacles, history=llm.history, max_stages=max_stages,
                                  env_value=env_value, max_steps=max_steps, seed=llm.seed, model=model,
-                                 ppo_episodes=ppo_episodes, sensing=sensing, sensing_model=sensing_model, prior=prior)
+                                 ppo_episodes=ppo_episodes, sensing=sensing, sensing_model=sensing_model, prior=prior,
+                                 replan_search=replan_search)
         motion = MotionModel(connectivity=connectivity, corner_cutting=corner_cutting or ranking == "seed",  # type: ignore[arg-type]
                              cost=cost)  # type: ignore[arg-type]
         problem = Problem(spec.grid, start_cell, goal_cell, motion)

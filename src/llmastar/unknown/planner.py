@@ -88,13 +88,16 @@ class SensingPlanner:
         if self.planner == "astar":
             if self.options.ranking != "textbook":
                 raise InputError("--ranking seed has no effect with --sensing: the robot replans with textbook A*.")
-            return RepeatedAStar(problem.motion, name="astar")
+            if self.options.replan_search not in ("backward", "forward"):
+                raise InputError(f"--replan-search must be 'backward' or 'forward', not '{self.options.replan_search}'.")
+            if self.options.replan_search == "backward":
+                return RepeatedAStar(problem.motion, name="astar")
         if self.planner == "dstar-lite":
             return DStarLite(problem.motion)
         from llmastar.registry import build_planner
 
-        options = true_map_advisor(dataclasses.replace(self.options, sensing=None, sensing_model="square", prior=None),
-                                   problem)
+        options = true_map_advisor(dataclasses.replace(self.options, sensing=None, sensing_model="square", prior=None,
+                                                       replan_search="backward"), problem)
         build_planner(self.planner, options)  # refuse a bad option before the robot moves
         return PlannerReplanner(lambda: build_planner(self.planner, options), problem.motion, self.planner)
 

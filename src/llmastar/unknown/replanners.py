@@ -1,6 +1,6 @@
 """Replanners: what a robot uses to plan again from where it stands on its current belief.
 
-- RepeatedAStar starts from nothing every time: A* from the goal back to the robot (backward, so its g
+- RepeatedAStar (`astar`, `--replan-search backward`) starts from nothing every time: A* from the goal back to the robot (backward, so its g
   is the cost to the goal), kept going until every cell with f <= the robot's cost is expanded, which
   makes g exact on every shortest path (ties included).
 - DStarLite (Koenig and Likhachev, 2002, the basic version of their Fig. 3) repairs its previous search:
@@ -8,7 +8,8 @@
   the robot's key (ties included, for the same reason).
 Both hand their costs to graph.canonical_path, so on the same belief they send the robot the same way;
 only the effort differs. PlannerReplanner runs any registry planner on the belief instead (the LLM
-planners, the other classical ones).
+planners, the other classical ones, and textbook A* from the robot, `--replan-search forward`, which stops
+at the goal as users' A* does and so searches less than the backward search's ties).
 """
 
 from __future__ import annotations

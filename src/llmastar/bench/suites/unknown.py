@@ -36,10 +36,17 @@ def stale_prior(grid: Grid, seed: int) -> np.ndarray:
     return prior
 
 
+#: The pseudo-planner for textbook A* repeated from the robot (astar with --replan-search forward).
+FORWARD_ASTAR = "astar-forward"
+
+
 def _label(planner: str, advisor: str, radius: int, prior: bool) -> str:
     from llmastar.registry import planner_entry
 
-    name = f"{planner} [{advisor}]" if planner_entry(planner).needs_advisor else planner
+    if planner == FORWARD_ASTAR:
+        name = "astar (forward)"
+    else:
+        name = f"{planner} [{advisor}]" if planner_entry(planner).needs_advisor else planner
     return f"{name} | R={radius} | {'stale prior' if prior else 'no prior'}"
 
 
@@ -71,8 +78,10 @@ def unknown_jobs(planners: Sequence[str], radii: Sequence[int], priors: Sequence
         for radius in radii:
             for prior in priors:
                 for planner in planners:
+                    forward = planner == FORWARD_ASTAR
                     jobs.append(Job(suite="unknown", map=spec, row=_label(planner, advisor, radius, prior),
-                                    planner=planner, query=query, start=start, goal=goal, optimum=optimum,
+                                    planner="astar" if forward else planner, query=query,
+                                    replan_search="forward" if forward else "backward", start=start, goal=goal, optimum=optimum,
                                     advisor=advisor, llm=llm, sensing=radius, sensing_model=sensing_model,
                                     prior="stale:0" if prior else ""))
     return jobs
@@ -92,7 +101,7 @@ def unknown_table(rows: list[dict]) -> str:
     """Per row (planner, radius, prior), pooled over the maps: walks that reached the goal, travelled cost
     over the optimal cost on the known map, search effort and expansions summed over a walk's plans
     (relative to repeated A*'s on the same walk), replans and LLM calls."""
-    reference = {(r["map"], r["query"], r["row"].split(" | ", 1)[1]): r for r in rows if r["planner"] == "astar"}
+    reference = {(r["map"], r["query"], r["row"].split(" | ", 1)[1]): r for r in rows if r["row"].startswith("astar |")}
     groups: dict[str, list[dict]] = {}
     for row in rows:
         groups.setdefault(row["row"], []).append(row)
