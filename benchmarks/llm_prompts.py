@@ -19,7 +19,7 @@ from llmastar.grid.builtin import PAPER_MAPS  # noqa: E402
 from llmastar.grid.movingai import load_movingai  # noqa: E402
 from llmastar.llm import prompts  # noqa: E402
 from llmastar.evaluation.states import expanded_states  # noqa: E402
-from llmastar.planners.advisor import MoveQuestion, move_question  # noqa: E402
+from llmastar.planners.advisor import move_question  # noqa: E402
 from llmastar.llm.embedded import CONTEXT_TOKENS  # noqa: E402
 from llmastar.llm.obstacles import choose_style  # noqa: E402
 from llmastar.llm.schemas import MoveChoice  # noqa: E402
@@ -51,7 +51,7 @@ def main() -> None:
             if tokens + 300 > CONTEXT_TOKENS:
                 cells.append(f"{tokens} / too long for the {CONTEXT_TOKENS}-token context")
                 continue
-            question = prompts.move_question(MoveQuestion(problem.start, None, problem.goal, ()))
+            question = prompts.move_question(move_question(problem, problem.start, None, 0.0))
             before = client.usage.calls
             client.backend._llama.reset()  # type: ignore[attr-defined]  # time a cold prompt, not a cached one
             client.ask([{"role": "system", "content": text}, {"role": "user", "content": question}], MoveChoice)
