@@ -124,7 +124,9 @@ class LlmClient:
         self._check_budget()
         request = ChatRequest(messages=tuple(messages), schema=json_schema(reply_type) if reply_type else None,
                               temperature=self.options.temperature, seed=self.options.seed,
-                              max_tokens=1 if top_logprobs else self.options.max_tokens, top_logprobs=top_logprobs)
+                              max_tokens=1 if top_logprobs else max(self.options.max_tokens,
+                                                                    reply_type.reply_tokens if reply_type else 0),
+                              top_logprobs=top_logprobs)
         started = time.perf_counter()
         reply = self.backend.complete(request)
         if reply.seconds <= 0.0 and not reply.cached:

@@ -133,7 +133,8 @@ def waypoints_question(question: WaypointQuestion) -> str:
 def path_question(question: PathQuestion) -> str:
     return (f"Write the whole path from {_cell(question.start)} to {_cell(question.goal)}: every cell in order, "
             "each one move from the one before, starting with the start and ending with the goal, never on an "
-            "obstacle. Reply as {\"path\": [{\"row\": R, \"col\": C}, ...]}." + _steering(question.steering))
+            f"obstacle, at most {question.max_cells} cells. Reply as {{\"path\": [{{\"row\": R, \"col\": C}}, ...]}}."
+            + _steering(question.steering))
 
 
 def reward_question(question: RewardQuestion) -> str:

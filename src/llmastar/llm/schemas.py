@@ -6,9 +6,10 @@ planner against the grid.
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+import functools
+from typing import Annotated, Any, ClassVar, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, create_model
 
 Direction = Literal["N", "S", "W", "E", "NW", "NE", "SW", "SE"]
 DIRECTIONS: tuple[str, ...] = ("N", "S", "W", "E", "NW", "NE", "SW", "SE")
@@ -23,6 +24,8 @@ Reason = Annotated[str, Field(max_length=80)]
 
 class Reply(BaseModel):
     model_config = ConfigDict(extra="ignore")
+    #: Completion tokens a reply of this kind may need at most (the client asks for at least this many).
+    reply_tokens: ClassVar[int] = 200
 
 
 class MoveChoice(Reply):
@@ -50,14 +53,28 @@ class WaypointList(Reply):
     waypoints: list[Point] = Field(max_length=8)
 
 
-#: The longest path a reply may write (the paper maps' paths are under 50 cells).
-MAX_WRITTEN_PATH = 160
+#: The most cells a written path may have, whatever the map (a reply must fit the context).
+MAX_WRITTEN_PATH = 256
+#: Completion tokens a written cell takes ('{"row": 12, "col": 3}, '), with room to spare.
+TOKENS_PER_WRITTEN_CELL = 14
 
 
 class WrittenPath(Reply):
     """A whole path from start to goal, cell by cell (the paper's Fig. 1: the LLM plans alone)."""
 
     path: list[Point] = Field(min_length=1, max_length=MAX_WRITTEN_PATH)
+    reply_tokens: ClassVar[int] = TOKENS_PER_WRITTEN_CELL * MAX_WRITTEN_PATH + 40
+
+
+@functools.lru_cache(maxsize=64)
+def written_path_type(cells: int) -> type[WrittenPath]:
+    """WrittenPath with at most `cells` cells: the schema bounds the reply (a small model that never stops
+    fills every allowed cell, so the bound is also what such a reply costs)."""
+    cells = max(2, min(cells, MAX_WRITTEN_PATH))
+    model = create_model(f"WrittenPath{cells}", __base__=WrittenPath,
+                         path=(list[Point], Field(min_length=1, max_length=cells)))
+    model.reply_tokens = TOKENS_PER_WRITTEN_CELL * cells + 40
+    return model
 
 
 class RewardRegion(Reply):

@@ -101,6 +101,8 @@ class PathQuestion:
 
     start: Cell
     goal: Cell
+    #: The most cells the reply may write (twice the map's longer side: room for detours, a bounded reply).
+    max_cells: int = 64
     steering: Steering = Steering()
 
 

@@ -16,7 +16,7 @@ from llmastar.llm import prompts
 from llmastar.llm.client import LlmClient
 from llmastar.llm.history import Conversation
 from llmastar.llm.schemas import (DIRECTION_DELTAS, MoveChoice, Reply, RewardLayout, SubgoalChoice, WaypointList,
-                                   WrittenPath)
+                                   written_path_type)
 from llmastar.planners.advisor import (AdvisorUsage, MoveQuestion, PathQuestion, Progress, Region, RewardQuestion,
                                        SubgoalQuestion, WaypointQuestion)
 from llmastar.planners.move_scores import TOP_ALTERNATIVES, chosen_moves, label_shares
@@ -38,6 +38,8 @@ class LlmAdvisor:
         self.scores_unavailable = False
         #: The letters' probabilities for a question that names no cell, per question context.
         self._letter_bias: dict[str, dict[str, float]] = {}
+        #: Whether any move question was asked: outputs name the move-advice mode only then.
+        self.moves_asked = False
 
     def _ask(self, question: str, kind: type[Reply]) -> Reply | None:
         answer = self.client.ask(self._conversation.messages_for(question), kind)
@@ -46,6 +48,7 @@ class LlmAdvisor:
         return answer.value
 
     def moves(self, question: MoveQuestion) -> Sequence[Cell] | None:
+        self.moves_asked = True
         if self.move_advice == "scores" and not self.scores_unavailable:
             text = prompts.move_options_question(question)
             key = f"scores|{self._conversation.key_for(text)}"
@@ -100,7 +103,7 @@ class LlmAdvisor:
         return None if reply is None else [(p.row, p.col) for p in reply.waypoints]  # type: ignore[attr-defined]
 
     def path(self, question: PathQuestion) -> Sequence[Cell] | None:
-        reply = self._ask(prompts.path_question(question), WrittenPath)
+        reply = self._ask(prompts.path_question(question), written_path_type(question.max_cells))
         return None if reply is None else [(p.row, p.col) for p in reply.path]  # type: ignore[attr-defined]
 
     def reward_layout(self, question: RewardQuestion) -> Sequence[Region] | None:
@@ -118,8 +121,10 @@ class LlmAdvisor:
         return AdvisorUsage(u.calls, u.prompt_tokens, u.completion_tokens, u.seconds, u.evaluated_tokens)
 
     @property
-    def advice_mode(self) -> str:
-        """How move questions were asked, as outputs report it."""
+    def advice_mode(self) -> str | None:
+        """How move questions were asked, as outputs report it (None when none was asked)."""
+        if not self.moves_asked:
+            return None
         if self.move_advice == "scores" and self.scores_unavailable:
             return "scores, asked as list (the backend gave no log-probabilities)"
         return self.move_advice

@@ -51,7 +51,7 @@ class LlmDirect(AdvisedPlanner):
     def search(self, problem: Problem, advisor: Advisor, budget: Budget, run: Run, started: float) -> None:
         run.path, run.accessed = [problem.start], 1
         run.expansion_order = run.path  # a walker: the cells of the walk are what it "visits"
-        written = advisor.path(PathQuestion(problem.start, problem.goal))
+        written = advisor.path(PathQuestion(problem.start, problem.goal, 2 * max(problem.grid.shape)))
         if written is None:
             run.status = Status.INVALID_PATH
             run.extras.update(invalid_moves=0, reaches_goal=False, written_cells=0)
