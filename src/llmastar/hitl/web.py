@@ -266,7 +266,7 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
                 payload = _state(session, seen)
                 seen += len(payload["events"])
                 yield f"data: {json.dumps(payload)}\n\n"
-                if session.done and seen >= len(session.events):
+                if payload["done"] and seen >= len(session.events):
                     return
 
         return StreamingResponse(stream(), media_type="text/event-stream", headers={"cache-control": "no-store"})
@@ -321,7 +321,9 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
 def _state(session: Session, since: int) -> dict[str, Any]:
     events = session.events[since:]
     finished = next((e for e in reversed(session.events) if e["type"] in ("finished", "error")), None)
-    return {"events": events, "pending": session.pending, "snapshot": session.snapshot(), "done": session.done,
+    # Done when the ending event is there: the session sets its result a moment before it emits the event,
+    # and a poll in between must not read "done" without "finished".
+    return {"events": events, "pending": session.pending, "snapshot": session.snapshot(), "done": finished is not None,
             "finished": finished}
 
 
