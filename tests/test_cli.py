@@ -130,13 +130,14 @@ def test_bench_paper_reproduces_the_authors_astar_row_and_writes_table_results_a
     assert "llm-astar-step [oracle bound] | 3/3 | 28 / 25 / 32 | 0 / 0 / 0 | 89 / 37 / 85 | - |" in table
     # The like-for-like row: a perfect adviser on the authors' own search (their LLM A*: 352 / 133 / 197.67).
     assert "| llm-astar-step (authors' ranking) [oracle bound] | 3/3 | 27 / 24 / 31 | 0 / 0 / 0 | 99 / 62 / 102 |" in table
-    assert (tmp_path / "results.csv").read_text().count("\n") == 1 + 9 * (4 + 6)
-    assert len(list((tmp_path / "figures").glob("*__*.png"))) == 9 * (4 + 6)
+    # 4 classical rows and 7 oracle rows (the six LLM rows' bounds and llm-direct's) on each of the nine maps.
+    assert (tmp_path / "results.csv").read_text().count("\n") == 1 + 9 * (4 + 7)
+    assert len(list((tmp_path / "figures").glob("*__*.png"))) == 9 * (4 + 7)
     # The paper's figures made of them: Fig. 2-style panels per map size and the Fig. 4 bars.
     for name in ("fig2-16x16.png", "fig2-24x24.png", "fig2-32x32.png", "fig4-ablation.png"):
         assert (tmp_path / "figures" / name).stat().st_size > 50_000, name
     summary = json.loads((tmp_path / "summary.json").read_text())
-    assert summary["groups"] == ["classical", "oracle"] and summary["jobs"] == 90
+    assert summary["groups"] == ["classical", "oracle"] and summary["jobs"] == 99
 
 
 def test_bench_paper_refuses_an_unknown_group(tmp_path):
