@@ -62,6 +62,17 @@ def test_an_oracle_that_knows_the_true_map_says_so(planner):
     assert result.extras["replans"] == 0 if planner != "llm-astar" else result.extras["replans"] <= 1
 
 
+def test_the_llm_budget_counts_over_the_whole_walk():
+    from llmastar.llm.client import LlmBudget
+    from llmastar.llm.spec import LlmSettings
+
+    # One call for the first plan's waypoints; the replan the hidden wall forces finds the budget spent
+    # (a budget per plan would let every replan ask again and reach the goal).
+    result = get_planner("llm-waypoints", sensing=2, llm=LlmSettings(budget=LlmBudget(max_calls=1))).plan(WALL_PROBLEM)
+    assert result.status is Status.BUDGET_LLM and result.stats.llm_calls == 1 and result.extras["plans"] == 2
+    assert result.path[0] == WALL_PROBLEM.start and len(result.path) > 1  # the walk until the budget ran out
+
+
 def test_repeated_astar_and_dstar_lite_travel_the_same_walk_with_less_search_for_dstar_lite():
     for name, m in PAPER_MAPS.items():
         problem = Problem(m.grid(), m.start, m.goal)

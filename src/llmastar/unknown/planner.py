@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from llmastar.errors import InputError
+from llmastar.llm.client import LlmBudget
 from llmastar.search.budget import Budget
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result
@@ -99,7 +100,12 @@ class SensingPlanner:
         options = true_map_advisor(dataclasses.replace(self.options, sensing=None, sensing_model="square", prior=None,
                                                        replan_search="backward"), problem)
         build_planner(self.planner, options)  # refuse a bad option before the robot moves
-        return PlannerReplanner(lambda: build_planner(self.planner, options), problem.motion, self.planner)
+
+        def build(remaining: LlmBudget) -> object:
+            return build_planner(self.planner, dataclasses.replace(
+                options, llm=dataclasses.replace(options.llm, budget=remaining)))
+
+        return PlannerReplanner(build, problem.motion, self.planner, options.llm.budget)
 
     def plan(self, problem: Problem, budget: Budget = Budget(), trace: bool = False) -> Result:
         prior, prior_name = load_prior(self.options.prior)

@@ -24,6 +24,7 @@ from typing import Protocol
 import numpy as np
 
 from llmastar.grid.core import Cell, Grid
+from llmastar.llm.client import LlmBudget
 from llmastar.search.motion import MotionModel
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result, Status
@@ -195,14 +196,23 @@ class DStarLite:
 
 @dataclass
 class PlannerReplanner:
-    """Any registry planner, given the belief as its map and the robot's cell as its start."""
+    """Any registry planner, given the belief as its map and the robot's cell as its start. The LLM budget
+    is the walk's: each plan is built with what the plans before it left (`build` takes that budget)."""
 
-    build: Callable[[], object]
+    build: Callable[[LlmBudget], object]
     motion: MotionModel
     name: str
+    budget: LlmBudget = LlmBudget()
+    used: LlmBudget = LlmBudget(0, 0, 0.0)
+
+    def remaining(self) -> LlmBudget:
+        b, u = self.budget, self.used
+        return LlmBudget(None if b.max_calls is None else max(b.max_calls - (u.max_calls or 0), 0),
+                         None if b.max_tokens is None else max(b.max_tokens - (u.max_tokens or 0), 0),
+                         None if b.max_seconds is None else max(b.max_seconds - (u.max_seconds or 0.0), 0.0))
 
     def plan(self, free: np.ndarray, at: Cell, goal: Cell, changed: Sequence[Cell]) -> Replan:
-        planner = self.build()
+        planner = self.build(self.remaining())
         result: Result = planner.plan(Problem(Grid(free, "belief"), at, goal, self.motion),  # type: ignore[attr-defined]
                                       trace=True)
         closed: set[Cell] = set()
@@ -213,5 +223,9 @@ class PlannerReplanner:
         searched = result.stats.open_size + result.stats.closed_size
         if result.stats.accessed is not None:
             searched = result.stats.accessed
+        s = result.stats
+        self.used = LlmBudget((self.used.max_calls or 0) + s.llm_calls,
+                              (self.used.max_tokens or 0) + s.prompt_tokens + s.completion_tokens,
+                              (self.used.max_seconds or 0.0) + s.llm_seconds)
         path = list(result.path) if result.found else None
         return Replan(path, result.stats.expanded, searched, closed, opened, result, result.status)

@@ -88,18 +88,21 @@ class Traversal:
         at, walk, replans = problem.start, [problem.start], 0
         belief.sense(self.sensing.visible(truth, at))
 
+        distrusted = False  # set once the prior left no path: from then on its unsensed blocks are not believed
+
         def replan() -> Replan:
-            nonlocal planned_on
-            for optimistic in (False, True):
-                free = belief.free | ~belief.known if optimistic else belief.free.copy()
+            nonlocal planned_on, distrusted
+            while True:
+                free = belief.free | ~belief.known if distrusted else belief.free.copy()
                 changed = [(int(i), int(j)) for i, j in np.argwhere(free != planned_on)]
                 planned_on = free
                 made = self.replanner.plan(free, at, problem.goal, changed)
                 effort.add(made)
                 # A prior that blocks unsensed cells may be wrong: with no path, plan through them too.
-                if made.path is not None or self.prior is None or not (~belief.free & ~belief.known).any():
+                doubtful = self.prior is not None and (~belief.free & ~belief.known).any()
+                if made.path is not None or distrusted or not doubtful:
                     return made
-            return made
+                distrusted = True
 
         made = replan()
         plan = made.path
@@ -134,7 +137,8 @@ class Traversal:
         # The plans searched the belief; figures and counts keep the cells that are free on the true map.
         closed = {c for c in effort.closed if truth.free[c]}
         opened = {c for c in effort.touched if truth.free[c]} - closed
-        stats = SearchStats(expanded=effort.expanded, open_size=len(opened), closed_size=len(closed), search_s=max(wall - effort.llm_seconds, 0.0), wall_s=wall,
+        stats = SearchStats(expanded=effort.expanded, open_size=len(opened), closed_size=len(closed),
+                            search_s=max(wall - effort.llm_seconds, 0.0), wall_s=wall,
                             llm_calls=effort.llm_calls, prompt_tokens=effort.prompt_tokens,
                             completion_tokens=effort.completion_tokens, llm_seconds=effort.llm_seconds,
                             evaluated_tokens=effort.evaluated_tokens, fallbacks=effort.fallbacks,
@@ -145,8 +149,8 @@ class Traversal:
                   "cells_known": int(belief.known.sum()), "travelled_cost": motion.path_cost(walk)}
         if effort.subgoals:
             extras["subgoals"] = effort.subgoals
-        if made.result is not None and "advisor" in made.result.extras:
-            extras["advisor"] = made.result.extras["advisor"]
+        if made.result is not None:
+            extras.update({k: made.result.extras[k] for k in ("advisor", "llm_error") if k in made.result.extras})
         search_trace = None
         if trace:
             extras["steps"] = steps
