@@ -58,9 +58,9 @@ def main() -> None:
             seconds = client.usage.call_seconds[before]
             cells.append(f"{tokens} / {seconds:.2f}")
         states = expanded_states(problem)[:QUESTION_STATES]
-        question_tokens = statistics.mean(
-            client.backend.count_tokens(prompts.move_question(move_question(problem, cell, parent, g)))  # type: ignore[attr-defined]
-            for cell, parent, g in states)
+        count = client.backend.count_tokens  # type: ignore[attr-defined]
+        question_tokens = statistics.mean(count(prompts.move_question(move_question(problem, cell, parent, g)))
+                                          for cell, parent, g in states)
         rows.append(f"| {name} | {choose_style(problem.grid, 'auto')} | " + " | ".join(cells)
                     + f" | {question_tokens:.0f} |")
         print(rows[-1], flush=True)

@@ -23,8 +23,8 @@ RUNS = {
     "oracle": ["--movingai", MOVINGAI, "--planners",
                "astar,astar-forward,dstar-lite,llm-astar,llm-astar-step,llm-greedy,llm-waypoints", "--out",
                "results/unknown-oracle"],
-    "embedded": ["--advisor", "llm", "--planners", "astar,astar-forward,dstar-lite,llm-astar,llm-waypoints,llm-direct", "--radii", "3",
-                 "--priors", "none", "--out", "results/unknown-embedded"],
+    "embedded": ["--advisor", "llm", "--planners", "astar,astar-forward,dstar-lite,llm-astar,llm-waypoints,llm-direct",
+                 "--radii", "3", "--priors", "none", "--out", "results/unknown-embedded"],
 }
 
 

@@ -93,7 +93,7 @@ def test_the_move_question_gives_every_valid_candidate_its_g_h_and_f():
     assert len(question.candidates) == 8 == text.count(" = ") - 1  # one "=" is in "g + h = f"
     # S: one straight step from g 7.1 to (6, 5); octile distance to the goal (21, 2) is 15 + 3 (sqrt 2 - 1).
     h = 15 + 3 * (2 ** 0.5 - 1)
-    assert f"Valid moves as g + h = f: N 8.1 + " in text and f"S 8.1 + {h:.1f} = {8.1 + h:.1f}," in text
+    assert "Valid moves as g + h = f: N 8.1 + " in text and f"S 8.1 + {h:.1f} = {8.1 + h:.1f}," in text
     assert "NE 8.5 + " in text  # a diagonal adds sqrt(2)
 
 

@@ -187,7 +187,8 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
     @app.post("/api/sessions")
     async def create(map_name: str = Form(""), start: str = Form(""), goal: str = Form(""),
                      planner: str = Form("llm-astar"), advisor: str = Form("llm"), llm: str = Form(""),
-                     mode: str = Form("approve-each"), env_value: str = Form(DEFAULT_ENV_VALUE), history: str = Form("reset"),
+                     mode: str = Form("approve-each"), env_value: str = Form(DEFAULT_ENV_VALUE),
+                     history: str = Form("reset"),
                      sensing: str = Form(""), max_stages: int = Form(8),
                      file: UploadFile | None = File(None), image: UploadFile | None = File(None)) -> dict[str, Any]:
         if mode not in MODES:

@@ -81,7 +81,8 @@ def unknown_jobs(planners: Sequence[str], radii: Sequence[int], priors: Sequence
                     forward = planner == FORWARD_ASTAR
                     jobs.append(Job(suite="unknown", map=spec, row=_label(planner, advisor, radius, prior),
                                     planner="astar" if forward else planner, query=query,
-                                    replan_search="forward" if forward else "backward", start=start, goal=goal, optimum=optimum,
+                                    replan_search="forward" if forward else "backward", start=start, goal=goal,
+                                    optimum=optimum,
                                     advisor=advisor, llm=llm, sensing=radius, sensing_model=sensing_model,
                                     prior="stale:0" if prior else ""))
     return jobs
