@@ -10,6 +10,7 @@ from typer.testing import CliRunner
 from llmastar.bench.executor import read_rows
 from llmastar.bench.suites.advice import Point, break_even, break_even_text, curve
 from llmastar.cli import app
+from tests.bench.ray_and_local import rows_both_ways
 
 runner = CliRunner()
 
@@ -84,14 +85,8 @@ def test_the_noisy_oracle_at_p1_gives_the_oracle_rows_numbers(tmp_path):
 def test_bench_advice_on_ray_gives_the_same_rows_as_local(tmp_path):
     base = ["bench", "advice", "--maps", "aisle-16", "--planners", "llm-astar-step", "--accuracies", "0.5",
             "--seeds", "2", "--no-progress"]
-    local = runner.invoke(app, [*base, "--out", str(tmp_path / "local")])
-    on_ray = runner.invoke(app, [*base, "--out", str(tmp_path / "ray"), "--executor", "ray"])
-    assert local.exit_code == 0 and on_ray.exit_code == 0, on_ray.output
-
-    def comparable(folder):
-        return sorted((r["key"], r["search_complexity"], r["path_length"]) for r in read_rows(folder / "results.csv"))
-
-    assert comparable(tmp_path / "ray") == comparable(tmp_path / "local")
+    local, on_ray = rows_both_ways(base, tmp_path, ("key", "search_complexity", "path_length"))
+    assert on_ray == local
 
 
 @pytest.mark.parametrize("args, message", [

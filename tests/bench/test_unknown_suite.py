@@ -9,6 +9,7 @@ from typer.testing import CliRunner
 from llmastar.bench.suites.unknown import STALE_PATCHES, stale_prior
 from llmastar.cli import app
 from llmastar.grid.builtin import PAPER_MAPS
+from tests.bench.ray_and_local import rows_both_ways
 from tests.bench.test_advice import read_rows
 from tests.conftest import MOVINGAI_DIR
 
@@ -48,14 +49,8 @@ def test_movingai_maps_add_two_queries_each_at_the_scen_optimum(tmp_path):
 def test_on_ray_the_rows_equal_the_local_ones(tmp_path):
     base = ["bench", "unknown", "--maps", "canyon-16", "--radii", "2", "--planners", "astar,dstar-lite",
             "--no-progress"]
-    local = runner.invoke(app, [*base, "--out", str(tmp_path / "local")])
-    on_ray = runner.invoke(app, [*base, "--out", str(tmp_path / "ray"), "--executor", "ray"])
-    assert local.exit_code == 0 and on_ray.exit_code == 0, on_ray.output
-
-    def comparable(folder):
-        return sorted((r["key"], r["cost"], r["extras"]) for r in read_rows(folder / "results.csv"))
-
-    assert comparable(tmp_path / "ray") == comparable(tmp_path / "local")
+    local, on_ray = rows_both_ways(base, tmp_path, ("key", "cost", "extras"))
+    assert on_ray == local
 
 
 def test_a_stale_prior_is_the_map_wrong_in_a_few_square_patches():

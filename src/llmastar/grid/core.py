@@ -15,6 +15,11 @@ MAX_SIDE = 16384
 MAX_CELLS = 1 << 26
 
 
+def cell_text(cell: Cell) -> str:
+    """A cell as every prompt and message writes it: (row, column)."""
+    return f"({cell[0]}, {cell[1]})"
+
+
 def parse_cell(text: str, what: str) -> Cell:
     """'I,J' (row, column) as a cell; `what` names the value in the error sentence."""
     parts = text.replace(" ", "").split(",")

@@ -5,7 +5,7 @@ Coordinates in every prompt are (row, column), as everywhere in the code.
 
 from __future__ import annotations
 
-from llmastar.grid.core import Cell
+from llmastar.grid.core import Cell, cell_text
 from llmastar.llm.obstacles import describe_obstacles
 from llmastar.llm.schemas import DIRECTION_DELTAS
 from llmastar.planners.advisor import (MoveQuestion, PathQuestion, RewardQuestion, Steering, SubgoalQuestion,
@@ -30,7 +30,7 @@ def system_prompt(problem: Problem, obstacle_style: str = "auto") -> str:
         "You help a robot plan a path on a grid map.",
         f"The map has {grid.height} rows and {grid.width} columns. A cell is written (row, column); "
         f"row 0 is the top row, column 0 the left column; rows grow downward, columns to the right.",
-        f"The robot starts at {_cell(problem.start)} and must reach the goal at {_cell(problem.goal)}.",
+        f"The robot starts at {cell_text(problem.start)} and must reach the goal at {cell_text(problem.goal)}.",
         describe_obstacles(grid, obstacle_style),
         f"Moves, as (row change, column change): {_moves_text()}.",
         f"A straight move costs 1 and a diagonal move costs {diagonal}. {corner}",
@@ -41,10 +41,6 @@ def system_prompt(problem: Problem, obstacle_style: str = "auto") -> str:
         "guiding you says; prefer choices that let the search finish quickly.",
         "Answer with JSON only.",
     ])
-
-
-def _cell(cell: Cell) -> str:
-    return f"({cell[0]}, {cell[1]})"
 
 
 def _steering(steering: Steering) -> str:
@@ -77,8 +73,8 @@ def _candidates(question: MoveQuestion) -> str:
 
 
 def move_question(question: MoveQuestion) -> str:
-    came = f", arrived from {_cell(question.parent)}" if question.parent is not None else ""
-    return (f"The robot is at {_cell(question.cell)}{came}. The goal is {_cell(question.goal)}."
+    came = f", arrived from {cell_text(question.parent)}" if question.parent is not None else ""
+    return (f"The robot is at {cell_text(question.cell)}{came}. The goal is {cell_text(question.goal)}."
             f"{_candidates(question)} Which moves are worth taking from here? Reply as {{\"moves\": [...]}} with "
             f"names from N, S, W, E, NW, NE, SW, SE.{_steering(question.steering)}")
 
@@ -110,14 +106,14 @@ def move_options_question(question: MoveQuestion, content_free: bool = False) ->
     letter's probability is read off the model's next-token distribution; invalid moves' letters are
     ignored."""
     letters = ", ".join(f"{letter}: {name}" for name, letter in OPTION_LETTERS.items())
-    return (f"Moves: {letters}. The goal is {_cell(question.goal)}.{_steering(question.steering)}\n"
-            f"Answer with one letter: the best move for the robot at {NO_CELL if content_free else _cell(question.cell)}.")
+    return (f"Moves: {letters}. The goal is {cell_text(question.goal)}.{_steering(question.steering)}\n"
+            f"Answer with one letter: the best move for the robot at {NO_CELL if content_free else cell_text(question.cell)}.")
 
 
 def subgoal_question(question: SubgoalQuestion) -> str:
-    history = ", ".join(_cell(c) for c in question.subgoals) or "none yet"
-    keys = ", ".join(_cell(c) for c in question.key_points[-12:]) or "none yet"
-    return (f"The robot is at {_cell(question.current)}; the goal is {_cell(question.goal)}.\n"
+    history = ", ".join(cell_text(c) for c in question.subgoals) or "none yet"
+    keys = ", ".join(cell_text(c) for c in question.key_points[-12:]) or "none yet"
+    return (f"The robot is at {cell_text(question.current)}; the goal is {cell_text(question.goal)}.\n"
             f"Sub-goals reached so far: {history}.\nExplored so far: {question.explored}.\n"
             f"Key points where the search changed branch: {keys}.{_steering(question.steering)}\n"
             "Pick the next sub-goal: a free cell between here and the goal that the robot can reach, "
@@ -125,22 +121,22 @@ def subgoal_question(question: SubgoalQuestion) -> str:
 
 
 def waypoints_question(question: WaypointQuestion) -> str:
-    return (f"List waypoints (free cells) for a path from {_cell(question.start)} to {_cell(question.goal)} that "
+    return (f"List waypoints (free cells) for a path from {cell_text(question.start)} to {cell_text(question.goal)} that "
             "goes around the obstacles, in order, without the start and goal. Reply as "
             "{\"waypoints\": [{\"row\": R, \"col\": C}, ...]}." + _steering(question.steering))
 
 
 def path_question(question: PathQuestion) -> str:
-    return (f"Write the whole path from {_cell(question.start)} to {_cell(question.goal)}: every cell in order, "
+    return (f"Write the whole path from {cell_text(question.start)} to {cell_text(question.goal)}: every cell in order, "
             "each one move from the one before, starting with the start and ending with the goal, never on an "
             f"obstacle, at most {question.max_cells} cells. Reply as {{\"path\": [{{\"row\": R, \"col\": C}}, ...]}}."
             + _steering(question.steering))
 
 
 def reward_question(question: RewardQuestion) -> str:
-    keys = ", ".join(_cell(c) for c in question.key_points[-12:]) or "none yet"
-    return (f"The robot at {_cell(question.current)} is heading for the sub-goal {_cell(question.subgoal)} on the "
-            f"way to {_cell(question.goal)}.\nExplored so far: {question.explored}.\nKey points where the search "
+    keys = ", ".join(cell_text(c) for c in question.key_points[-12:]) or "none yet"
+    return (f"The robot at {cell_text(question.current)} is heading for the sub-goal {cell_text(question.subgoal)} on the "
+            f"way to {cell_text(question.goal)}.\nExplored so far: {question.explored}.\nKey points where the search "
             f"changed branch: {keys}.\nMark up to 6 rectangles of cells to prefer or to avoid. Reply as "
             "{\"regions\": [{\"top\": R, \"left\": C, \"bottom\": R, \"right\": C, "
             "\"kind\": \"prefer\" or \"avoid\"}, ...]}." + _steering(question.steering))

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from llmastar.grid.core import Cell
+from llmastar.grid.core import Cell, cell_text
 from llmastar.planners.advisor import Advisor, RewardQuestion, StageDone, SubgoalQuestion, usable_subgoal
 from llmastar.planners.base import AdvisedPlanner, Run
 from llmastar.planners.env_value import DEFAULT_ENV_VALUE, EnvironmentValue, ValueSettings
@@ -35,13 +35,9 @@ class History:
         searched = record.open_cells | record.closed_cells
         still_open = record.open_cells - record.closed_cells
         where = f"; its open list ended within {_box(still_open)}" if still_open else ""
-        reached = (f"went from {_cell(record.path[0])} to {_cell(record.path[-1])} in {len(record.path) - 1} moves "
+        reached = (f"went from {cell_text(record.path[0])} to {cell_text(record.path[-1])} in {len(record.path) - 1} moves "
                    f"(cost {record.cost:.1f}) and " if record.path else "")
         self.last_stage = f"the last stage {reached}searched {len(searched)} cells{where}"
-
-
-def _cell(cell: Cell) -> str:
-    return f"({cell[0]}, {cell[1]})"
 
 
 def _box(cells: set[Cell]) -> str:

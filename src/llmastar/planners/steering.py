@@ -13,7 +13,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Literal, Protocol
 
-from llmastar.grid.core import Cell
+from llmastar.grid.core import Cell, cell_text
 from llmastar.llm.schemas import DIRECTION_DELTAS
 from llmastar.planners.advisor import (Advisor, AdvisorUsage, MoveQuestion, PathQuestion, Progress, Question, Region,
                                        RewardQuestion, Steering, SubgoalQuestion, WaypointQuestion, usable_subgoal,
@@ -83,13 +83,9 @@ class Person(Protocol):
         ...
 
 
-def _cell(cell: Cell) -> str:
-    return f"({cell[0]}, {cell[1]})"
-
-
 def _move_names(cell: Cell, cells: Sequence[Cell]) -> str:
     names = {delta: name for name, delta in DIRECTION_DELTAS.items()}
-    return ", ".join(names.get((c[0] - cell[0], c[1] - cell[1]), _cell(c)) for c in cells)
+    return ", ".join(names.get((c[0] - cell[0], c[1] - cell[1]), cell_text(c)) for c in cells)
 
 
 def _because(decision: Decision) -> str:
@@ -123,13 +119,13 @@ class Reviewed:
         decision = self._review("moves", question, chosen or question.valid, bool(chosen))
         here = question.cell
         if decision.action == "decline":
-            self._declined.append(f"the moves {_move_names(here, chosen or question.valid)} from {_cell(here)}"
+            self._declined.append(f"the moves {_move_names(here, chosen or question.valid)} from {cell_text(here)}"
                                   f"{_because(decision)}")
             return list(question.valid)
         if decision.action == "edit":
             edited = [n for n in question.valid if n in decision.cells]
             if edited:
-                self._edits.append(f"at {_cell(here)} the moves {_move_names(here, chosen or question.valid)} -> "
+                self._edits.append(f"at {cell_text(here)} the moves {_move_names(here, chosen or question.valid)} -> "
                                    f"{_move_names(here, edited)}")
                 return edited
         return chosen or None  # None: the planner takes its fallback and counts it
@@ -142,10 +138,10 @@ class Reviewed:
             shown = proposal if usable and proposal is not None else asked.goal
             decision = self._review("subgoal", asked, (shown,), usable)
             if decision.action == "edit" and decision.cell is not None:
-                self._edits.append(f"sub-goal {_cell(shown)} -> {_cell(decision.cell)}")
+                self._edits.append(f"sub-goal {cell_text(shown)} -> {cell_text(decision.cell)}")
                 return decision.cell
             if decision.action == "decline" and attempt < MAX_DECLINES:
-                self._declined.append(f"{_cell(shown)}{_because(decision)}")
+                self._declined.append(f"{cell_text(shown)}{_because(decision)}")
                 continue
             return proposal if usable else None
         return None
@@ -157,11 +153,11 @@ class Reviewed:
                              else None) or [])
             decision = self._review("waypoints", asked, proposed, bool(proposed))
             if decision.action == "edit":
-                self._edits.append(f"waypoints {' '.join(map(_cell, proposed)) or 'none'} -> "
-                                   f"{' '.join(map(_cell, decision.cells)) or 'none'}")
+                self._edits.append(f"waypoints {' '.join(map(cell_text, proposed)) or 'none'} -> "
+                                   f"{' '.join(map(cell_text, decision.cells)) or 'none'}")
                 return list(decision.cells)
             if decision.action == "decline" and attempt < MAX_DECLINES:
-                self._declined.append(f"waypoints {' '.join(map(_cell, proposed)) or 'none'}{_because(decision)}")
+                self._declined.append(f"waypoints {' '.join(map(cell_text, proposed)) or 'none'}{_because(decision)}")
                 continue
             return proposed or None
         return None

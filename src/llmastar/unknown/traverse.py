@@ -15,6 +15,7 @@ import numpy as np
 from llmastar.grid.core import Cell
 from llmastar.planners.base import make_trace
 from llmastar.search.budget import Budget
+from llmastar.search.motion import MotionModel
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result, SearchStats, Status
 from llmastar.unknown.graph import FreeArray
@@ -56,7 +57,7 @@ class Effort:
             self.subgoals.extend(replan.result.extras.get("subgoals", []))
 
 
-def plan_still_good(motion, free: np.ndarray, plan: list[Cell]) -> bool:
+def plan_still_good(motion: MotionModel, free: np.ndarray, plan: list[Cell]) -> bool:
     """Every move of the rest of the plan is still valid on the belief (the corner rule included)."""
     grid = FreeArray(free)
     return all(motion.is_valid_move(grid, a, (b[0] - a[0], b[1] - a[1])) for a, b in zip(plan, plan[1:]))
