@@ -14,13 +14,13 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from markers import write_block  # noqa: E402
-
-from llmastar import metrics  # noqa: E402
-from llmastar.grid.builtin import PAPER_MAPS  # noqa: E402
-from llmastar.planners.env_value import ENV_VALUE_CHOICES  # noqa: E402
-from llmastar.registry import PlannerOptions, build_planner  # noqa: E402
-from llmastar.search.problem import Problem  # noqa: E402
+from llmastar import metrics
+from llmastar.grid.builtin import PAPER_MAPS
+from llmastar.plan_spec import PlanSpec
+from llmastar.planners.env_value import ENV_VALUE_CHOICES
+from llmastar.registry import build_planner
+from llmastar.search.problem import Problem
+from markers import write_block
 
 ADVISOR_NAMES = {"oracle": "oracle (upper bound)", "llm": "embedded SmolLM2-135M"}
 
@@ -33,13 +33,13 @@ def main() -> None:
               "|---|---|" + "---|" * len(PAPER_MAPS) + "---|---|"]
     rows, started = [], time.perf_counter()
     problems = {name: Problem(m.grid(), m.start, m.goal) for name, m in PAPER_MAPS.items()}
-    astar = {name: metrics.search_complexity(build_planner("astar", PlannerOptions()).plan(p))
+    astar = {name: metrics.search_complexity(build_planner(PlanSpec(planner="astar")).plan(p))
              for name, p in problems.items()}
     for advisor in args.advisors.split(","):
         for value in ENV_VALUE_CHOICES:
             cells, ratios, found, seconds = [], [], 0, 0.0
             for name, problem in problems.items():
-                result = build_planner("llm-astar", PlannerOptions(advisor=advisor, env_value=value)).plan(problem)
+                result = build_planner(PlanSpec(planner="llm-astar", advisor=advisor, env_value=value)).plan(problem)
                 complexity = metrics.search_complexity(result)
                 found += result.found
                 seconds += result.stats.wall_s

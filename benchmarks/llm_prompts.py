@@ -13,18 +13,17 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from markers import write_block  # noqa: E402
-
-from llmastar.grid.builtin import PAPER_MAPS  # noqa: E402
-from llmastar.grid.movingai import load_movingai  # noqa: E402
-from llmastar.llm import prompts  # noqa: E402
-from llmastar.evaluation.states import expanded_states  # noqa: E402
-from llmastar.planners.advisor import move_question  # noqa: E402
-from llmastar.llm.embedded import CONTEXT_TOKENS  # noqa: E402
-from llmastar.llm.obstacles import choose_style  # noqa: E402
-from llmastar.llm.schemas import MoveChoice  # noqa: E402
-from llmastar.llm.spec import LlmSettings, build_client  # noqa: E402
-from llmastar.search.problem import Problem  # noqa: E402
+from llmastar.advice.advisor import move_question
+from llmastar.evaluation.states import expanded_states
+from llmastar.grid.builtin import PAPER_MAPS
+from llmastar.grid.movingai import load_movingai
+from llmastar.llm.embedded import CONTEXT_TOKENS
+from llmastar.llm.spec import LlmSettings, build_client
+from llmastar.llm_advice import prompts
+from llmastar.llm_advice.obstacles import choose_style
+from llmastar.llm_advice.schemas import MoveChoice
+from llmastar.search.problem import Problem
+from markers import write_block
 
 STYLES = ("rectangles", "grid", "coarse")
 #: The move question's size is the mean over A*'s first expansions (it lists each valid move's g, h and f).
@@ -55,7 +54,7 @@ def main() -> None:
             before = client.usage.calls
             client.backend._llama.reset()  # type: ignore[attr-defined]  # time a cold prompt, not a cached one
             client.ask([{"role": "system", "content": text}, {"role": "user", "content": question}], MoveChoice)
-            seconds = client.usage.call_seconds[before]
+            seconds = client.ledger.log[before].seconds
             cells.append(f"{tokens} / {seconds:.2f}")
         states = expanded_states(problem)[:QUESTION_STATES]
         count = client.backend.count_tokens  # type: ignore[attr-defined]

@@ -13,15 +13,14 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from markers import write_block  # noqa: E402
-
-from llmastar.grid.load import load_map  # noqa: E402
-from llmastar.llm.client import LlmClient  # noqa: E402
-from llmastar.llm.spec import LlmSettings, build_client  # noqa: E402
-from llmastar.planners.llm_advisor import LlmAdvisor  # noqa: E402
-from llmastar.planners.llm_step import LlmStepAStar  # noqa: E402
-from llmastar.search.planners import classical_planner  # noqa: E402
-from llmastar.search.problem import Problem  # noqa: E402
+from llmastar.grid.load import load_map
+from llmastar.llm.client import LlmClient
+from llmastar.llm.spec import LlmSettings, build_client
+from llmastar.llm_advice.advisor import LlmAdvisor
+from llmastar.planners.llm_step import LlmStepAStar
+from llmastar.search.planners import classical_planner
+from llmastar.search.problem import Problem
+from markers import write_block
 
 MAPS = ("aisle-24", "canyon-24", "double-door-24")
 MODES = ("list", "scores")
@@ -40,7 +39,7 @@ def run(name: str, mode: str) -> str:
 
     result = LlmStepAStar(advisor).plan(problem)
     astar = classical_planner("astar").plan(problem)
-    log = clients[0].usage.log
+    log = clients[0].ledger.log
     first, rest = log[0], log[1:]
 
     def mean(values: list[float]) -> str:

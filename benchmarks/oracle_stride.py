@@ -6,11 +6,10 @@
 
 from __future__ import annotations
 
-from llmastar import metrics
+from llmastar import get_planner, metrics
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.planners import oracle
 from llmastar.planners.hierarchical import HierarchicalLlmAStar
-from llmastar import get_planner
 from llmastar.search.problem import Problem
 
 

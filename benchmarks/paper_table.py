@@ -13,7 +13,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from markers import write_block  # noqa: E402
+from markers import write_block
 
 
 def main() -> None:

@@ -14,14 +14,15 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from markers import write_block  # noqa: E402
-
-from llmastar import metrics  # noqa: E402
-from llmastar.grid.builtin import PAPER_MAPS  # noqa: E402
-from llmastar.rl.planner import PpoPlanner  # noqa: E402
-from llmastar.rl.train import save, train_ppo  # noqa: E402
-from llmastar import get_planner  # noqa: E402
-from llmastar.search.problem import Problem  # noqa: E402
+from llmastar import (
+    get_planner,
+    metrics,
+)
+from llmastar.grid.builtin import PAPER_MAPS
+from llmastar.rl.planner import PpoPlanner
+from llmastar.rl.train import save, train_ppo
+from llmastar.search.problem import Problem
+from markers import write_block
 
 DOCS = Path(__file__).resolve().parents[1] / "docs" / "ppo"
 

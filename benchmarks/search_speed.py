@@ -20,11 +20,11 @@ from pathlib import Path
 
 import numpy as np
 
+from llmastar import get_planner
 from llmastar.grid.core import Grid
 from llmastar.grid.movingai import Scenario, load_movingai, load_scen
 from llmastar.metrics import octile_cost
 from llmastar.search import Problem
-from llmastar import get_planner
 
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_MOVINGAI = ROOT.parent / "shared" / "benchmarks" / "movingai"
@@ -94,7 +94,7 @@ def pathfinding_solver(grid: Grid) -> Solver:
 
     def solve(s: Scenario) -> tuple[Path2, int | None]:
         pf_grid.cleanup()
-        path, runs = finder.find_path(pf_grid.node(s.start[1], s.start[0]), pf_grid.node(s.goal[1], s.goal[0]), pf_grid)
+        path, _ = finder.find_path(pf_grid.node(s.start[1], s.start[0]), pf_grid.node(s.goal[1], s.goal[0]), pf_grid)
         return [(n.y, n.x) for n in path], None
     return solve
 

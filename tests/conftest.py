@@ -28,3 +28,11 @@ def movingai_dir() -> Path:
     if not MOVINGAI_DIR.is_dir():
         pytest.skip(f"{MOVINGAI_DIR} is absent")
     return MOVINGAI_DIR
+
+
+@pytest.fixture(scope="session")
+def embedded_client():
+    """The embedded model (SmolLM2-135M, in-process), loaded once for every test that asks it."""
+    from llmastar.llm.spec import LlmSettings, build_client
+
+    return build_client(LlmSettings())

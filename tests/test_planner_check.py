@@ -9,13 +9,15 @@ from collections.abc import Sequence
 import pytest
 
 from llmastar import get_planner
+from llmastar.advice.advisor import Progress
+from llmastar.advice.steering import Decision, Proposal
 from llmastar.errors import InputError
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.movingai import load_movingai, load_scen
-from llmastar.planners.advisor import Progress
-from llmastar.planners.steering import Decision, Proposal
-from llmastar.registry import REGISTRY
+from llmastar.plan_spec import PlanSpec
+from llmastar.registry import REGISTRY, build_planner
 from llmastar.search.check import ResultCheckError, check_result, result_problems
+from llmastar.search.motion import MotionModel
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result, SearchStats, Status
 from tests.conftest import MOVINGAI_DIR
@@ -63,7 +65,7 @@ def movingai_problems() -> list[tuple[str, Problem]]:
 
 PROBLEMS = paper_problems() + (movingai_problems() if MOVINGAI_DIR.is_dir() else [])
 ADVISED = [name for name, entry in REGISTRY.items() if entry.needs_advisor]
-UNADVISED = [name for name, entry in REGISTRY.items() if not entry.needs_advisor and name != "ppo"]
+UNADVISED = [name for name, entry in REGISTRY.items() if not entry.needs_advisor and not entry.learned]
 ADVISORS = {
     "oracle": dict(advisor="oracle"),
     "hostile": dict(advisor=lambda problem: Scripted(problem, "random", seed=1)),
@@ -119,3 +121,38 @@ def test_the_checker_catches_what_it_promises_to():
     assert "the partial walk is invalid" in result_problems(problem, bad_walk)[0]
     with pytest.raises(ResultCheckError, match="x on aisle-16"):
         check_result(problem, wrong_cost)
+
+
+#: The motion models besides the default: 4-connected, corner cutting, the paper's Manhattan cost.
+MOTIONS = {"4-connected": MotionModel(connectivity=4), "corner-cutting": MotionModel(corner_cutting=True),
+           "manhattan": MotionModel(cost="manhattan")}
+PAPER = paper_problems()
+
+
+@pytest.mark.parametrize("motion", list(MOTIONS))
+@pytest.mark.parametrize("planner", [name for name in REGISTRY if not REGISTRY[name].learned])
+def test_every_planner_passes_the_checker_under_every_motion_model_it_accepts(planner, motion):
+    model, entry = MOTIONS[motion], REGISTRY[planner]
+    spec = PlanSpec(planner=planner, motion=model, **({"advisor": "oracle"} if entry.needs_advisor else {}))
+    if not entry.motions(model):
+        with pytest.raises(InputError, match=f"{planner} plans only with 8-connected moves"):
+            build_planner(spec)
+        return
+    for name, plain in PAPER:
+        problem = spec.problem(plain.grid, plain.start, plain.goal)
+        result = build_planner(spec).plan(problem, trace=True)
+        check_result(problem, result)  # every move legal under this motion model, the cost under its costs
+        if not entry.walker:
+            assert result.found, f"{planner} on {name}"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("motion", list(MOTIONS))
+def test_ppo_walks_only_moves_of_the_motion_model_it_is_given(motion):
+    paper_map = PAPER_MAPS["aisle-16"]
+    spec = PlanSpec(planner="ppo", ppo_episodes=20, motion=MOTIONS[motion])
+    problem = spec.problem(paper_map.grid(), paper_map.start, paper_map.goal)
+    result = build_planner(spec).plan(problem, trace=True)
+    check_result(problem, result)
+    assert all(problem.motion.is_valid_move(problem.grid, a, (b[0] - a[0], b[1] - a[1]))
+               for a, b in zip(result.path, result.path[1:]))

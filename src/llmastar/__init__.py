@@ -2,20 +2,29 @@
 
 from llmastar.errors import LlmastarError, MapFormatError
 from llmastar.grid import Grid, MapSpec, load_map
-from llmastar.registry import PlannerOptions, get_planner
+from llmastar.llm.spec import LlmSettings
+from llmastar.plan_spec import PlanSpec, Sensing
+from llmastar.registry import Attached, build_planner, get_planner
 from llmastar.search import Budget, MotionModel, Problem, Result, Status
+from llmastar.usage import LlmBudget, Usage
 
 __all__ = [
+    "Attached",
     "Budget",
     "Grid",
+    "LlmBudget",
+    "LlmSettings",
     "LlmastarError",
     "MapFormatError",
     "MapSpec",
     "MotionModel",
-    "PlannerOptions",
+    "PlanSpec",
     "Problem",
     "Result",
+    "Sensing",
     "Status",
+    "Usage",
+    "build_planner",
     "get_planner",
     "load_map",
 ]

@@ -1,9 +1,9 @@
-"""Every planner the command line offers, by name, with its capabilities as data: the one registry the
-CLI, the benchmarks, the web page and Python users read.
+"""Every planner by name, with its capabilities as data: the one place that turns a PlanSpec into a
+planner, and the only place that wires planners, advisors and replanners together.
 
     import llmastar
     planner = llmastar.get_planner("llm-astar", advisor="oracle")
-    planner = llmastar.get_planner("llm-astar-step", llm="openai:qwen2.5:7b")
+    planner = llmastar.build_planner(llmastar.PlanSpec(planner="wastar", weight=3))
 """
 
 from __future__ import annotations
@@ -17,58 +17,44 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from llmastar.advisors import advisor_factory, is_llm_advisor, seeded_advice, true_map_advisor
 from llmastar.errors import InputError
 from llmastar.llm.spec import LlmSettings
-from llmastar.planners.env_value import DEFAULT_ENV_VALUE, ENV_VALUE_CHOICES
-from llmastar.planners.hierarchical import DEFAULT_MAX_STAGES
-from llmastar.search.planners import CLASSICAL, PLANNER_HELP, Planner, check_ranking, classical_planner
+from llmastar.plan_spec import PlanSpec, Sensing, changed, flag
+from llmastar.search.jps import JPS_MOTION
+from llmastar.search.motion import MotionModel
+from llmastar.search.planners import CLASSICAL, PLANNER_HELP, Planner, classical_planner
 from llmastar.search.problem import Problem
 
 if TYPE_CHECKING:
-    from llmastar.planners.advisor import Advisor, AdvisorFactory
-    from llmastar.planners.steering import Person
-
-#: Advisor names; any other string must be an LLM spec (embedded, gguf:PATH, openai:MODEL).
-ADVISOR_NAMES = ("llm", "oracle", "person")
+    from llmastar.advice.steering import Person
+    from llmastar.unknown.replanners import Replanner
+    from llmastar.usage import LlmBudget
 
 
 @dataclass(frozen=True)
-class PlannerOptions:
-    """Everything a planner may be built with; each registry entry says which of these it reads."""
+class Attached:
+    """What a plan is built with beyond its spec: live objects that no JSON carries."""
 
-    ranking: str = "textbook"
-    weight: float = 2.0
-    #: "llm" (the model in `llm`), "oracle", "person" (needs `person`), an LLM spec, an Advisor, or a
-    #: callable that makes one per problem.
-    advisor: Any = "llm"
-    llm: LlmSettings = LlmSettings()
-    obstacle_style: str = "auto"
-    history: int = 0
-    max_stages: int = DEFAULT_MAX_STAGES
-    env_value: str = DEFAULT_ENV_VALUE
-    max_steps: int | None = None
-    seed: int = 0
-    model: Path | None = None
-    ppo_episodes: int = 2000
+    #: An Advisor, or a function that makes one per problem; it replaces `spec.advisor`.
+    advisor: Any = None
     #: A person reviewing every proposal (a session engine); the advisor is wrapped with Reviewed.
     person: Person | None = None
-    #: Terrain not seen yet: the robot senses cells within this many cells as it moves and replans.
-    sensing: int | None = None
-    #: "square" (every cell within the radius) or "sight" (within the radius and in line of sight).
-    sensing_model: str = "square"
-    #: What the robot believed before it started (possibly wrong), with --sensing: a map file or its free cells.
-    prior: Path | np.ndarray | None = None
-    #: astar with --sensing: "backward" (from the goal; walks as D* Lite does) or "forward" (textbook A* from
-    #: the robot, stopping at the goal: the search most users would repeat).
-    replan_search: str = "backward"
+    #: The robot's prior belief as free cells; it replaces `spec.sensing.prior`.
+    prior: np.ndarray | None = None
+
+
+def any_motion(motion: MotionModel) -> bool:
+    return True
 
 
 @dataclass(frozen=True)
 class PlannerEntry:
     name: str
     help: str
-    build: Callable[[PlannerOptions], Planner]
-    #: The PlannerOptions fields it reads, so a caller can refuse one it would ignore.
+    build: Callable[[PlanSpec, Attached], Planner]
+    #: The spec's leaves it reads (a prefix covers its leaves: "llm" reads every LLM setting). Every planner
+    #: reads the motion model; `motions` says which it accepts.
     options: frozenset[str] = frozenset()
     needs_advisor: bool = False
     steerable: bool = False
@@ -78,156 +64,181 @@ class PlannerEntry:
     seeded: bool = False
     #: Asks move questions (so `--move-advice` changes how it is advised).
     asks_moves: bool = False
+    #: Learns a policy before it plans (PPO): tables keep it in a group of its own.
+    learned: bool = False
+    motions: Callable[[MotionModel], bool] = any_motion
+    #: With --sensing, how the robot replans (None: the planner itself, from scratch on the belief).
+    replanner: Callable[[PlanSpec, Problem], Replanner] | None = None
+
+    def reads(self, leaf: str) -> bool:
+        """Whether it reads this leaf (or, for a field like 'sensing', any leaf under it)."""
+        if leaf == "motion" or leaf.startswith("motion."):
+            return True
+        return any(leaf == o or leaf.startswith(o + ".") or o.startswith(leaf + ".") for o in self.options)
 
 
-#: `seed` seeds the LLM's sampling and the noisy oracle's draws.
-ADVISOR_OPTIONS = frozenset({"advisor", "llm", "obstacle_style", "history", "person", "seed"})
-#: Every planner but PPO can walk terrain it has not seen.
-SENSING_OPTIONS = frozenset({"sensing", "sensing_model", "prior"})
+ADVISOR_OPTIONS = frozenset({"advisor", "llm", "seed"})
+#: Every planner but PPO can walk terrain it has not seen; only astar chooses how it replans.
+SENSING_OPTIONS = frozenset({"sensing.radius", "sensing.model", "sensing.prior"})
 
 
-def advisor_factory(options: PlannerOptions) -> AdvisorFactory:
-    """The advisor the options name, made per problem, wrapped for the person when there is one."""
-    inner = _inner_factory(options)
-    person = options.person
-    if person is None:
-        if inner is None:
-            raise InputError("the advisor 'person' needs a person in the loop: add --interactive.")
-        return inner
-    from llmastar.planners.steering import Reviewed
-
-    return lambda problem: Reviewed(problem, inner(problem) if inner is not None else None, person)
-
-
-def _inner_factory(options: PlannerOptions) -> AdvisorFactory | None:
-    chosen = options.advisor
-    if not isinstance(chosen, str):
-        if isinstance(chosen, type) or (callable(chosen) and not hasattr(chosen, "moves")):
-            return chosen  # a factory: an Advisor class or a function of the problem
-        if hasattr(chosen, "moves") and hasattr(chosen, "label"):
-            return lambda problem: chosen  # an Advisor the caller made, used for every problem
-        raise InputError("advisor must be 'llm', 'oracle', 'person', an LLM spec, an Advisor or a factory.")
-    if chosen == "person":
-        return None
-    if chosen == "oracle":
-        from llmastar.planners.oracle import OracleAdvisor
-
-        return OracleAdvisor
-    from llmastar.planners.noisy_oracle import NoisyOracleAdvisor, is_noisy_oracle, parse_accuracy
-
-    if is_noisy_oracle(chosen):
-        accuracy = parse_accuracy(chosen)
-        return lambda problem: NoisyOracleAdvisor(problem, accuracy, options.seed)
-    settings = options.llm if chosen == "llm" else dataclasses.replace(options.llm, spec=chosen)
-    if chosen not in ADVISOR_NAMES and not chosen.startswith(("embedded", "gguf:", "openai:")):
-        raise InputError(f"unknown advisor '{chosen}'; use {', '.join(ADVISOR_NAMES)}, noisy-oracle:P or an LLM "
-                         "spec (embedded, gguf:PATH, openai:MODEL).")
-    from llmastar.llm.obstacles import choose_style
-    from llmastar.llm.spec import build_backend, build_client
-    from llmastar.planners.llm_advisor import LlmAdvisor
-
-    build_backend(settings)  # load or reach the model now, so a bad spec fails before any planning
-
-    def make(problem: Problem) -> Advisor:
-        choose_style(problem.grid, options.obstacle_style)
-        return LlmAdvisor(build_client(settings), problem, options.obstacle_style, options.history,
-                          settings.move_advice)
-
-    return make
-
-
-def _llm_step(o: PlannerOptions) -> Planner:
+def _llm_step(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.llm_step import LlmStepAStar
 
-    return LlmStepAStar(advisor_factory(o), ranking=check_ranking(o.ranking))
+    return LlmStepAStar(advisor_factory(spec, attached.advisor, attached.person), ranking=spec.ranking)
 
 
-def _llm_greedy(o: PlannerOptions) -> Planner:
+def _llm_greedy(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.llm_greedy import LlmGreedy
 
-    return LlmGreedy(advisor_factory(o), max_steps=o.max_steps)
+    return LlmGreedy(advisor_factory(spec, attached.advisor, attached.person), max_steps=spec.max_steps)
 
 
-def check_env_value(choice: str) -> str:
-    if choice not in ENV_VALUE_CHOICES:
-        raise InputError(f"--env-value must be one of {', '.join(ENV_VALUE_CHOICES)}, not '{choice}'.")
-    return choice
-
-
-def _hierarchical(o: PlannerOptions) -> Planner:
+def _hierarchical(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.hierarchical import HierarchicalLlmAStar
 
-    if o.max_stages < 1:
-        raise InputError(f"--max-stages must be at least 1, not {o.max_stages}.")
-    return HierarchicalLlmAStar(advisor_factory(o), max_stages=o.max_stages, env_value=check_env_value(o.env_value),
-                                seed=o.seed, ranking=check_ranking(o.ranking))
+    return HierarchicalLlmAStar(
+        advisor_factory(spec, attached.advisor, attached.person),
+        max_stages=spec.max_stages,
+        env_value=spec.env_value,
+        seed=spec.seed,
+        ranking=spec.ranking,
+    )
 
 
-def _waypoints(o: PlannerOptions) -> Planner:
+def _waypoints(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.waypoints import LlmWaypoints
 
-    return LlmWaypoints(advisor_factory(o), ranking=check_ranking(o.ranking))
+    return LlmWaypoints(advisor_factory(spec, attached.advisor, attached.person), ranking=spec.ranking)
 
 
-def _direct(o: PlannerOptions) -> Planner:
+def _direct(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.llm_direct import LlmDirect
 
-    return LlmDirect(advisor_factory(o))
+    return LlmDirect(advisor_factory(spec, attached.advisor, attached.person))
 
 
-def _ppo(o: PlannerOptions) -> Planner:
+def _ppo(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.rl.planner import PpoPlanner
 
-    if o.model is not None and not o.model.is_file():
-        raise InputError(f"the PPO model {o.model} does not exist; train one with `llmastar train-ppo`.")
-    return PpoPlanner(o.model, o.ppo_episodes, o.seed)
+    if spec.model is not None and not spec.model.is_file():
+        raise InputError(f"the PPO model {spec.model} does not exist; train one with `llmastar train-ppo`.")
+    return PpoPlanner(spec.model, spec.ppo_episodes, spec.seed)
 
 
-def _classical(name: str, reads: frozenset[str]) -> PlannerEntry:
-    kernel = reads - {"replan_search"}
-    return PlannerEntry(name, PLANNER_HELP[name],
-                        lambda o: classical_planner(name, **{k: getattr(o, k) for k in kernel}), reads | SENSING_OPTIONS)
-
-
-def _dstar_lite(o: PlannerOptions) -> Planner:
+def _dstar_lite(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.unknown.planner import DStarLitePlanner
 
     return DStarLitePlanner()
 
 
-REGISTRY: dict[str, PlannerEntry] = {entry.name: entry for entry in (
-    _classical("astar", frozenset({"ranking", "replan_search"})),
-    _classical("dijkstra", frozenset()),
-    _classical("wastar", frozenset({"weight"})),
-    _classical("gbfs", frozenset()),
-    _classical("jps", frozenset()),
-    PlannerEntry("dstar-lite", "D* Lite (Koenig and Likhachev 2002): with --sensing it repairs its last search "
-                 "as the robot sees new cells; on a known map it is one backward search", _dstar_lite,
-                 SENSING_OPTIONS),
-    PlannerEntry("llm-astar-step", "the paper's LLM A*: the advisor names the moves worth taking at each "
-                 "expanded cell", _llm_step, ADVISOR_OPTIONS | SENSING_OPTIONS | {"ranking"}, needs_advisor=True, steerable=True,
-                 asks_moves=True),
-    PlannerEntry("llm-greedy", "the paper's LLM Greedy: step to the proposed neighbour nearest the goal, no "
-                 "backtracking", _llm_greedy, ADVISOR_OPTIONS | SENSING_OPTIONS | {"max_steps"}, needs_advisor=True, steerable=True,
-                 walker=True, asks_moves=True),
-    PlannerEntry("llm-astar", "the paper's hierarchical planner: advisor sub-goals, A* stages, jump points, "
-                 "learned value", _hierarchical,
-                 ADVISOR_OPTIONS | SENSING_OPTIONS | {"max_stages", "env_value", "seed", "ranking"},
-                 needs_advisor=True, steerable=True, seeded=True),
-    PlannerEntry("llm-waypoints", "Meng et al.'s LLM-A* (EMNLP 2024): one call for waypoints, A* switching "
-                 "targets", _waypoints, ADVISOR_OPTIONS | SENSING_OPTIONS | {"ranking"}, needs_advisor=True, steerable=True),
-    PlannerEntry("llm-direct", "the pure-LLM baseline (the paper's Fig. 1): the LLM writes the whole path in "
-                 "one reply, checked move by move and not repaired", _direct,
-                 (ADVISOR_OPTIONS | SENSING_OPTIONS) - {"person"},
-                 needs_advisor=True, walker=True),
-    PlannerEntry("ppo", "the paper's PPO baseline: the greedy roll-out of --model MODEL.zip (or trained on the "
-                 "fly)", _ppo, frozenset({"model", "ppo_episodes", "seed"}), walker=True, seeded=True),
-)}
+def _repeated_astar(spec: PlanSpec, problem: Problem) -> Replanner:
+    from llmastar.unknown.replanners import RepeatedAStar
+
+    assert spec.sensing is not None
+    if spec.sensing.replan_search == "forward":
+        return _planner_replanner(spec, problem, Attached())
+    return RepeatedAStar(problem.motion, name="astar")
+
+
+def _dstar_replanner(spec: PlanSpec, problem: Problem) -> Replanner:
+    from llmastar.unknown.replanners import DStarLite
+
+    return DStarLite(problem.motion)
+
+
+def _classical(name: str, reads: frozenset[str], **capabilities: Any) -> PlannerEntry:
+    kernel = reads & {"ranking", "weight"}
+    return PlannerEntry(
+        name,
+        PLANNER_HELP[name],
+        lambda spec, _: classical_planner(name, **{k: getattr(spec, k) for k in kernel}),
+        reads | SENSING_OPTIONS,
+        **capabilities,
+    )
+
+
+REGISTRY: dict[str, PlannerEntry] = {
+    entry.name: entry
+    for entry in (
+        _classical("astar", frozenset({"ranking", "sensing.replan_search"}), replanner=_repeated_astar),
+        _classical("dijkstra", frozenset()),
+        _classical("wastar", frozenset({"weight"})),
+        _classical("gbfs", frozenset()),
+        _classical("jps", frozenset(), motions=lambda motion: motion == JPS_MOTION),
+        PlannerEntry(
+            "dstar-lite",
+            "D* Lite (Koenig and Likhachev 2002): with --sensing it repairs its last search "
+            "as the robot sees new cells; on a known map it is one backward search",
+            _dstar_lite,
+            SENSING_OPTIONS,
+            replanner=_dstar_replanner,
+        ),
+        PlannerEntry(
+            "llm-astar-step",
+            "the paper's LLM A*: the advisor names the moves worth taking at each expanded cell",
+            _llm_step,
+            ADVISOR_OPTIONS | SENSING_OPTIONS | {"ranking"},
+            needs_advisor=True,
+            steerable=True,
+            asks_moves=True,
+        ),
+        PlannerEntry(
+            "llm-greedy",
+            "the paper's LLM Greedy: step to the proposed neighbour nearest the goal, no backtracking",
+            _llm_greedy,
+            ADVISOR_OPTIONS | SENSING_OPTIONS | {"max_steps"},
+            needs_advisor=True,
+            steerable=True,
+            walker=True,
+            asks_moves=True,
+        ),
+        PlannerEntry(
+            "llm-astar",
+            "the paper's hierarchical planner: advisor sub-goals, A* stages, jump points, learned value",
+            _hierarchical,
+            ADVISOR_OPTIONS | SENSING_OPTIONS | {"max_stages", "env_value", "ranking"},
+            needs_advisor=True,
+            steerable=True,
+            seeded=True,
+        ),
+        PlannerEntry(
+            "llm-waypoints",
+            "Meng et al.'s LLM-A* (EMNLP 2024): one call for waypoints, A* switching targets",
+            _waypoints,
+            ADVISOR_OPTIONS | SENSING_OPTIONS | {"ranking"},
+            needs_advisor=True,
+            steerable=True,
+        ),
+        PlannerEntry(
+            "llm-direct",
+            "the pure-LLM baseline (the paper's Fig. 1): the LLM writes the whole path in "
+            "one reply, checked move by move and not repaired",
+            _direct,
+            ADVISOR_OPTIONS | SENSING_OPTIONS,
+            needs_advisor=True,
+            walker=True,
+        ),
+        PlannerEntry(
+            "ppo",
+            "the paper's PPO baseline: the greedy roll-out of --model MODEL.zip (or trained on the fly)",
+            _ppo,
+            frozenset({"model", "ppo_episodes", "seed"}),
+            walker=True,
+            seeded=True,
+            learned=True,
+        ),
+    )
+}
 assert set(CLASSICAL) <= set(REGISTRY)
 
 
 def move_askers() -> list[str]:
     return [e.name for e in REGISTRY.values() if e.asks_moves]
+
+
+def steerable_planners() -> list[str]:
+    return [e.name for e in REGISTRY.values() if e.steerable]
 
 
 def planner_entry(name: str) -> PlannerEntry:
@@ -240,39 +251,164 @@ def planner_entry(name: str) -> PlannerEntry:
     return entry
 
 
-def build_planner(name: str, options: PlannerOptions = PlannerOptions()) -> Planner:
-    entry = planner_entry(name)
-    if options.person is not None and not entry.steerable:
-        steerable = ", ".join(e.name for e in REGISTRY.values() if e.steerable)
-        raise InputError(f"{name} cannot be steered by a person; choose one of {steerable}.")
-    if options.sensing is None:
-        if options.prior is not None or options.sensing_model != "square" or options.replan_search != "backward":
-            raise InputError("--prior, --sensing-model and --replan-search are for a robot that senses as it moves: "
-                             "add --sensing R.")
-        return entry.build(options)
-    if "sensing" not in entry.options:
-        raise InputError(f"{name} cannot plan with --sensing; it needs the whole map before it starts.")
+def users(leaf: str) -> str:
+    return ", ".join(e.name for e in REGISTRY.values() if leaf in e.options or e.reads(leaf)) or "no planner"
+
+
+def check_spec(spec: PlanSpec, attached: Attached = Attached(), steered: bool = False) -> PlannerEntry:
+    """The planner's entry, once the spec asks nothing of it that it would ignore or cannot do; else one
+    sentence saying which option and why. `steered`: a person will review it (as `attached.person` does)."""
+    entry = planner_entry(spec.planner)
+    if (steered or attached.person is not None) and not entry.steerable:
+        raise InputError(
+            f"{entry.name} cannot be steered by a person; choose one of {', '.join(steerable_planners())}."
+        )
+    uses_llm = entry.needs_advisor and attached.advisor is None and is_llm_advisor(spec.advisor)
+    for leaf in changed(spec):
+        if leaf == "sensing.radius" and not entry.reads(leaf):
+            raise InputError(f"{entry.name} cannot plan with --sensing; it needs the whole map before it starts.")
+        if leaf == "seed":
+            if not (entry.seeded or (entry.needs_advisor and attached.advisor is None and seeded_advice(spec.advisor))):
+                raise InputError(
+                    f"--seed has no effect on {entry.name} with this advisor; it seeds the LLM's "
+                    "sampling, the noisy oracle and the seeded planners (llm-astar, ppo)."
+                )
+        elif leaf.startswith("llm."):
+            if not uses_llm:
+                reason = (
+                    f"{entry.name} asks no LLM"
+                    if not entry.reads("llm")
+                    else f"the advisor is '{spec.advisor if attached.advisor is None else 'given'}'"
+                )
+                raise InputError(f"{flag(leaf)} has no effect here: {reason}.")
+            if leaf == "llm.move_advice" and not entry.asks_moves:
+                raise InputError(
+                    f"--move-advice has no effect on {entry.name}; only {' and '.join(move_askers())} "
+                    "ask move questions."
+                )
+        elif not entry.reads(leaf):
+            raise InputError(f"{flag(leaf)} has no effect on {entry.name}; it is for {users(leaf)}.")
+    if not entry.motions(spec.motion):
+        others = ", ".join(e.name for e in REGISTRY.values() if e.motions is any_motion)
+        raise InputError(
+            f"{entry.name} plans only with 8-connected moves, octile costs and no corner cutting "
+            f"(MovingAI's rules); for this motion model use one of {others}."
+        )
+    if attached.advisor is not None and not entry.needs_advisor:
+        raise InputError(f"{entry.name} does not use the option 'advisor'; it consults no advisor.")
+    if spec.sensing is not None and entry.replanner is _repeated_astar and spec.ranking != "textbook":
+        raise InputError("--ranking seed has no effect with --sensing: the robot replans with textbook A*.")
+    return entry
+
+
+def fit_spec(planner: str, **values: Any) -> PlanSpec:
+    """The spec for `planner` with each value set where the planner reads it: a suite's advisor, LLM, seed
+    and PPO budget apply to the rows that use them and leave the others at their defaults."""
+    entry = planner_entry(planner)
+    advisor = values.get("advisor", "llm") if entry.needs_advisor else "llm"
+    uses_llm = entry.needs_advisor and is_llm_advisor(advisor)
+    seeded = entry.seeded or (entry.needs_advisor and seeded_advice(advisor))
+    kept = {
+        name: value
+        for name, value in values.items()
+        if (name == "llm" and uses_llm)
+        or (name == "seed" and seeded)
+        or (name == "advisor" and entry.needs_advisor)
+        or (name not in ("llm", "seed", "advisor") and entry.reads(name))
+    }
+    return PlanSpec(planner=planner, **kept)
+
+
+def build_planner(spec: PlanSpec, attached: Attached = Attached()) -> Planner:
+    """The planner a spec describes, checked first (see check_spec). With sensing, the robot walks and
+    replans: with the entry's own replanner, or with the planner built anew on the belief each time."""
+    entry = check_spec(spec, attached)
+    if spec.sensing is None:
+        return entry.build(spec, attached)
     from llmastar.unknown.planner import SensingPlanner
     from llmastar.unknown.sensing import SensingModel
 
-    return SensingPlanner(name, options, SensingModel(options.sensing, options.sensing_model))  # type: ignore[arg-type]
+    plain = spec.replace(sensing=None)
+    replanner = entry.replanner
+    if replanner is None:
+        entry.build(plain, dataclasses.replace(attached, prior=None))  # refuse a bad option before the robot moves
+
+        def replanner(spec: PlanSpec, truth: Problem) -> Replanner:
+            return _planner_replanner(spec, truth, attached)
+
+    prior = attached.prior if attached.prior is not None else spec.sensing.prior
+    chosen = replanner
+    return SensingPlanner(
+        entry.name, lambda truth: chosen(spec, truth), SensingModel(spec.sensing.radius, spec.sensing.model), prior
+    )
 
 
-_OPTION_NAMES = frozenset(f.name for f in dataclasses.fields(PlannerOptions))
+def _planner_replanner(spec: PlanSpec, truth: Problem, attached: Attached) -> Replanner:
+    """The planner, built anew for each replan with what the walk's LLM budget has left; an oracle advisor
+    answers from the true map."""
+    from llmastar.unknown.replanners import PlannerReplanner
+
+    plain = spec.replace(sensing=None)
+    entry = planner_entry(spec.planner)
+    advisor = attached.advisor if attached.advisor is not None else true_map_advisor(spec, truth)
+    inner = dataclasses.replace(attached, advisor=advisor, prior=None)
+
+    def build(remaining: LlmBudget) -> Planner:
+        return entry.build(plain.replace(llm=dataclasses.replace(plain.llm, budget=remaining)), inner)
+
+    return PlannerReplanner(build, truth.motion, entry.name, spec.llm.budget)
+
+
+#: get_planner's keywords beyond the spec's own fields: live objects and the sensing leaves by name.
+_EXTRA_OPTIONS = ("person", "sensing_model", "prior", "replan_search")
+_SPEC_FIELDS = tuple(f.name for f in dataclasses.fields(PlanSpec) if f.name != "planner")
 
 
 def get_planner(name: str, **options: Any) -> Planner:
-    """Build any registered planner by name. Options are PlannerOptions fields; `llm` may be a spec string.
-    An option the planner does not read is refused, so nothing is silently ignored."""
+    """Build any registered planner by name. Options are the PlanSpec's fields (`llm` may be a spec string,
+    `sensing` a radius, `advisor` an Advisor or a factory), `person`, and the sensing leaves `sensing_model`,
+    `prior` (a path or free cells) and `replan_search`. An option the planner does not read is refused."""
     entry = planner_entry(name)
-    unknown = sorted(set(options) - _OPTION_NAMES)
+    allowed = (*_SPEC_FIELDS, *_EXTRA_OPTIONS)
+    unknown = sorted(set(options) - set(allowed))
     if unknown:
-        raise InputError(f"get_planner takes no option '{unknown[0]}'; the options are "
-                         f"{', '.join(sorted(_OPTION_NAMES))}.")
-    unused = sorted(set(options) - entry.options)
-    if unused:
-        raise InputError(f"{name} does not use the option '{unused[0]}'"
-                         + (f"; it reads {', '.join(sorted(entry.options))}." if entry.options else "."))
+        raise InputError(f"get_planner takes no option '{unknown[0]}'; the options are {', '.join(sorted(allowed))}.")
+    for option in options:
+        leaf = {
+            "sensing": "sensing.radius",
+            "sensing_model": "sensing.model",
+            "prior": "sensing.prior",
+            "replan_search": "sensing.replan_search",
+            "person": "advisor",
+        }.get(option, option)
+        if leaf == "advisor" and option == "person" and not entry.steerable:
+            raise InputError(f"{name} does not use the option 'person'; it cannot be steered by a person.")
+        if not entry.reads(leaf):
+            raise InputError(
+                f"{name} does not use the option '{option}'"
+                + (f"; it reads {', '.join(sorted(entry.options))}." if entry.options else ".")
+            )
+    advisor = options.pop("advisor", "llm")
+    attached = Attached(advisor=None if isinstance(advisor, str) else advisor, person=options.pop("person", None))
     if isinstance(options.get("llm"), str):
         options["llm"] = LlmSettings(spec=options["llm"])
-    return build_planner(name, PlannerOptions(**options))
+    sensing = {k: options.pop(k) for k in ("sensing_model", "prior", "replan_search") if k in options}
+    prior = sensing.get("prior")
+    if isinstance(prior, np.ndarray):
+        attached = dataclasses.replace(attached, prior=prior)
+        del sensing["prior"]
+    elif isinstance(prior, Path):
+        sensing["prior"] = str(prior)
+    radius = options.pop("sensing", None)
+    if isinstance(radius, Sensing):
+        options["sensing"] = radius
+    elif radius is not None:
+        options["sensing"] = Sensing(
+            radius, **{("model" if k == "sensing_model" else k): v for k, v in sensing.items()}
+        )
+    elif sensing:
+        raise InputError(
+            "--prior, --sensing-model and --replan-search are for a robot that senses as it moves: add --sensing R."
+        )
+    spec = PlanSpec(planner=name, advisor=advisor if isinstance(advisor, str) else "llm", **options)
+    return build_planner(spec, attached)

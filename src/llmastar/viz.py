@@ -8,19 +8,20 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
+from typing import cast
 
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.colors import LinearSegmentedColormap  # noqa: E402
-from matplotlib.artist import Artist  # noqa: E402
-from matplotlib.lines import Line2D  # noqa: E402
-from matplotlib.patches import Patch  # noqa: E402
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.artist import Artist
+from matplotlib.colors import LinearSegmentedColormap
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
 
-from llmastar.grid.core import Cell, Grid  # noqa: E402
-from llmastar.search.result import Result, Trace  # noqa: E402
+from llmastar.grid.core import Cell, Grid
+from llmastar.search.result import Result, Trace
 
 FREE = (1.0, 1.0, 1.0)
 OBSTACLE = (0.0, 0.0, 0.0)
@@ -32,7 +33,7 @@ PATH_CMAP = LinearSegmentedColormap.from_list("start_to_goal", [(0.1, 0.3, 1.0),
 
 
 def _base_image(grid: Grid, result: Result | None) -> np.ndarray:
-    image = np.empty(grid.shape + (3,))
+    image = np.empty((*grid.shape, 3))
     image[:] = FREE
     image[~grid.free] = OBSTACLE
     if result is not None and result.trace is not None:
@@ -41,15 +42,21 @@ def _base_image(grid: Grid, result: Result | None) -> np.ndarray:
     return image
 
 
-def draw(grid: Grid, start: Cell, goal: Cell, result: Result | None = None, title: str | None = None,
-         ax: plt.Axes | None = None) -> plt.Figure:
+def draw(
+    grid: Grid,
+    start: Cell,
+    goal: Cell,
+    result: Result | None = None,
+    title: str | None = None,
+    ax: plt.Axes | None = None,
+) -> plt.Figure:
     """Draw one map with its search and path; returns the figure (new unless `ax` is given)."""
     if ax is None:
         side = 6.0
         aspect = grid.height / grid.width
         fig, ax = plt.subplots(figsize=(side, max(side * aspect, 2.0)), dpi=150)
     else:
-        fig = ax.figure
+        fig = cast(plt.Figure, ax.figure)
     image = _base_image(grid, result)
     path: Sequence[Cell] = result.path if result is not None else ()
     for k, (i, j) in enumerate(path):
@@ -76,12 +83,17 @@ def draw(grid: Grid, start: Cell, goal: Cell, result: Result | None = None, titl
     ax.set_ylabel("row i")
     if title:
         ax.set_title(title, fontsize=9)
-    handles: list[Artist] = [Patch(color=START, label="start"), Patch(color=GOAL, label="goal"),
-               Patch(facecolor=FREE, edgecolor="0.6", label="free"), Patch(color=OBSTACLE, label="obstacle")]
+    handles: list[Artist] = [
+        Patch(color=START, label="start"),
+        Patch(color=GOAL, label="goal"),
+        Patch(facecolor=FREE, edgecolor="0.6", label="free"),
+        Patch(color=OBSTACLE, label="obstacle"),
+    ]
     if jump_points:
-        handles += [Line2D([], [], color=CLOSED, marker="x", linestyle="", label="jump point (expanded)"),
-                    Line2D([], [], color=OPEN, marker="o", markeredgecolor=CLOSED, linestyle="",
-                           label="jump point (open)")]
+        handles += [
+            Line2D([], [], color=CLOSED, marker="x", linestyle="", label="jump point (expanded)"),
+            Line2D([], [], color=OPEN, marker="o", markeredgecolor=CLOSED, linestyle="", label="jump point (open)"),
+        ]
     elif result is not None and result.trace is not None:
         handles += [Patch(color=CLOSED, label="searched (closed)"), Patch(color=OPEN, label="searched (open)")]
     if path:
@@ -97,8 +109,9 @@ def _mark_jump_points(ax: plt.Axes, trace: Trace, grid: Grid) -> None:
     closed = np.argwhere(trace.closed_mask)
     opened = np.argwhere(trace.open_mask)
     ax.scatter(closed[:, 1], closed[:, 0], s=size, marker="x", color=CLOSED, linewidths=0.8, zorder=3)
-    ax.scatter(opened[:, 1], opened[:, 0], s=size, marker="o", facecolor=OPEN, edgecolor=CLOSED, linewidths=0.5,
-               zorder=3)
+    ax.scatter(
+        opened[:, 1], opened[:, 0], s=size, marker="o", facecolor=OPEN, edgecolor=CLOSED, linewidths=0.5, zorder=3
+    )
 
 
 def figure_title(label: str, map_name: str, result: Result, start: Cell, goal: Cell) -> str:
@@ -108,8 +121,10 @@ def figure_title(label: str, map_name: str, result: Result, start: Cell, goal: C
 
     advisor = f" [{result.extras['advisor']}]" if result.extras.get("advisor") else ""
     unit = f" {result.extras['search_unit']}" if result.extras.get("search_unit") else ""
-    return (f"{label}{advisor} on {map_name}: {metrics.path_length(result.path)} cells, "
-            f"MDT {metrics.mdt(result.path, start, goal)}, search complexity {metrics.search_complexity(result)}{unit}")
+    return (
+        f"{label}{advisor} on {map_name}: {metrics.path_length(result.path)} cells, "
+        f"MDT {metrics.mdt(result.path, start, goal)}, search complexity {metrics.search_complexity(result)}{unit}"
+    )
 
 
 def save_figure(fig: plt.Figure, path: Path) -> None:

@@ -68,16 +68,17 @@ def test_bench_advice_writes_the_curve_the_table_and_a_figure_per_planner_and_re
 
 
 def test_the_noisy_oracle_at_p1_gives_the_oracle_rows_numbers(tmp_path):
-    from llmastar.bench.suites.advice import advice_jobs
     from llmastar.bench.executor import run_jobs
     from llmastar.bench.jobs import Job
+    from llmastar.bench.suites.advice import advice_jobs
+    from llmastar.plan_spec import PlanSpec
 
     rows = run_jobs(advice_jobs(["double-door-24"], ["llm-astar-step"], [1.0], 1), tmp_path / "r.csv", progress=False)
-    oracle = run_jobs([Job(suite="t", map="double-door-24", row="o", planner="llm-astar-step", advisor="oracle")],
-                      tmp_path / "o.csv", progress=False)[0]
-    mine = [r for r in rows if r["planner"] == "llm-astar-step"][0]
+    spec = PlanSpec(planner="llm-astar-step", advisor="oracle")
+    oracle = run_jobs([Job(suite="t", map="double-door-24", row="o", spec=spec)], tmp_path / "o.csv", progress=False)[0]
+    mine = next(r for r in rows if r["planner"] == "llm-astar-step")
     assert mine["search_complexity"] == oracle["search_complexity"]
-    astar = [r for r in rows if r["planner"] == "astar"][0]
+    astar = next(r for r in rows if r["planner"] == "astar")
     assert curve(rows)["llm-astar-step"][0].search_ratio == pytest.approx(
         int(oracle["search_complexity"]) / int(astar["search_complexity"]))
 

@@ -11,10 +11,13 @@ import sys
 import time
 from pathlib import Path
 
-from llmastar.bench.jobs import Job
 from llmastar.bench.executor import read_rows, run_jobs
+from llmastar.bench.jobs import Job
 from llmastar.bench.suites.generated import meng_jobs, scale_jobs
 from llmastar.bench.tables import size_table
+from llmastar.llm.spec import LlmSettings
+from llmastar.plan_spec import PlanSpec
+from tests.llm.fault_server import FaultServer, Scripted, completion
 
 ROOT = Path(__file__).resolve().parents[2]
 TIMING = ("wall_s", "llm_seconds")
@@ -25,33 +28,43 @@ def comparable(rows: list[dict]) -> dict[str, dict]:
 
 
 def test_a_killed_run_resumes_without_losing_or_duplicating_jobs(tmp_path):
+    """Killed while its second job waits on an LLM server that does not answer (so exactly one job is done,
+    whatever the machine's speed), the run keeps that row; once the server answers, a rerun adds the rest
+    and skips what was done, past a torn last line."""
     out = tmp_path / "scale"
-    command = [sys.executable, "-m", "llmastar.cli", "bench", "scale", "--planners", "astar,llm-astar-step",
-               "--advisor", "oracle", "--factors", "6,8,10", "--workers", "1", "--no-progress", "--out", str(out)]
-    process = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                               start_new_session=True)
     results = out / "results.csv"
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline and len(read_rows(results)) < 3:
-        time.sleep(0.05)
-    os.killpg(process.pid, signal.SIGKILL)
-    process.wait()
-    kept = read_rows(results)
-    assert 3 <= len(kept) < 18, "the run should be killed part-way"
-    with results.open("a") as handle:
-        handle.write("deadbeef,scale,scale:aisle")  # a torn line, as a kill mid-write leaves
+    planners = "astar,llm-greedy"
+    with FaultServer() as server:
+        server.answer(Scripted(body=completion('{"moves": ["N"]}'), delay_s=600))  # hangs: the job stays in flight
+        command = [sys.executable, "-m", "llmastar.cli", "bench", "scale", "--planners", planners, "--factors", "1",
+                   "--llm", "openai:fault", "--llm-base-url", server.url, "--workers", "1", "--no-progress",
+                   "--out", str(out)]
+        process = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                   start_new_session=True)
+        deadline = time.monotonic() + 120
+        while not (server.requests and read_rows(results)):
+            assert time.monotonic() < deadline and process.poll() is None, "the run neither wrote a row nor asked"
+            time.sleep(0.05)
+        os.killpg(process.pid, signal.SIGKILL)
+        process.wait()
+        kept = read_rows(results)
+        assert [r["planner"] for r in kept] == ["astar"]  # the first job done, the second in flight
+        with results.open("a") as handle:
+            handle.write("deadbeef,scale,scale:aisle")  # a torn line, as a kill mid-write leaves
 
-    finished = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=300)
+        server.answer(Scripted(body=completion('{"moves": ["N"]}')))
+        finished = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert finished.returncode == 0, finished.stderr
     rows = read_rows(results)
-    expected = {job.key() for job in scale_jobs(["astar", "llm-astar-step"], [6, 8, 10], {}, "oracle")}
-    assert [r["key"] for r in rows[:len(kept)]] == [r["key"] for r in kept]
-    assert len(rows) == len({r["key"] for r in rows}) == 18
+    llm = LlmSettings(spec="openai:fault", base_url=server.url)
+    expected = {job.key() for job in scale_jobs(planners.split(","), [1], llm, "llm")}
+    assert rows[0]["key"] == kept[0]["key"]
+    assert len(rows) == len({r["key"] for r in rows}) == 6
     assert {r["key"] for r in rows} == expected
 
 
 def test_the_ray_executor_gives_the_same_results_as_local_processes(tmp_path):
-    jobs = meng_jobs(seed=1, maps=1, planners=["astar", "gbfs", "llm-astar"], llm={}, advisor="oracle")
+    jobs = meng_jobs(seed=1, maps=1, planners=["astar", "gbfs", "llm-astar"], llm=LlmSettings(), advisor="oracle")
     local = run_jobs(jobs, tmp_path / "local.csv", executor="local", workers=2, progress=False)
     on_ray = run_jobs(jobs, tmp_path / "ray.csv", executor="ray", progress=False)
     assert len(local) == len(jobs) == 30
@@ -59,7 +72,7 @@ def test_the_ray_executor_gives_the_same_results_as_local_processes(tmp_path):
 
 
 def test_a_rerun_with_everything_done_runs_nothing(tmp_path):
-    jobs = [Job(suite="t", map="aisle-16", row="A*", planner="astar")]
+    jobs = [Job(suite="t", map="aisle-16", row="A*", spec=PlanSpec(planner="astar"))]
     first = run_jobs(jobs, tmp_path / "r.csv", progress=False)
     again = run_jobs(jobs, tmp_path / "r.csv", progress=False, on_row=lambda row: (_ for _ in ()).throw(AssertionError))
     assert first == again
@@ -97,7 +110,7 @@ def test_a_results_file_with_other_columns_is_refused_not_mixed(tmp_path):
     path = tmp_path / "old.csv"
     path.write_text("row,planner,map\nA*,astar,aisle-16\n")
     with pytest.raises(InputError, match="not a results file of this version"):
-        run_jobs([Job(suite="t", map="aisle-16", row="A*", planner="astar")], path, progress=False)
+        run_jobs([Job(suite="t", map="aisle-16", row="A*", spec=PlanSpec(planner="astar"))], path, progress=False)
     assert path.read_text() == "row,planner,map\nA*,astar,aisle-16\n"
 
 

@@ -17,6 +17,9 @@ from llmastar.search.problem import Problem
 from llmastar.search.validate import path_violation
 from tests.hitl.serve_process import Served, serving
 
+#: The page's plan options (the spec's leaves, as JSON): the oracle advises.
+ORACLE = json.dumps({"advisor": "oracle"})
+
 TOKEN = "a-token-the-tests-chose-0123456789"
 
 
@@ -70,7 +73,7 @@ def test_a_foreign_host_or_origin_is_refused(served):
     with served.client(host="evil.example") as client:
         assert client.get("/api/maps").status_code == 403
     with served.client(origin="http://evil.example") as client:
-        reply = client.post("/api/sessions", data={"map_name": "aisle-16", "advisor": "oracle"})
+        reply = client.post("/api/sessions", data={"map_name": "aisle-16", "spec": ORACLE})
         assert reply.status_code == 403 and "other web sites" in sentence(reply)
     with served.client(origin=served.base) as client:
         assert client.get("/api/maps").status_code == 200
@@ -80,7 +83,7 @@ def test_a_foreign_host_or_origin_is_refused(served):
                                   str(Path(__file__).resolve())])
 def test_the_page_can_name_no_server_path(served, name):
     with served.client() as client:
-        reply = client.post("/api/sessions", data={"map_name": name, "advisor": "oracle", "start": "0,0",
+        reply = client.post("/api/sessions", data={"map_name": name, "spec": ORACLE, "start": "0,0",
                                                    "goal": "0,1"})
         assert reply.status_code == 400
         message = sentence(reply)
@@ -91,7 +94,7 @@ def test_the_map_folder_is_offered_by_name_and_links_out_of_it_are_not(served):
     with served.client() as client:
         names = [m["name"] for m in client.get("/api/maps").json()]
         assert "corridor.txt" in names and "link.txt" not in names and len(names) == 10
-        reply = client.post("/api/sessions", data={"map_name": "corridor.txt", "advisor": "oracle", "mode": "auto",
+        reply = client.post("/api/sessions", data={"map_name": "corridor.txt", "spec": ORACLE, "mode": "auto",
                                                    "start": "0,0", "goal": "2,5"})
         assert reply.status_code == 200 and reply.json()["rows"][1] == ".####."
 
@@ -106,20 +109,24 @@ def test_the_page_can_choose_only_the_llms_the_server_started_with(served, llm):
 
 def test_an_oversized_upload_and_a_malformed_field_are_sentences(served):
     with served.client() as client:
-        big = client.post("/api/sessions", data={"advisor": "oracle"},
+        big = client.post("/api/sessions", data={"spec": ORACLE},
                           files={"file": ("big.txt", b"." * 20_000, "text/plain")})
         assert big.status_code == 400 and "larger than" in sentence(big)
-        malformed = client.post("/api/sessions", data={"map_name": "aisle-16", "max_stages": "many"})
-        assert malformed.status_code == 422 and "max_stages" in sentence(malformed)
+        malformed = client.post("/api/sessions", data={"map_name": "aisle-16", "spec": "{many"})
+        assert malformed.status_code == 400 and "the plan options must be a JSON object" in sentence(malformed)
+        wrong = client.post("/api/sessions", data={"map_name": "aisle-16", "spec": '{"max_stages": "many"}'})
+        assert wrong.status_code == 400 and sentence(wrong).startswith("--max-stages: input should be a valid integer")
         assert client.get("/api/sessions/nope").status_code == 404
 
 
 def test_a_session_with_the_token_runs_to_the_end_over_the_event_stream(served):
     with served.client() as client:
-        sid = client.post("/api/sessions", data={"map_name": "double-door-16", "advisor": "oracle"}).json()["id"]
+        sid = client.post("/api/sessions", data={"map_name": "double-door-16", "spec": ORACLE}).json()["id"]
         finished = None
+        deadline = time.monotonic() + 120
         with client.stream("GET", f"/api/sessions/{sid}/events") as stream:
             for line in stream.iter_lines():
+                assert time.monotonic() < deadline, "the session did not finish over its event stream in time"
                 if not line.startswith("data:"):
                     continue
                 payload = json.loads(line[5:])
@@ -134,9 +141,9 @@ def test_a_session_with_the_token_runs_to_the_end_over_the_event_stream(served):
 def drive(served: Served, map_name: str) -> dict:
     """One whole session over HTTP in approve-each mode, accepting every proposal by polling."""
     with served.client() as client:
-        sid = client.post("/api/sessions", data={"map_name": map_name, "advisor": "oracle",
-                                                 "planner": "llm-astar-step" if "16" in map_name else "llm-astar",
-                                                 "env_value": "off"}).json()["id"]
+        sid = client.post("/api/sessions", data={"map_name": map_name, "spec": ORACLE,
+                                                 "planner": "llm-astar-step" if "16" in map_name else "llm-astar"}
+                          ).json()["id"]
         deadline = time.monotonic() + 120
         while time.monotonic() < deadline:
             state = client.get(f"/api/sessions/{sid}").json()
@@ -160,25 +167,27 @@ def test_sixteen_sessions_driven_at_once_all_finish_with_valid_paths(served):
 
 
 def test_finished_sessions_are_dropped_and_idle_ones_stopped():
-    with serving("--token", TOKEN, "--keep", "2", "--idle-stop-minutes", "0.01", "--max-sessions", "1") as server:
-        with server.client() as client:
-            waiting = client.post("/api/sessions", data={"map_name": "aisle-16", "advisor": "oracle"}).json()["id"]
-            full = client.post("/api/sessions", data={"map_name": "aisle-16", "advisor": "oracle"})
-            assert full.status_code == 429 and "the most this server runs at once" in sentence(full)
-            deadline = time.monotonic() + 30  # nobody polls `waiting`: the reaper stops it
-            while client.get("/api/status").json()["running"] and time.monotonic() < deadline:
-                time.sleep(0.5)
-            assert client.get(f"/api/sessions/{waiting}").json()["finished"]["status"] == "stopped"
-            ids = []
-            for _ in range(4):
-                ids.append(client.post("/api/sessions", data={"map_name": "aisle-16", "advisor": "oracle",
-                                                              "mode": "auto"}).json()["id"])
-                while not client.get(f"/api/sessions/{ids[-1]}").json()["done"]:
-                    time.sleep(0.05)
-            status = client.get("/api/status").json()
-            assert status["kept"] <= 2 and status["running"] == 0
-            assert client.get(f"/api/sessions/{ids[0]}").status_code == 404
-            assert client.get(f"/api/sessions/{ids[-1]}").status_code == 200
+    with serving("--token", TOKEN, "--keep", "2", "--idle-stop-minutes", "0.01", "--max-sessions", "1") as server, \
+            server.client() as client:
+        waiting = client.post("/api/sessions", data={"map_name": "aisle-16", "spec": ORACLE}).json()["id"]
+        full = client.post("/api/sessions", data={"map_name": "aisle-16", "spec": ORACLE})
+        assert full.status_code == 429 and "the most this server runs at once" in sentence(full)
+        deadline = time.monotonic() + 30  # nobody polls `waiting`: the reaper stops it
+        while client.get("/api/status").json()["running"] and time.monotonic() < deadline:
+            time.sleep(0.5)
+        assert client.get(f"/api/sessions/{waiting}").json()["finished"]["status"] == "stopped"
+        ids = []
+        for _ in range(4):
+            ids.append(client.post("/api/sessions", data={"map_name": "aisle-16", "spec": ORACLE,
+                                                          "mode": "auto"}).json()["id"])
+            deadline = time.monotonic() + 60
+            while not client.get(f"/api/sessions/{ids[-1]}").json()["done"]:
+                assert time.monotonic() < deadline, "an auto session on aisle-16 did not finish in a minute"
+                time.sleep(0.05)
+        status = client.get("/api/status").json()
+        assert status["kept"] <= 2 and status["running"] == 0
+        assert client.get(f"/api/sessions/{ids[0]}").status_code == 404
+        assert client.get(f"/api/sessions/{ids[-1]}").status_code == 200
 
 
 def test_binding_beyond_this_machine_says_what_that_exposes():

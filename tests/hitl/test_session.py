@@ -9,10 +9,11 @@ from collections.abc import Callable
 
 import pytest
 
+from llmastar.advice.steering import Decision
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.hitl.replay import outcome, replay
-from llmastar.hitl.session import Session, SessionSettings
-from llmastar.planners.steering import Decision
+from llmastar.hitl.session import Session
+from llmastar.plan_spec import PlanSpec
 from llmastar.report import result_record
 from llmastar.search.check import check_result
 from llmastar.search.problem import Problem
@@ -25,7 +26,7 @@ def session(name: str = "double-door-24", advisor: str = "oracle", mode: str = "
             planner: str = "llm-astar", start: bool = True) -> Session:
     paper_map = PAPER_MAPS[name]
     problem = Problem(paper_map.grid(), paper_map.start, paper_map.goal)
-    made = Session(problem, name, SessionSettings(planner=planner, advisor=advisor, mode=mode, env_value="off"))
+    made = Session(problem, name, PlanSpec(planner=planner, advisor=advisor, env_value="off"), mode=mode)
     return made.start() if start else made
 
 

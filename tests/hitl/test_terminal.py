@@ -8,8 +8,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from llmastar.advice.steering import Decision
 from llmastar.hitl.terminal import parse_line
-from llmastar.planners.steering import Decision
 
 ROOT = Path(__file__).resolve().parents[2]
 

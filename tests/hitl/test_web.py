@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import time
 
 import pytest
@@ -22,9 +23,10 @@ def client():
         yield test_client
 
 
-def start(client, **fields) -> dict:
-    reply = client.post("/api/sessions", data={"map_name": "double-door-16", "advisor": "oracle",
-                                               "env_value": "off", **fields})
+def start(client, options: dict | None = None, **fields) -> dict:
+    """A session from the page's form: its fields, and the plan options as the spec's leaves in JSON."""
+    chosen = {"advisor": "oracle", **(options or {})}
+    reply = client.post("/api/sessions", data={"map_name": "double-door-16", "spec": json.dumps(chosen), **fields})
     assert reply.status_code == 200, reply.text
     return reply.json()
 
@@ -80,45 +82,74 @@ def test_concurrent_sessions_are_isolated(client):
 
 def test_a_text_map_can_be_uploaded(client):
     text = "......\n.####.\n......\n"
-    reply = client.post("/api/sessions", data={"start": "0,0", "goal": "2,5", "advisor": "oracle", "mode": "auto"},
+    reply = client.post("/api/sessions", data={"start": "0,0", "goal": "2,5", "spec": '{"advisor": "oracle"}',
+                                               "mode": "auto"},
                         files={"file": ("../../etc/evil.txt", text.encode(), "text/plain")})
     assert reply.status_code == 200, reply.text
     assert reply.json()["rows"] == ["......", ".####.", "......"] and reply.json()["map"] == "evil.txt"
 
 
-@pytest.mark.parametrize("files,data,message", [
-    ({"file": ("map.exe", b"MZ", "application/octet-stream")}, {}, "a map file must end in"),
-    ({"file": ("big.txt", b"." * (MAX_UPLOAD_BYTES + 10), "text/plain")}, {}, "larger than 4 MiB"),
-    ({"file": ("bad.txt", b"..x\n...\n", "text/plain")}, {"start": "0,0", "goal": "1,1"}, "bad.txt"),
-    ({"file": ("m.yaml", b"image: /etc/passwd\n", "text/yaml")}, {}, "uploaded together"),
-    ({}, {"map_name": "double-door-16", "start": "0,0"}, "cannot plan: start blocked."),
-    ({}, {"map_name": "double-door-16", "mode": "yolo"}, "mode must be one of"),
-    ({}, {"map_name": "nowhere"}, "nowhere"),
-    ({}, {}, "pick a map or upload"),
-    ({}, {"map_name": "double-door-16", "history": "forever"}, "history must be 'reset' or 'window:N'"),
-    ({}, {"map_name": "double-door-16", "history": "window:4"}, "the LLM history has no effect"),
-    ({}, {"map_name": "double-door-16", "env_value": "maybe"}, "env_value must be one of off, bonus, cost"),
-    ({}, {"map_name": "double-door-16", "sensing": "far"}, "the sensing radius must be a whole number"),
+ORACLE = {"advisor": "oracle"}
+
+
+@pytest.mark.parametrize("files,data,options,message", [
+    ({"file": ("map.exe", b"MZ", "application/octet-stream")}, {}, ORACLE, "a map file must end in"),
+    ({"file": ("big.txt", b"." * (MAX_UPLOAD_BYTES + 10), "text/plain")}, {}, ORACLE, "larger than 4 MiB"),
+    ({"file": ("bad.txt", b"..x\n...\n", "text/plain")}, {"start": "0,0", "goal": "1,1"}, ORACLE, "bad.txt"),
+    ({"file": ("m.yaml", b"image: /etc/passwd\n", "text/yaml")}, {}, ORACLE, "uploaded together"),
+    ({}, {"map_name": "double-door-16", "start": "0,0"}, ORACLE, "cannot plan: start blocked."),
+    ({}, {"map_name": "double-door-16", "mode": "yolo"}, ORACLE, "mode must be one of"),
+    ({}, {"map_name": "nowhere"}, ORACLE, "nowhere"),
+    ({}, {}, ORACLE, "pick a map or upload"),
+    ({}, {"map_name": "double-door-16"}, {"llm.history": "forever"}, "--llm-history must be 'reset' or 'window:N'"),
+    ({}, {"map_name": "double-door-16"}, {**ORACLE, "llm.history": "window:4"},
+     "--llm-history has no effect here: the advisor is 'oracle'."),
+    ({}, {"map_name": "double-door-16"}, {"env_value": "maybe"}, "--env-value: input should be 'off', 'bonus'"),
+    ({}, {"map_name": "double-door-16"}, {"sensing.radius": "far"}, "--sensing: input should be a valid integer"),
+    ({}, {"map_name": "double-door-16"}, {"motion.connectivity": 6}, "--connectivity: input should be 4 or 8"),
+    ({}, {"map_name": "double-door-16"}, {"sensing.prior": "/etc/passwd"}, "the page cannot set 'sensing.prior'"),
+    ({}, {"map_name": "double-door-16"}, {"llm.base_url": "http://evil"}, "the page cannot set 'llm.base_url'"),
+    ({}, {"map_name": "double-door-16"}, {"advisor": "openai:gpt"}, "advisor must be one of"),
 ])
-def test_bad_requests_get_a_sentence_and_the_server_keeps_serving(client, files, data, message):
-    reply = client.post("/api/sessions", data={"advisor": "oracle", **data}, files=files or None)
-    assert reply.status_code == 400 and message in reply.json()["error"]
+def test_bad_requests_get_a_sentence_and_the_server_keeps_serving(client, files, data, options, message):
+    reply = client.post("/api/sessions", data={"spec": json.dumps(options), **data}, files=files or None)
+    assert reply.status_code == 400 and message in reply.json()["error"], reply.json()
     assert client.get("/api/maps").status_code == 200
 
 
 def test_the_llm_history_chosen_on_the_page_reaches_the_session(client):
-    sid = start(client, advisor="llm", history="window:4")["id"]
-    assert client.get(f"/api/sessions/{sid}/transcript").json()["settings"]["history"] == 4
+    sid = start(client, {"advisor": "llm", "llm.history": "window:4"})["id"]
+    assert client.get(f"/api/sessions/{sid}/transcript").json()["spec"]["llm"]["history"] == "window:4"
     client.post(f"/api/sessions/{sid}/decision", json={"action": "stop"})
 
 
+def test_the_motion_model_chosen_on_the_page_is_the_plan_s(client):
+    session = start(client, {"motion.connectivity": 4, "motion.cost": "manhattan"}, mode="auto")
+    assert session["spec"]["motion"] == {"connectivity": 4, "corner_cutting": False, "cost": "manhattan"}
+    state = wait_pending(client, session["id"])
+    while not state["done"]:
+        state = wait_pending(client, session["id"])
+    path = state["finished"]["path"]
+    assert all(abs(a[0] - b[0]) + abs(a[1] - b[1]) == 1 for a, b in zip(path, path[1:]))  # no diagonal move
+
+
+def test_the_form_is_the_plan_spec_s_options(client):
+    schema = client.get("/api/spec-schema").json()
+    fields = schema["fields"]
+    assert {"motion.connectivity", "motion.corner_cutting", "motion.cost", "ranking", "max_stages", "env_value",
+            "sensing.radius", "llm.history", "advisor"} <= set(fields)
+    assert "sensing.prior" not in fields and "llm.base_url" not in fields and "model" not in fields
+    assert fields["motion.connectivity"]["choices"] == [4, 8] and fields["motion.connectivity"]["default"] == 8
+    assert schema["planners"][0]["name"] == "llm-astar-step" and schema["llms"] == ["embedded"]
+
+
 def test_a_session_can_walk_unseen_terrain(client):
-    sid = start(client, planner="llm-astar", sensing="2", mode="auto")["id"]
+    sid = start(client, {"sensing.radius": 2}, planner="llm-astar", mode="auto")["id"]
     state = wait_pending(client, sid)
     while not state["done"]:
         state = wait_pending(client, sid)
     finished = client.get(f"/api/sessions/{sid}/transcript").json()
-    assert finished["settings"]["sensing"] == 2 and finished["result"]["found"]
+    assert finished["spec"]["sensing"]["radius"] == 2 and finished["result"]["found"]
     assert finished["result"]["sensing"] == {"radius": 2, "model": "square"} and "replans" in finished["result"]
 
 

@@ -6,9 +6,16 @@ from __future__ import annotations
 import random
 from collections.abc import Sequence
 
+from llmastar.advice.advisor import (
+    MoveQuestion,
+    PathQuestion,
+    QuietAdvisor,
+    Region,
+    RewardQuestion,
+    SubgoalQuestion,
+    WaypointQuestion,
+)
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import (MoveQuestion, PathQuestion, QuietAdvisor, Region, RewardQuestion, SubgoalQuestion,
-                                       WaypointQuestion)
 from llmastar.search.problem import Problem
 
 

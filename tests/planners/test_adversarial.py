@@ -8,13 +8,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
+from llmastar import get_planner
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.core import Grid
 from llmastar.planners.hierarchical import HierarchicalLlmAStar
 from llmastar.planners.llm_greedy import LlmGreedy
 from llmastar.planners.llm_step import LlmStepAStar
 from llmastar.planners.waypoints import LlmWaypoints
-from llmastar import get_planner
 from llmastar.search.problem import Problem
 from llmastar.search.result import Status
 from llmastar.search.validate import path_violation

@@ -9,7 +9,8 @@ import pytest
 
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.llm.spec import LlmSettings
-from llmastar.registry import PlannerOptions, build_planner
+from llmastar.plan_spec import PlanSpec
+from llmastar.registry import build_planner
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result, Status
 from llmastar.search.validate import path_violation
@@ -27,14 +28,15 @@ def problem(name: str) -> Problem:
     return Problem(PAPER_MAPS[name].grid(), PAPER_MAPS[name].start, PAPER_MAPS[name].goal)
 
 
-def options(record, replay: bool = False) -> PlannerOptions:
-    return PlannerOptions(llm=LlmSettings(cache=record, replay=replay), max_stages=4)
+def spec(planner: str, record, replay: bool = False) -> PlanSpec:
+    return PlanSpec(planner=planner, llm=LlmSettings(cache=record, replay=replay),
+                    **({"max_stages": 4} if planner == "llm-astar" else {}))
 
 
 @pytest.fixture(scope="module")
 def live(tmp_path_factory):
     record = tmp_path_factory.mktemp("llm") / "embedded.jsonl"
-    results = {(m, p): build_planner(p, options(record)).plan(problem(m)) for m, p in RUNS}
+    results = {(m, p): build_planner(spec(p, record)).plan(problem(m)) for m, p in RUNS}
     return record, results
 
 
@@ -70,5 +72,5 @@ def comparable(result: Result) -> tuple:
 def test_a_replayed_run_gives_the_same_results_bit_for_bit(live):
     record, results = live
     for (m, p), result in results.items():
-        replayed = build_planner(p, options(record, replay=True)).plan(problem(m))
+        replayed = build_planner(spec(p, record, replay=True)).plan(problem(m))
         assert comparable(replayed) == comparable(result), (m, p)

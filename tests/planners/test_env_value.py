@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
+from llmastar.advice.advisor import Region
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.core import Grid
-from llmastar.planners.advisor import Region
 from llmastar.planners.env_value import EnvironmentValue, ValueSettings, td_update, value_to_cost
 from llmastar.planners.hierarchical import HierarchicalLlmAStar
 from llmastar.planners.hooked_search import all_valid, hooked_astar

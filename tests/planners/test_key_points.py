@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 
 from llmastar import get_planner
+from llmastar.advice.advisor import RewardQuestion, SubgoalQuestion
 from llmastar.grid.core import Grid
-from llmastar.llm import prompts
-from llmastar.planners.advisor import RewardQuestion, SubgoalQuestion
+from llmastar.llm_advice import prompts
 from llmastar.planners.hooked_search import all_valid, hooked_astar
 from llmastar.search.problem import Problem
 

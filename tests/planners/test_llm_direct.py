@@ -12,7 +12,7 @@ from llmastar.planners.llm_direct import check_written_path
 from llmastar.search.check import check_result
 from llmastar.search.problem import Problem
 from llmastar.search.result import Status
-from tests.test_cli_contract import llmastar, one_sentence
+from tests.cli.test_cli_contract import llmastar, one_sentence
 
 # Row 1 is a wall with gaps at (1, 1) and (1, 3); rows 0 and 2 are open.
 FREE = np.array([[c == "." for c in row] for row in ["....", "#.#.", "...."]])

@@ -7,13 +7,13 @@ import json
 import pytest
 
 from llmastar import get_planner
+from llmastar.advice.advisor import MoveQuestion
 from llmastar.grid.builtin import PAPER_MAPS
-from llmastar.planners.advisor import MoveQuestion
 from llmastar.planners.noisy_oracle import NoisyOracleAdvisor
 from llmastar.registry import REGISTRY
 from llmastar.search import Problem
 from llmastar.search.check import check_result
-from tests.test_cli import run
+from tests.cli.test_cli import run
 
 ADVISED = [name for name, entry in REGISTRY.items() if entry.needs_advisor]
 

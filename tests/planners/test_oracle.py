@@ -6,12 +6,11 @@ from __future__ import annotations
 
 import pytest
 
-from llmastar import metrics
+from llmastar import get_planner, metrics
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.planners.hierarchical import HierarchicalLlmAStar
 from llmastar.planners.llm_step import LlmStepAStar
 from llmastar.planners.oracle import ORACLE_LABEL, OracleAdvisor
-from llmastar import get_planner
 from llmastar.search.problem import Problem
 
 #: map: (textbook A*, llm-astar-step, llm-astar without the value, llm-astar with the value as a bonus)

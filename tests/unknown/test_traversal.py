@@ -18,7 +18,7 @@ from llmastar.search.problem import Problem
 from llmastar.search.result import Status
 from llmastar.search.validate import path_violation
 from llmastar.unknown.sensing import Belief, SensingModel
-from tests.test_cli_contract import llmastar, one_sentence
+from tests.cli.test_cli_contract import llmastar, one_sentence
 
 # A wall down column 7 that the robot cannot see from the start; its only gap is the bottom row, so the
 # first plan (straight along row 3, believed free) must fail when the wall comes into view.

@@ -26,8 +26,9 @@ def read_rows(path: Path) -> list[Row]:
     with path.open(newline="") as handle:
         reader = csv.DictReader(handle)
         if reader.fieldnames is not None and list(reader.fieldnames) != list(COLUMNS):
-            raise InputError(f"{path} is not a results file of this version (other columns); "
-                             "choose another --out or delete it.")
+            raise InputError(
+                f"{path} is not a results file of this version (other columns); choose another --out or delete it."
+            )
         rows = list(reader)
     if rows and (rows[-1].get("extras") is None or None in rows[-1].values()):
         rows.pop()
@@ -71,9 +72,16 @@ def default_workers(jobs: list[Job]) -> int:
     return max(1, min(os.cpu_count() or 1, 8))
 
 
-def run_jobs(jobs: Iterable[Job], results: Path, executor: str = "local", workers: int | None = None,
-             address: str | None = None, figure_dir: Path | None = None, progress: bool = True,
-             on_row: Callable[[Row], None] | None = None) -> list[Row]:
+def run_jobs(
+    jobs: Iterable[Job],
+    results: Path,
+    executor: str = "local",
+    workers: int | None = None,
+    address: str | None = None,
+    figure_dir: Path | None = None,
+    progress: bool = True,
+    on_row: Callable[[Row], None] | None = None,
+) -> list[Row]:
     """Run every job not yet in `results`; returns all rows of the file afterwards."""
     file = ResultsFile(results)
     todo = list({job.key(): job for job in jobs if job.key() not in file.done}.values())

@@ -19,8 +19,9 @@ MapTable = Callable[[Sequence[Row], str], str]
 class MapsAsTheyFinish:
     """Counts the jobs left per map and prints that map's table when the count reaches zero."""
 
-    def __init__(self, jobs: Sequence[Job], done_keys: set[str], table: MapTable,
-                 echo: Callable[[str], None] = tqdm.write) -> None:
+    def __init__(
+        self, jobs: Sequence[Job], done_keys: set[str], table: MapTable, echo: Callable[[str], None] = tqdm.write
+    ) -> None:
         self._table, self._echo = table, echo
         self._left = Counter(job.map for job in jobs if job.key() not in done_keys)
         self._rows: dict[str, list[Row]] = {}

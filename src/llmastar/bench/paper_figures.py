@@ -11,8 +11,17 @@ from pathlib import Path
 from llmastar.bench.tables import is_found, number
 
 #: The rows drawn, in the paper's order, where the suite ran them.
-PANEL_ROWS = ("A* (textbook)", "A* (authors' ranking)", "llm-astar-step", "llm-astar", "llm-greedy", "PPO",
-              "llm-direct (Fig. 1)", "llm-astar-step [oracle bound]", "llm-astar [oracle bound]")
+PANEL_ROWS = (
+    "A* (textbook)",
+    "A* (authors' ranking)",
+    "llm-astar-step",
+    "llm-astar",
+    "llm-greedy",
+    "PPO",
+    "llm-direct (Fig. 1)",
+    "llm-astar-step [oracle bound]",
+    "llm-astar [oracle bound]",
+)
 SIZES = (16, 24, 32)
 
 
@@ -26,10 +35,10 @@ def _figure_file(folder: Path, map_name: str, label: str) -> Path | None:
 
 def panels(rows: Sequence[dict], figures: Path) -> list[Path]:
     """One Fig. 2-style image per map size: a row of panels per map, a column per planner row."""
-    from llmastar.viz import save_figure  # first: it selects matplotlib's Agg backend
-
     import matplotlib.image as mpimg
     import matplotlib.pyplot as plt
+
+    from llmastar.viz import save_figure  # first: it selects matplotlib's Agg backend
 
     labels = [label for label in PANEL_ROWS if any(r["row"] == label for r in rows)]
     written = []
@@ -38,8 +47,9 @@ def panels(rows: Sequence[dict], figures: Path) -> list[Path]:
         cells = {(m, label): _figure_file(figures, m, label) for m in maps for label in labels}
         if not maps or not labels or not any(cells.values()):
             continue
-        figure, axes = plt.subplots(len(maps), len(labels), figsize=(3.2 * len(labels), 2.8 * len(maps)), dpi=100,
-                                    squeeze=False)
+        figure, axes = plt.subplots(
+            len(maps), len(labels), figsize=(3.2 * len(labels), 2.8 * len(maps)), dpi=100, squeeze=False
+        )
         for i, name in enumerate(maps):
             for j, label in enumerate(labels):
                 ax = axes[i][j]
@@ -65,9 +75,9 @@ def _mean(rows: Sequence[dict], key: str, found_only: bool) -> float | None:
 
 def ablation_bars(rows: Sequence[dict], figures: Path) -> Path | None:
     """Fig. 4: search complexity and path length of each row on each of the nine maps, as grouped bars."""
-    from llmastar.viz import save_figure  # first: it selects matplotlib's Agg backend
-
     import matplotlib.pyplot as plt
+
+    from llmastar.viz import save_figure  # first: it selects matplotlib's Agg backend
 
     labels = [label for label in PANEL_ROWS if any(r["row"] == label for r in rows)]
     maps = [m for size in SIZES for m in sorted({r["map"] for r in rows if r["map"].endswith(f"-{size}")})]
@@ -80,10 +90,16 @@ def ablation_bars(rows: Sequence[dict], figures: Path) -> Path | None:
         xs = [i + k * width for i in range(len(maps))]
         for ax, key, found_only in ((top, "search_complexity", False), (bottom, "path_length", True)):
             heights = [_mean(members[m], key, found_only) for m in maps]
-            ax.bar([x for x, h in zip(xs, heights) if h is not None], [h for h in heights if h is not None],
-                   width=width, label=label)
-    for ax, title in ((top, "search complexity (cells; jump points for jps, cells accessed for walkers)"),
-                      (bottom, "path length (cells, start and goal included; runs that found the goal)")):
+            ax.bar(
+                [x for x, h in zip(xs, heights) if h is not None],
+                [h for h in heights if h is not None],
+                width=width,
+                label=label,
+            )
+    for ax, title in (
+        (top, "search complexity (cells; jump points for jps, cells accessed for walkers)"),
+        (bottom, "path length (cells, start and goal included; runs that found the goal)"),
+    ):
         ax.set_xticks([i + 0.4 - width / 2 for i in range(len(maps))], maps, fontsize=8)
         ax.set_title(title, fontsize=9)
     top.legend(fontsize=7, ncol=4)

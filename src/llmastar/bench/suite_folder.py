@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import importlib.metadata
 import json
 import os
@@ -11,9 +12,9 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from llmastar.bench.executor import read_rows, run_jobs
 from llmastar.bench.jobs import Job
 from llmastar.bench.live import MapsAsTheyFinish, MapTable
-from llmastar.bench.executor import read_rows, run_jobs
 from llmastar.errors import InputError
 
 
@@ -27,10 +28,20 @@ def versions() -> dict[str, str]:
     return found
 
 
-def run_suite(name: str, jobs: list[Job], out: Path, table: Callable[[list[dict]], str], settings: dict[str, Any],
-              executor: str = "local", address: str | None = None, workers: int | None = None,
-              figures: bool = False, progress: bool = True, map_table: MapTable | None = None,
-              after: Callable[[list[dict], Path], list[Path]] | None = None) -> tuple[str, list[Path]]:
+def run_suite(
+    name: str,
+    jobs: list[Job],
+    out: Path,
+    table: Callable[[list[dict]], str],
+    settings: dict[str, Any],
+    executor: str = "local",
+    address: str | None = None,
+    workers: int | None = None,
+    figures: bool = False,
+    progress: bool = True,
+    map_table: MapTable | None = None,
+    after: Callable[[list[dict], Path], list[Path]] | None = None,
+) -> tuple[str, list[Path]]:
     """Run (or resume) the suite; returns the Markdown table and the files written, the table first. With `map_table`,
     each map's rows are printed as soon as that map's last job finishes; `after` writes what a suite
     makes of its rows besides the table (plots, a curve file) into the folder."""
@@ -43,16 +54,41 @@ def run_suite(name: str, jobs: list[Job], out: Path, table: Callable[[list[dict]
     on_row = None
     if map_table is not None:
         on_row = MapsAsTheyFinish(jobs, {row["key"] for row in read_rows(results)}, map_table)
-    rows = run_jobs(jobs, results, executor=executor, address=address, workers=workers,
-                    figure_dir=out / "figures" if figures else None, progress=progress, on_row=on_row)
+    rows = run_jobs(
+        jobs,
+        results,
+        executor=executor,
+        address=address,
+        workers=workers,
+        figure_dir=out / "figures" if figures else None,
+        progress=progress,
+        on_row=on_row,
+    )
     wanted = {job.key() for job in jobs}
     rows = [row for row in rows if row["key"] in wanted]
     text = table(rows)
     extra = after(rows, out) if after is not None else []
     (out / "table.md").write_text(f"# {name} suite\n\n{text}\n")
-    summary = {"suite": name, "machine": platform.platform(), "processor": platform.processor(),
-               "cpus": os.cpu_count(), "python": platform.python_version(), "versions": versions(),
-               "jobs": len(jobs), "rows_in_file": len(rows), "seconds_this_run": round(time.perf_counter() - started, 1),
-               "seeds": sorted({job.seed for job in jobs}), "executor": executor, **settings}
-    (out / "summary.json").write_text(json.dumps(summary, indent=1, default=str))
+    summary = {
+        "suite": name,
+        "machine": platform.platform(),
+        "processor": platform.processor(),
+        "cpus": os.cpu_count(),
+        "python": platform.python_version(),
+        "versions": versions(),
+        "jobs": len(jobs),
+        "rows_in_file": len(rows),
+        "seconds_this_run": round(time.perf_counter() - started, 1),
+        "seeds": sorted({job.seed for job in jobs}),
+        "executor": executor,
+        **settings,
+    }
+    (out / "summary.json").write_text(json.dumps(summary, indent=1, default=_jsonable))
     return text, [out / "table.md", out / "results.csv", out / "summary.json", *extra]
+
+
+def _jsonable(value: object) -> object:
+    """Settings (dataclasses) as their fields; anything else (a Path) as text."""
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return dataclasses.asdict(value)
+    return str(value)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 import statistics
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -55,13 +55,30 @@ def group(rows: Sequence[Row]) -> dict[tuple[str, str], list[Row]]:
     return groups
 
 
-METRICS = (("path_length", "path length", True), ("mdt", "MDT", True), ("search_complexity", "search complexity", False))
-LLM_METRICS = (("llm_calls", "LLM calls", False), ("prompt_tokens", "prompt tokens", False),
-               ("completion_tokens", "completion tokens", False), ("llm_seconds", "LLM s", False))
+METRICS = (
+    ("path_length", "path length", True),
+    ("mdt", "MDT", True),
+    ("search_complexity", "search complexity", False),
+)
+LLM_METRICS = (
+    ("llm_calls", "LLM calls", False),
+    ("prompt_tokens", "prompt tokens", False),
+    ("completion_tokens", "completion tokens", False),
+    ("llm_seconds", "LLM s", False),
+)
 
 
-PLANNER_ORDER = ("astar", "dijkstra", "wastar", "gbfs", "llm-astar-step", "llm-astar", "llm-greedy", "llm-waypoints",
-                 "ppo")
+PLANNER_ORDER = (
+    "astar",
+    "dijkstra",
+    "wastar",
+    "gbfs",
+    "llm-astar-step",
+    "llm-astar",
+    "llm-greedy",
+    "llm-waypoints",
+    "ppo",
+)
 
 
 def _rank(label: str) -> tuple[int, str]:
@@ -69,23 +86,33 @@ def _rank(label: str) -> tuple[int, str]:
     return (PLANNER_ORDER.index(label) if label in PLANNER_ORDER else len(PLANNER_ORDER), label)
 
 
-def size_table(rows: Sequence[Row], maps: Sequence[str], labels: Sequence[str] | None = None,
-               paper: dict[str, dict[str, tuple[float, ...]]] | None = None) -> str:
+def size_table(
+    rows: Sequence[Row],
+    maps: Sequence[str],
+    labels: Sequence[str] | None = None,
+    paper: Mapping[str, Mapping[str, tuple[float, ...]]] | None = None,
+) -> str:
     """One line per row label; each metric column lists the maps' values as 'a / b / c'. 'found' counts
     runs that reached the goal over all the maps; LLM columns show '-' for rows that made no LLM call."""
     groups = group(rows)
     labels = labels or sorted(dict.fromkeys(r["row"] for r in rows), key=_rank)
     columns = [*METRICS, *LLM_METRICS]
-    lines = ["| planner | found | " + " | ".join(title for _, title, _ in columns) + " |",
-             "|---|---|" + "---|" * len(columns)]
+    lines = [
+        "| planner | found | " + " | ".join(title for _, title, _ in columns) + " |",
+        "|---|---|" + "---|" * len(columns),
+    ]
     for label in labels:
         if not any((label, m) in groups for m in maps):
             continue
         members = [r for m in maps for r in groups.get((label, m), [])]
         found = f"{sum(is_found(r) for r in members)}/{len(members)}"
         uses_llm = any(number(r.get("llm_calls")) for r in members)
-        cells = [" / ".join(metric(groups.get((label, m), []), key, only).text() for m in maps)
-                 if uses_llm or (key, title, only) in METRICS else "-" for key, title, only in columns]
+        cells = [
+            " / ".join(metric(groups.get((label, m), []), key, only).text() for m in maps)
+            if uses_llm or (key, title, only) in METRICS
+            else "-"
+            for key, title, only in columns
+        ]
         lines.append(f"| {label} | {found} | " + " | ".join(cells) + " |")
     for column, values in (paper or {}).items():
         cells = [" / ".join(f"{v:g}" for v in values[key]) if key in values else "" for key, _, _ in columns]
@@ -97,5 +124,8 @@ def jump_point_note(rows: list[dict]) -> list[str]:
     """jps counts jump points, not cells: said under any table that has it, never left to be misread."""
     if not any(r["planner"] == "jps" for r in rows):
         return []
-    return ["", "jps's search complexity counts jump points (open + closed), not cells; the cells it passes over "
-                "while jumping are in each row's extras as `cells_scanned`."]
+    return [
+        "",
+        "jps's search complexity counts jump points (open + closed), not cells; the cells it passes over "
+        "while jumping are in each row's extras as `cells_scanned`.",
+    ]

@@ -12,16 +12,19 @@ try:  # Typer 0.20+ carries its own copy of click; older ones use the click pack
 except ImportError:  # pragma: no cover
     from click import exceptions as click_errors  # type: ignore[no-redef]
 
-from llmastar.cli.errors import EXIT_BAD_INPUT
-
 from llmastar.cli import commands
 from llmastar.cli.bench import bench_app
+from llmastar.cli.errors import EXIT_BAD_INPUT
 from llmastar.cli.llm import llm_app
 from llmastar.cli.plan import plan_command
 from llmastar.cli.serve import serve_command
 
-app = typer.Typer(help="LLM-advised A* path planning on occupancy grids.", no_args_is_help=True,
-                  add_completion=False, pretty_exceptions_enable=False)
+app = typer.Typer(
+    help="LLM-advised A* path planning on occupancy grids.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
 app.command("maps")(commands.maps_command)
 app.command("plan")(plan_command)
 app.command("serve")(serve_command)
@@ -39,11 +42,13 @@ def main() -> None:
         typer.echo(error.ctx.get_help() if error.ctx is not None else "llmastar --help lists the commands.")
         sys.exit(0)
     except click_errors.NoSuchOption as error:
-        typer.echo(f"error: {_command(error)} has no option {error.option_name}; "
-                   f"`{_command(error)} --help` lists them.", err=True)
+        typer.echo(
+            f"error: {_command(error)} has no option {error.option_name}; `{_command(error)} --help` lists them.",
+            err=True,
+        )
         sys.exit(EXIT_BAD_INPUT)
     except click_errors.UsageError as error:
-        message = error.format_message().rstrip('.')
+        message = error.format_message().rstrip(".")
         typer.echo(f"error: {message[:1].lower()}{message[1:]}; `{_command(error)} --help` says more.", err=True)
         sys.exit(EXIT_BAD_INPUT)
     except typer.Abort:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Annotated, Optional
+from typing import Annotated, Any, Optional
 
 import typer
 
@@ -19,12 +19,19 @@ from llmastar.search.result import Status
 
 def maps_command(as_json: Annotated[bool, typer.Option("--json", help="One JSON list on stdout.")] = False) -> None:
     """List the built-in maps with their size, start and goal (row, column)."""
-    rows = []
+    rows: list[dict[str, Any]] = []
     for name, paper_map in PAPER_MAPS.items():
         grid = paper_map.grid()
-        rows.append({"name": name, "height": grid.height, "width": grid.width,
-                     "start": list(paper_map.start), "goal": list(paper_map.goal),
-                     "free_cells": grid.free_count()})
+        rows.append(
+            {
+                "name": name,
+                "height": grid.height,
+                "width": grid.width,
+                "start": list(paper_map.start),
+                "goal": list(paper_map.goal),
+                "free_cells": grid.free_count(),
+            }
+        )
     if as_json:
         typer.echo(json.dumps(rows))
         return
@@ -55,12 +62,18 @@ def replay_command(
     again = outcome(result_record(session.result, session.problem, session.map_name)) or {}
     recorded = outcome(data.get("result")) or {}
     if again != recorded:
-        differences = [f"{key} {_short(again.get(key))} where the transcript has {_short(recorded.get(key))}"
-                       for key in sorted(set(again) | set(recorded)) if again.get(key) != recorded.get(key)]
-        fail("the replay arrived at a different result than the transcript records: " + "; ".join(differences[:4])
-             + ".")
-    typer.echo(f"replayed {len(data.get('decisions', []))} decisions: the same result ({again['status']}, "
-               f"path length {again['path_length']}, search complexity {again['search_complexity']}).")
+        differences = [
+            f"{key} {_short(again.get(key))} where the transcript has {_short(recorded.get(key))}"
+            for key in sorted(set(again) | set(recorded))
+            if again.get(key) != recorded.get(key)
+        ]
+        fail(
+            "the replay arrived at a different result than the transcript records: " + "; ".join(differences[:4]) + "."
+        )
+    typer.echo(
+        f"replayed {len(data.get('decisions', []))} decisions: the same result ({again['status']}, "
+        f"path length {again['path_length']}, search complexity {again['search_complexity']})."
+    )
 
 
 def _short(value: object) -> str:
@@ -70,8 +83,12 @@ def _short(value: object) -> str:
 
 def train_ppo_command(
     map_spec: Annotated[str, typer.Option("--map", help="A built-in map name or a map file.")],
-    out: Annotated[Path, typer.Option(help="Where to save the model (.zip); the log (.json) and the "
-                                           "convergence plots (.png) go beside it.")],
+    out: Annotated[
+        Path,
+        typer.Option(
+            help="Where to save the model (.zip); the log (.json) and the convergence plots (.png) go beside it."
+        ),
+    ],
     start: Annotated[Optional[str], typer.Option(help="Start cell 'I,J'; built-in maps have one.")] = None,
     goal: Annotated[Optional[str], typer.Option(help="Goal cell 'I,J'; built-in maps have one.")] = None,
     episodes: Annotated[int, typer.Option(min=1, help="Training episodes (at most 200 steps each).")] = 2000,
@@ -96,8 +113,8 @@ def train_ppo_command(
         model, log = train_ppo(problem, spec.grid.name, episodes, seed, progress=progress)
         written = save(model, log, out)
     reached = sum(log.successes[-50:])
-    typer.echo(f"trained {log.episodes} episodes in {log.seconds:.1f} s; {reached} of the last "
-               f"{min(50, log.episodes)} reached the goal; {log.distinct_cells_visited} distinct cells visited.")
+    typer.echo(
+        f"trained {log.episodes} episodes in {log.seconds:.1f} s; {reached} of the last "
+        f"{min(50, log.episodes)} reached the goal; {log.distinct_cells_visited} distinct cells visited."
+    )
     typer.echo("wrote " + ", ".join(str(p) for p in written))
-
-

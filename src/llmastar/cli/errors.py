@@ -63,8 +63,10 @@ STATUS_SENTENCES: dict[Status, Callable[[Problem], str]] = {
     Status.STALLED: lambda p: "the walk looped or ran out of steps before reaching the goal.",
     Status.STOPPED: lambda p: "the run was stopped before reaching the goal.",
     Status.LLM_FAILED: lambda p: "the LLM failed before a path was found.",
-    Status.INVALID_PATH: lambda p: "the path the LLM wrote is not a valid path to the goal; it is reported as "
-                                   "written (its valid start is the path), not repaired.",
+    Status.INVALID_PATH: lambda p: (
+        "the path the LLM wrote is not a valid path to the goal; it is reported as "
+        "written (its valid start is the path), not repaired."
+    ),
 }
 
 
@@ -75,8 +77,11 @@ def status_sentence(status: Status, problem: Problem, extras: dict) -> str:
     if status is Status.INVALID_PATH and extras.get("written_cells") == 0:
         return "the LLM wrote no usable path (no reply followed the schema); nothing is repaired."
     if status is Status.INVALID_PATH and "invalid_moves" in extras:
-        ending = "" if extras.get("reaches_goal") else ("" if not extras["invalid_moves"] else " and") + \
-            " does not end at the goal"
+        ending = (
+            ""
+            if extras.get("reaches_goal")
+            else ("" if not extras["invalid_moves"] else " and") + " does not end at the goal"
+        )
         moves = f" has {extras['invalid_moves']} invalid moves" if extras["invalid_moves"] else ""
         return f"the path the LLM wrote{moves}{ending}; it is reported as written, not repaired."
     return STATUS_SENTENCES[status](problem)

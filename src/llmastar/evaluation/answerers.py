@@ -5,9 +5,16 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from llmastar.advice.advisor import (
+    MoveQuestion,
+    PathQuestion,
+    QuietAdvisor,
+    Region,
+    RewardQuestion,
+    SubgoalQuestion,
+    WaypointQuestion,
+)
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import (MoveQuestion, PathQuestion, QuietAdvisor, Region, RewardQuestion,
-                                       SubgoalQuestion, WaypointQuestion)
 from llmastar.search.problem import Problem
 
 OCTILE_LABEL = "octile-greedy (the move that most reduces the octile distance; no map knowledge)"

@@ -5,8 +5,8 @@ Each kind is placed by one score, the one that decides what its planner does: mo
 move set against the optimal moves (keeping bad moves widens the search, dropping good ones costs
 detours), sub-goals by the share that are valid and on an optimal path (not by the cost-to-go removed:
 the goal itself removes all of it and is plain A*), waypoints by the detour they force (negated, so
-higher is better; no waypoints at all is no detour, and plain A*). The noisy oracle's scores are made monotone in P (a running maximum) before the
-model's score is looked up, so sampling noise cannot give two answers.
+higher is better; no waypoints at all is no detour, and plain A*). The noisy oracle's scores are made
+monotone in P (a running maximum) before the model's score is looked up, so sampling noise cannot give two answers.
 """
 
 from __future__ import annotations
@@ -16,7 +16,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 #: kind of question: (the score that places it, its sign: +1 higher is better), and the planners asking it.
-PLACING = {"moves": ("move_f1", 1.0), "subgoals": ("subgoal_on_optimal_path", 1.0), "waypoints": ("waypoint_detour", -1.0)}
+PLACING = {
+    "moves": ("move_f1", 1.0),
+    "subgoals": ("subgoal_on_optimal_path", 1.0),
+    "waypoints": ("waypoint_detour", -1.0),
+}
 PLANNERS = {"moves": ("llm-astar-step", "llm-greedy"), "subgoals": ("llm-astar",), "waypoints": ("llm-waypoints",)}
 
 
@@ -30,7 +34,9 @@ class Placement:
 
     def text(self) -> str:
         if self.below:
-            return f"below P={self.accuracy:g} (worse than random)" if self.accuracy == 0 else f"below P={self.accuracy:g}"
+            return (
+                f"below P={self.accuracy:g} (worse than random)" if self.accuracy == 0 else f"below P={self.accuracy:g}"
+            )
         if self.above:
             return "P=1 (scores as the oracle does)" if self.accuracy == 1 else f"P≥{self.accuracy:g}"
         return f"P≈{self.accuracy:.2f}"

@@ -16,14 +16,23 @@ from llmastar.evaluation.scores import Scores
 PAYS_MARGIN = 0.05
 
 COLUMNS = {
-    "moves": (("moves_answered", "answered"), ("best_move_optimal", "best move optimal"), ("move_recall", "recall"),
-              ("move_precision", "precision"), ("move_f1", "F1"), ("moves_invalid", "invalid"),
-              ("moves_per_reply", "moves per reply")),
-    "subgoals": (("subgoals_answered", "answered"), ("subgoals_valid", "valid"),
-                 ("cost_to_go_removed", "cost-to-go removed"), ("subgoal_detour", "detour"),
-                 ("subgoal_on_optimal_path", "on an optimal path")),
-    "waypoints": (("waypoints_answered", "answered"), ("waypoints_valid", "valid"),
-                  ("waypoint_detour", "detour")),
+    "moves": (
+        ("moves_answered", "answered"),
+        ("best_move_optimal", "best move optimal"),
+        ("move_recall", "recall"),
+        ("move_precision", "precision"),
+        ("move_f1", "F1"),
+        ("moves_invalid", "invalid"),
+        ("moves_per_reply", "moves per reply"),
+    ),
+    "subgoals": (
+        ("subgoals_answered", "answered"),
+        ("subgoals_valid", "valid"),
+        ("cost_to_go_removed", "cost-to-go removed"),
+        ("subgoal_detour", "detour"),
+        ("subgoal_on_optimal_path", "on an optimal path"),
+    ),
+    "waypoints": (("waypoints_answered", "answered"), ("waypoints_valid", "valid"), ("waypoint_detour", "detour")),
 }
 TITLES = {"moves": "Move questions", "subgoals": "Sub-goal questions", "waypoints": "Waypoint questions"}
 
@@ -33,8 +42,10 @@ def _value(value: float) -> str:
 
 
 def answerers(evaluation: Evaluation) -> list[tuple[str, Scores]]:
-    noisy = [(("random (noisy oracle P=0)" if p == 0 else "oracle" if p == 1 else f"noisy oracle P={p:g}"), s)
-             for p, s in sorted(evaluation.noisy.items())]
+    noisy = [
+        (("random (noisy oracle P=0)" if p == 0 else "oracle" if p == 1 else f"noisy oracle P={p:g}"), s)
+        for p, s in sorted(evaluation.noisy.items())
+    ]
     return [(evaluation.label, evaluation.model), (evaluation.octile.label.split(" (")[0], evaluation.octile), *noisy]
 
 
@@ -62,10 +73,18 @@ def predictions(evaluation: Evaluation, curve: dict[str, Any]) -> list[dict[str,
             ratio = curve_at(points, placed.accuracy)
             needed = break_even([Point(**p) for p in points], astar_level)
             reaches = needed is not None and placed.accuracy >= needed[0]
-            found.append({"planner": planner, "kind": kind, "accuracy": placed.accuracy, "placed": placed.text(),
-                          "search_ratio": ratio, "break_even": needed[0] if needed else None,
-                          "pays": ratio is not None and reaches and ratio < astar_level * (1 - PAYS_MARGIN),
-                          "about_even": ratio is not None and abs(ratio - astar_level) <= astar_level * PAYS_MARGIN})
+            found.append(
+                {
+                    "planner": planner,
+                    "kind": kind,
+                    "accuracy": placed.accuracy,
+                    "placed": placed.text(),
+                    "search_ratio": ratio,
+                    "break_even": needed[0] if needed else None,
+                    "pays": ratio is not None and reaches and ratio < astar_level * (1 - PAYS_MARGIN),
+                    "about_even": ratio is not None and abs(ratio - astar_level) <= astar_level * PAYS_MARGIN,
+                }
+            )
     return found
 
 
@@ -78,24 +97,32 @@ def prediction_sentence(label: str, found: list[dict[str, Any]]) -> str:
         parts.append(f"{p['planner']} ×{p['search_ratio']:.2f} ({needs})")
     paying = [p["planner"] for p in found if p["pays"]]
     even = [p["planner"] for p in found if p["about_even"] and not p["pays"]]
-    verdict = (f"so it should pay for {', '.join(paying)}" if paying else "so it should pay for none of them")
+    verdict = f"so it should pay for {', '.join(paying)}" if paying else "so it should pay for none of them"
     if even:
         verdict += f" ({', '.join(even)} within {PAYS_MARGIN:.0%} of A*: no gain worth a model)"
-    return (f"Placed on the noisy-oracle curve, {label} predicts these search sizes relative to A*: "
-            f"{'; '.join(parts)}, {verdict}.")
+    return (
+        f"Placed on the noisy-oracle curve, {label} predicts these search sizes relative to A*: "
+        f"{'; '.join(parts)}, {verdict}."
+    )
 
 
 def tables(evaluation: Evaluation, found: list[dict[str, Any]]) -> str:
     lines = []
     for kind, columns in COLUMNS.items():
-        lines += [f"{TITLES[kind]}:\n", "| answerer | " + " | ".join(title for _, title in columns) + " |",
-                  "|---|" + "---|" * len(columns)]
+        lines += [
+            f"{TITLES[kind]}:\n",
+            "| answerer | " + " | ".join(title for _, title in columns) + " |",
+            "|---|" + "---|" * len(columns),
+        ]
         for name, scores in answerers(evaluation):
             summary = scores.summary()
             lines.append(f"| {name} | " + " | ".join(_value(summary[key]) for key, _ in columns) + " |")
         lines.append("")
-    lines += ["Where the model sits (the noisy oracle's accuracy that scores the same):\n",
-              "| questions | placed by | place |", "|---|---|---|"]
+    lines += [
+        "Where the model sits (the noisy oracle's accuracy that scores the same):\n",
+        "| questions | placed by | place |",
+        "|---|---|---|",
+    ]
     for kind, placed in placements(evaluation).items():
         lines.append(f"| {kind} | {PLACING[kind][0]} | {placed.text() if placed else '-'} |")
     if found:
@@ -105,11 +132,17 @@ def tables(evaluation: Evaluation, found: list[dict[str, Any]]) -> str:
             lines.append(f"| {p['planner']} | {p['search_ratio']:.3f} | {even} |")
     u = evaluation.usage
     per_call = u.seconds / u.calls if u.calls else 0.0
-    recorded = (f"; {evaluation.recorded_calls} answered from the record file, with the seconds recorded then"
-                if evaluation.recorded_calls else "")
-    lines += ["", f"{evaluation.label}: {u.calls} calls, {u.prompt_tokens} prompt + {u.completion_tokens} "
-                  f"completion tokens, {u.seconds:.1f} s ({per_call:.2f} s a call), {evaluation.questions} "
-                  f"questions{recorded}."]
+    recorded = (
+        f"; {evaluation.recorded_calls} answered from the record file, with the seconds recorded then"
+        if evaluation.recorded_calls
+        else ""
+    )
+    lines += [
+        "",
+        f"{evaluation.label}: {u.calls} calls, {u.prompt_tokens} prompt + {u.completion_tokens} "
+        f"completion tokens, {u.seconds:.1f} s ({per_call:.2f} s a call), {evaluation.questions} "
+        f"questions{recorded}.",
+    ]
     return "\n".join(lines)
 
 
@@ -119,24 +152,35 @@ def record(evaluation: Evaluation, found: list[dict[str, Any]], settings: dict[s
 
     placed = placements(evaluation)
     u = evaluation.usage
-    return {"model": evaluation.label, **settings, "move_advice_used": evaluation.advice_mode,
-            "questions": evaluation.questions,
-            "scores": {name: clean(s.summary()) for name, s in answerers(evaluation)},
-            "placements": {k: (None if v is None else {"accuracy": v.accuracy, "text": v.text()})
-                           for k, v in placed.items()},
-            "predictions": found, "prediction": prediction_sentence(evaluation.label, found),
-            "usage": {"calls": u.calls, "prompt_tokens": u.prompt_tokens, "completion_tokens": u.completion_tokens,
-                      "evaluated_tokens": u.evaluated_tokens, "seconds": round(u.seconds, 3),
-                      "recorded_calls": evaluation.recorded_calls},
-            "model_questions": evaluation.log}
+    return {
+        "model": evaluation.label,
+        **settings,
+        "move_advice_used": evaluation.advice_mode,
+        "questions": evaluation.questions,
+        "scores": {name: clean(s.summary()) for name, s in answerers(evaluation)},
+        "placements": {
+            k: (None if v is None else {"accuracy": v.accuracy, "text": v.text()}) for k, v in placed.items()
+        },
+        "predictions": found,
+        "prediction": prediction_sentence(evaluation.label, found),
+        "usage": {
+            "calls": u.calls,
+            "prompt_tokens": u.prompt_tokens,
+            "completion_tokens": u.completion_tokens,
+            "evaluated_tokens": u.evaluated_tokens,
+            "seconds": round(u.seconds, 3),
+            "recorded_calls": evaluation.recorded_calls,
+        },
+        "model_questions": evaluation.log,
+    }
 
 
 def plot(evaluation: Evaluation, curve: dict[str, Any], found: list[dict[str, Any]], path: Path) -> Path:
     """Top: each kind's noisy-oracle score against P, with the model and octile-greedy on it. Bottom: each
     planner's advice curve with the model's predicted place marked."""
-    from llmastar.viz import save_figure  # first: it selects matplotlib's Agg backend
-
     import matplotlib.pyplot as plt
+
+    from llmastar.viz import save_figure  # first: it selects matplotlib's Agg backend
 
     planners = list(found)
     columns = max(len(PLACING), len(planners), 1)
@@ -145,8 +189,10 @@ def plot(evaluation: Evaluation, curve: dict[str, Any], found: list[dict[str, An
     for ax, (kind, (key, _)) in zip(axes[0], PLACING.items()):
         xs = list(summaries)
         ax.plot(xs, [summaries[p][key] for p in xs], marker="o", color="tab:green", label="noisy oracle")
-        for name, scores, colour in ((evaluation.label, evaluation.model, "tab:red"),
-                                     ("octile-greedy", evaluation.octile, "tab:blue")):
+        for name, scores, colour in (
+            (evaluation.label, evaluation.model, "tab:red"),
+            ("octile-greedy", evaluation.octile, "tab:blue"),
+        ):
             value = scores.summary()[key]
             if math.isfinite(value):
                 ax.axhline(value, color=colour, linestyle="--", label=name[:40])
@@ -154,17 +200,29 @@ def plot(evaluation: Evaluation, curve: dict[str, Any], found: list[dict[str, An
         ax.legend(fontsize=7)
     for ax, p in zip(axes[1], planners):
         points = sorted(curve["planners"][p["planner"]], key=lambda q: q["accuracy"])
-        ax.plot([q["accuracy"] for q in points], [q["search_ratio"] for q in points], marker="o", color="tab:green",
-                label="advice curve")
+        ax.plot(
+            [q["accuracy"] for q in points],
+            [q["search_ratio"] for q in points],
+            marker="o",
+            color="tab:green",
+            label="advice curve",
+        )
         ax.axhline(curve["baselines"].get("astar", {}).get("search_ratio", 1.0), color="black", label="A*")
         if "wastar" in curve["baselines"]:
-            ax.axhline(curve["baselines"]["wastar"]["search_ratio"], color="tab:blue", linestyle="--",
-                       label="weighted A*")
-        ax.plot([p["accuracy"]], [p["search_ratio"]], marker="*", markersize=14, color="tab:red",
-                label=f"{evaluation.label[:30]}: {p['placed']}")
+            ax.axhline(
+                curve["baselines"]["wastar"]["search_ratio"], color="tab:blue", linestyle="--", label="weighted A*"
+            )
+        ax.plot(
+            [p["accuracy"]],
+            [p["search_ratio"]],
+            marker="*",
+            markersize=14,
+            color="tab:red",
+            label=f"{evaluation.label[:30]}: {p['placed']}",
+        )
         ax.set(xlabel="adviser accuracy P", ylabel="search complexity / A*'s", title=p["planner"])
         ax.legend(fontsize=7)
-    for ax in [*axes[0][len(PLACING):], *axes[1][len(planners):]]:
+    for ax in [*axes[0][len(PLACING) :], *axes[1][len(planners) :]]:
         ax.axis("off")
     figure.tight_layout()
     save_figure(figure, path)

@@ -9,16 +9,16 @@ from typing import Any
 
 from tqdm import tqdm
 
-from llmastar.bench.maps import resolve
+from llmastar.advice.advisor import Advisor, AdvisorFactory, MoveQuestion, SubgoalQuestion
 from llmastar.errors import InputError
 from llmastar.evaluation.answerers import OctileGreedyAdvisor
 from llmastar.evaluation.scores import Scores, Truth, ask_all
 from llmastar.evaluation.states import MapQuestions, sample_questions
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import Advisor, AdvisorFactory, AdvisorUsage, MoveQuestion, SubgoalQuestion
+from llmastar.grid.map_spec import resolve
 from llmastar.planners.noisy_oracle import NoisyOracleAdvisor
 from llmastar.search.problem import Problem
-
+from llmastar.usage import Usage
 
 #: Draws of the noisy oracle per accuracy: its scores are an average, and a map has one waypoint question.
 CALIBRATION_SEEDS = 10
@@ -32,7 +32,7 @@ class Evaluation:
     octile: Scores
     #: The noisy oracle's scores at each accuracy (P = 0 is the random adviser), pooled over seeds.
     noisy: dict[float, Scores]
-    usage: AdvisorUsage = AdvisorUsage()
+    usage: Usage = Usage()
     #: How move questions were asked in the end (scores mode falls back to list without log-probabilities).
     advice_mode: str = ""
     #: Calls answered from a record file (their seconds are those recorded when they were asked).
@@ -56,14 +56,24 @@ def _cell(cell: Cell | None) -> list[int] | None:
     return None if cell is None else [int(cell[0]), int(cell[1])]
 
 
-def evaluate(make_model: AdvisorFactory, maps: Sequence[MapQuestions], accuracies: Sequence[float],
-             calibration_seeds: int = CALIBRATION_SEEDS, progress: bool = True) -> Evaluation:
+def evaluate(
+    make_model: AdvisorFactory,
+    maps: Sequence[MapQuestions],
+    accuracies: Sequence[float],
+    calibration_seeds: int = CALIBRATION_SEEDS,
+    progress: bool = True,
+) -> Evaluation:
     """Ask everything; the model's questions go first and are shown in a progress bar (they are the slow part)."""
     total = sum(len(m.moves) + len(m.subgoals) + len(m.waypoints) for m in maps)
-    result = Evaluation("", total, Scores(""), Scores(OctileGreedyAdvisor.label),
-                        {p: Scores(f"noisy oracle P={p:g}") for p in accuracies})
+    result = Evaluation(
+        "",
+        total,
+        Scores(""),
+        Scores(OctileGreedyAdvisor.label),
+        {p: Scores(f"noisy oracle P={p:g}") for p in accuracies},
+    )
     bar = tqdm(total=total, desc="questions", unit="q", disable=not progress)
-    usage = [0, 0, 0, 0.0]
+    usage = Usage()
     for questions in maps:
         truth = Truth(questions.problem)
         model = make_model(questions.problem)
@@ -73,9 +83,12 @@ def evaluate(make_model: AdvisorFactory, maps: Sequence[MapQuestions], accuracie
             bar.update(1)
             entry: dict[str, Any] = {"map": name, "kind": kind}
             if isinstance(question, MoveQuestion):
-                entry.update(cell=_cell(question.cell), parent=_cell(question.parent),
-                             reply=[_cell(c) for c in answer] if answer is not None else None,
-                             optimal=[_cell(c) for c in truth.oracle.moves(question) or []])
+                entry.update(
+                    cell=_cell(question.cell),
+                    parent=_cell(question.parent),
+                    reply=[_cell(c) for c in answer] if answer is not None else None,
+                    optimal=[_cell(c) for c in truth.oracle.moves(question) or []],
+                )
             elif isinstance(question, SubgoalQuestion):
                 entry.update(current=_cell(question.current), reply=_cell(answer))
             else:
@@ -84,18 +97,21 @@ def evaluate(make_model: AdvisorFactory, maps: Sequence[MapQuestions], accuracie
 
         ask_all(model, truth, questions.moves, questions.subgoals, questions.waypoints, result.model, log)
         result.advice_mode = str(getattr(model, "advice_mode", ""))
-        client_usage = getattr(getattr(model, "client", None), "usage", None)
-        result.recorded_calls += sum(call.cached for call in getattr(client_usage, "log", []))
-        spent = model.usage()
-        usage = [usage[0] + spent.calls, usage[1] + spent.prompt_tokens, usage[2] + spent.completion_tokens,
-                 usage[3] + spent.seconds]
-        ask_all(OctileGreedyAdvisor(questions.problem), truth, questions.moves, questions.subgoals,
-                questions.waypoints, result.octile)
+        ledger = getattr(getattr(model, "client", None), "ledger", None)
+        result.recorded_calls += sum(call.cached for call in getattr(ledger, "log", []))
+        usage += model.usage()
+        ask_all(
+            OctileGreedyAdvisor(questions.problem),
+            truth,
+            questions.moves,
+            questions.subgoals,
+            questions.waypoints,
+            result.octile,
+        )
         for accuracy, scores in result.noisy.items():
             for seed in range(calibration_seeds):
                 noisy: Advisor = NoisyOracleAdvisor(questions.problem, accuracy, seed)
                 ask_all(noisy, truth, questions.moves, questions.subgoals, questions.waypoints, scores)
     bar.close()
-    result.usage = AdvisorUsage(int(usage[0]), int(usage[1]), int(usage[2]), float(usage[3]))
+    result.usage = usage
     return result
-

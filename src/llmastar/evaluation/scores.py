@@ -14,8 +14,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from llmastar.advice.advisor import Advisor, MoveQuestion, SubgoalQuestion, WaypointQuestion, usable_subgoal
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import Advisor, MoveQuestion, SubgoalQuestion, WaypointQuestion, usable_subgoal
 from llmastar.planners.oracle import OracleAdvisor
 from llmastar.search.distance import cost_to_goal
 from llmastar.search.problem import Problem
@@ -87,16 +87,25 @@ def score_moves(truth: Truth, question: MoveQuestion, answer: Sequence[Cell] | N
         return MoveScore(False, False, share, 1.0, 0.0, len(question.valid))
     kept = set(proposed)
     right = len(kept & optimal)
-    return MoveScore(True, proposed[0] in optimal, right / len(kept), right / len(optimal) if optimal else 0.0,
-                     len(kept - set(question.valid)) / len(kept), len(kept))
+    return MoveScore(
+        True,
+        proposed[0] in optimal,
+        right / len(kept),
+        right / len(optimal) if optimal else 0.0,
+        len(kept - set(question.valid)) / len(kept),
+        len(kept),
+    )
 
 
 def score_subgoal(truth: Truth, question: SubgoalQuestion, answer: Cell | None) -> SubgoalScore:
     here = float(truth.to_goal[question.current])
     if answer is None:
         return SubgoalScore(False, False, 0.0, None)
-    if not (truth.problem.grid.in_bounds(answer) and usable_subgoal(truth.problem.grid, question, answer)
-            and truth.reachable(answer)):
+    if not (
+        truth.problem.grid.in_bounds(answer)
+        and usable_subgoal(truth.problem.grid, question, answer)
+        and truth.reachable(answer)
+    ):
         return SubgoalScore(True, False, 0.0, None)
     there = float(truth.to_goal[answer])
     through = truth.cost(question.current, answer) + there
@@ -109,8 +118,12 @@ def score_waypoints(truth: Truth, question: WaypointQuestion, answer: Sequence[C
     stops = [question.start, *usable, question.goal]
     through = sum(truth.cost(a, b) for a, b in zip(stops, stops[1:]))
     optimal = float(truth.to_goal[question.start])
-    return WaypointScore(answer is not None, len(usable) / len(proposed) if proposed else 1.0, len(proposed),
-                         through / optimal - 1 if optimal > 0 else 0.0)
+    return WaypointScore(
+        answer is not None,
+        len(usable) / len(proposed) if proposed else 1.0,
+        len(proposed),
+        through / optimal - 1 if optimal > 0 else 0.0,
+    )
 
 
 def _mean(values: Iterable[float]) -> float:
@@ -130,21 +143,33 @@ class Scores:
     def summary(self) -> dict[str, float]:
         m, s, w = self.moves, self.subgoals, self.waypoints
         return {
-            "moves_answered": _mean(x.answered for x in m), "best_move_optimal": _mean(x.best_optimal for x in m),
-            "move_recall": _mean(x.recall for x in m), "move_precision": _mean(x.precision for x in m),
-            "move_f1": _mean(x.f1 for x in m), "moves_invalid": _mean(x.invalid for x in m),
+            "moves_answered": _mean(x.answered for x in m),
+            "best_move_optimal": _mean(x.best_optimal for x in m),
+            "move_recall": _mean(x.recall for x in m),
+            "move_precision": _mean(x.precision for x in m),
+            "move_f1": _mean(x.f1 for x in m),
+            "moves_invalid": _mean(x.invalid for x in m),
             "moves_per_reply": _mean(x.size for x in m),
-            "subgoals_answered": _mean(x.answered for x in s), "subgoals_valid": _mean(x.valid for x in s),
+            "subgoals_answered": _mean(x.answered for x in s),
+            "subgoals_valid": _mean(x.valid for x in s),
             "cost_to_go_removed": _mean(x.removed for x in s),
             "subgoal_on_optimal_path": _mean(x.on_optimal_path for x in s),
             "subgoal_detour": _mean(x.detour for x in s if x.detour is not None),
-            "waypoints_answered": _mean(x.answered for x in w), "waypoints_valid": _mean(x.valid for x in w),
+            "waypoints_answered": _mean(x.answered for x in w),
+            "waypoints_valid": _mean(x.valid for x in w),
             "waypoint_detour": _mean(x.detour for x in w),
         }
 
 
-def ask_all(advisor: Advisor, truth: Truth, moves: Sequence[MoveQuestion], subgoals: Sequence[SubgoalQuestion],
-            waypoints: Sequence[WaypointQuestion], into: Scores, on_answer=None) -> None:
+def ask_all(
+    advisor: Advisor,
+    truth: Truth,
+    moves: Sequence[MoveQuestion],
+    subgoals: Sequence[SubgoalQuestion],
+    waypoints: Sequence[WaypointQuestion],
+    into: Scores,
+    on_answer=None,
+) -> None:
     """Ask every question of one map and add the scores; `on_answer(kind, question, answer)` sees each."""
     for question in moves:
         answer = advisor.moves(question)

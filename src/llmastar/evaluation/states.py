@@ -7,8 +7,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from llmastar.advice.advisor import MoveQuestion, SubgoalQuestion, WaypointQuestion, move_question
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import MoveQuestion, SubgoalQuestion, WaypointQuestion, move_question
 from llmastar.planners.hooked_search import hooked_astar
 from llmastar.search.problem import Problem
 

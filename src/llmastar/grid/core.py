@@ -34,8 +34,7 @@ def check_size(height: int, width: int, source: str) -> None:
         raise MapFormatError(f"{source}: the map has no cells (height {height}, width {width}).")
     if height > MAX_SIDE or width > MAX_SIDE or height * width > MAX_CELLS:
         raise MapFormatError(
-            f"{source}: a {height}x{width} map is larger than the limit of "
-            f"{MAX_SIDE} per side and {MAX_CELLS} cells."
+            f"{source}: a {height}x{width} map is larger than the limit of {MAX_SIDE} per side and {MAX_CELLS} cells."
         )
 
 

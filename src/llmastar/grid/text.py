@@ -27,9 +27,7 @@ def parse_text(text: str, source: str) -> np.ndarray:
     check_size(len(rows), width, source)
     for i, row in enumerate(rows):
         if len(row) != width:
-            raise MapFormatError(
-                f"{source}: row {i} has {len(row)} characters but row 0 has {width} (ragged rows)."
-            )
+            raise MapFormatError(f"{source}: row {i} has {len(row)} characters but row 0 has {width} (ragged rows).")
         for j, char in enumerate(row):
             if char not in (FREE_CHAR, BLOCKED_CHAR):
                 raise MapFormatError(
@@ -45,9 +43,7 @@ def load_text(path: Path) -> Grid:
 
 
 def format_text(grid: Grid) -> str:
-    return "\n".join(
-        "".join(FREE_CHAR if free else BLOCKED_CHAR for free in row) for row in grid.free
-    ) + "\n"
+    return "\n".join("".join(FREE_CHAR if free else BLOCKED_CHAR for free in row) for row in grid.free) + "\n"
 
 
 def write_text(grid: Grid, path: Path) -> None:

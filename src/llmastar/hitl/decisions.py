@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from typing import cast
+
+from llmastar.advice.steering import ACTIONS, Action, Decision
 from llmastar.grid.core import Cell, Grid
-from llmastar.planners.steering import ACTIONS, Decision
 
 #: Longest guidance or reason kept, so a pasted essay cannot flood the prompts.
 MAX_TEXT = 300
@@ -19,9 +21,11 @@ def edit_problem(grid: Grid, cell: Cell) -> str | None:
 
 
 def _as_cell(value: object) -> Cell:
+    if not isinstance(value, list | tuple) or len(value) != 2:
+        raise ValueError("edit needs a cell: row and column.")
     try:
-        return int(value[0]), int(value[1])  # type: ignore[index]
-    except (TypeError, ValueError, IndexError, KeyError):
+        return int(value[0]), int(value[1])
+    except (TypeError, ValueError):
         raise ValueError("edit needs a cell: row and column.") from None
 
 
@@ -43,4 +47,4 @@ def parse_decision(data: dict) -> Decision:
     text = str(data.get("text") or "")[:MAX_TEXT].strip()
     if action == "guide" and not text:
         raise ValueError("guide needs some words, for example 'go through the lower door'.")
-    return Decision(action, cell, text, cells)  # type: ignore[arg-type]
+    return Decision(cast(Action, action), cell, text, cells)

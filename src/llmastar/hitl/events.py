@@ -4,12 +4,23 @@ from __future__ import annotations
 
 from typing import Any
 
-from llmastar.planners.advisor import MoveQuestion, SubgoalQuestion
-from llmastar.planners.steering import Proposal
+from llmastar.advice.advisor import MoveQuestion, SubgoalQuestion
+from llmastar.advice.steering import Proposal
 from llmastar.search.problem import Problem
 
-FINISHED_KEYS = ("status", "found", "path", "path_length", "mdt", "search_complexity", "cost", "llm_calls",
-                 "prompt_tokens", "completion_tokens", "fallbacks")
+FINISHED_KEYS = (
+    "status",
+    "found",
+    "path",
+    "path_length",
+    "mdt",
+    "search_complexity",
+    "cost",
+    "llm_calls",
+    "prompt_tokens",
+    "completion_tokens",
+    "fallbacks",
+)
 
 
 def proposal_event(proposal: Proposal, index: int, problem: Problem) -> dict[str, Any]:
@@ -17,18 +28,29 @@ def proposal_event(proposal: Proposal, index: int, problem: Problem) -> dict[str
     question, usage = proposal.question, proposal.usage
     cells = [list(c) for c in proposal.cells]
     event: dict[str, Any] = {
-        "type": "proposal", "kind": proposal.kind, "index": index, "cells": cells,
-        "from_advisor": proposal.from_advisor, "declined_so_far": list(question.steering.declined),
-        "llm_calls": usage.calls, "prompt_tokens": usage.prompt_tokens, "completion_tokens": usage.completion_tokens}
+        "type": "proposal",
+        "kind": proposal.kind,
+        "index": index,
+        "cells": cells,
+        "from_advisor": proposal.from_advisor,
+        "declined_so_far": list(question.steering.declined),
+        "llm_calls": usage.calls,
+        "prompt_tokens": usage.prompt_tokens,
+        "completion_tokens": usage.completion_tokens,
+    }
     if isinstance(question, MoveQuestion):
         here = question.cell
         costs = [round(problem.motion.step_cost((c[0] - here[0], c[1] - here[1])), 4) for c in proposal.cells]
-        event.update(cell=list(here), current=list(here), moves=cells, costs=costs,
-                     valid=[list(c) for c in question.valid])
+        event.update(
+            cell=list(here), current=list(here), moves=cells, costs=costs, valid=[list(c) for c in question.valid]
+        )
     elif isinstance(question, SubgoalQuestion):
         target = proposal.cells[0]
-        event.update(cell=list(target), current=list(question.current),
-                     distance=round(problem.motion.heuristic(question.current, target), 4))
+        event.update(
+            cell=list(target),
+            current=list(question.current),
+            distance=round(problem.motion.heuristic(question.current, target), 4),
+        )
     else:
         event.update(cell=list(problem.start), current=list(problem.start))
     return event

@@ -29,14 +29,16 @@ def token_matches(config: ServerConfig, presented: str | None) -> bool:
 def refusal(config: ServerConfig, request: Request) -> JSONResponse | None:
     """The response that refuses this request, or None when it may proceed."""
     if request.headers.get("host", "") not in config.allowed_hosts():
-        return JSONResponse({"error": "this server answers only requests addressed to it by its own address."},
-                            status_code=403)
+        return JSONResponse(
+            {"error": "this server answers only requests addressed to it by its own address."}, status_code=403
+        )
     origin = request.headers.get("origin")
     if origin is not None and origin not in config.allowed_origins():
         return JSONResponse({"error": "requests from other web sites are refused."}, status_code=403)
     if request.url.path.startswith("/api/") and not token_matches(config, presented_token(request)):
-        return JSONResponse({"error": "the token is missing or wrong; open the URL the server printed."},
-                            status_code=401)
+        return JSONResponse(
+            {"error": "the token is missing or wrong; open the URL the server printed."}, status_code=401
+        )
     return None
 
 

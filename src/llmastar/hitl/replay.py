@@ -10,14 +10,18 @@ from llmastar.errors import InputError, LlmastarError
 from llmastar.grid.core import Grid
 from llmastar.grid.text import parse_text
 from llmastar.hitl.script import Script
-from llmastar.hitl.session import TRANSCRIPT_VERSION, Session, SessionSettings
-from llmastar.llm.spec import LlmSettings
-from llmastar.search.problem import Problem
+from llmastar.hitl.session import TRANSCRIPT_VERSION, Session
+from llmastar.plan_spec import SPEC_VERSION, PlanSpec
 
 #: Keys of a result record that are clock readings, not outcomes.
 TIMING_KEYS = ("search_s", "wall_s", "llm_seconds")
 #: How long a replay may take; it answers from records, so this is only a guard against a hang.
 REPLAY_TIMEOUT_S = 3600
+
+
+#: The version before the plan spec: its settings lacked the motion model (always the default then on the
+#: page; on the command line a non-default one was lost), the weight and the PPO options.
+SETTINGS_VERSION = 3
 
 
 def load_transcript(path: Path) -> dict[str, Any]:
@@ -27,23 +31,43 @@ def load_transcript(path: Path) -> dict[str, Any]:
         raise InputError(f"cannot read the transcript {path} ({error}).") from None
     except ValueError as error:
         raise InputError(f"{path} is not a JSON transcript ({error}).") from None
-    if not isinstance(data, dict) or data.get("version") != TRANSCRIPT_VERSION or "map" not in data:
-        raise InputError(f"{path} is not an llmastar session transcript (version {TRANSCRIPT_VERSION}).")
+    if (
+        not isinstance(data, dict)
+        or "map" not in data
+        or data.get("version") not in (SETTINGS_VERSION, TRANSCRIPT_VERSION)
+    ):
+        raise InputError(
+            f"{path} is not an llmastar session transcript (version {SETTINGS_VERSION} or {TRANSCRIPT_VERSION})."
+        )
     return data
+
+
+def transcript_spec(data: dict[str, Any]) -> PlanSpec:
+    """The plan spec a transcript records; a version 3 transcript's settings, which name no motion model,
+    are read with the default one (what the page always used)."""
+    if data.get("version") == TRANSCRIPT_VERSION:
+        return PlanSpec.from_json(data["spec"])
+    saved = dict(data["settings"])
+    llm = {k: v for k, v in saved.pop("llm").items() if k != "seed"}
+    history = saved.pop("history", 0)
+    llm.update(obstacles=saved.pop("obstacle_style", "auto"), history=f"window:{history}" if history else "reset")
+    saved.pop("mode", None)
+    radius, model, prior = saved.pop("sensing", None), saved.pop("sensing_model", "square"), saved.pop("prior", None)
+    if radius is not None:
+        saved["sensing"] = {"radius": radius, "model": model, "prior": prior}
+    return PlanSpec.from_json({"version": SPEC_VERSION, **saved, "llm": llm})
 
 
 def replay(data: dict[str, Any]) -> Session:
     try:
         name = str(data["map"]["name"])
         grid = Grid(parse_text("\n".join(data["map"]["rows"]), name), name)
-        problem = Problem(grid, tuple(data["start"]), tuple(data["goal"]))
-        saved = data["settings"]
-        llm = LlmSettings(**saved["llm"])
-        settings = SessionSettings(**{**saved, "llm": llm, "mode": "approve-each"})
+        spec = transcript_spec(data)
+        problem = spec.problem(grid, tuple(data["start"]), tuple(data["goal"]))
         script = Script.from_transcript(data)
     except (KeyError, TypeError, ValueError) as error:
         raise InputError(f"the transcript is incomplete ({error}).") from None
-    session = Session(problem, grid.name, settings, script=script, llm_records=data.get("llm_records", []))
+    session = Session(problem, grid.name, spec, script=script, llm_records=data.get("llm_records", []))
     session.start()
     if not session.wait(timeout=REPLAY_TIMEOUT_S, for_pending=False):
         raise LlmastarError("the replay did not finish within an hour.")

@@ -6,7 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from llmastar.planners.steering import Decision
+from llmastar.advice.steering import Decision
 
 
 @dataclass

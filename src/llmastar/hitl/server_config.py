@@ -35,8 +35,9 @@ class ServerConfig:
     def allowed_hosts(self) -> set[str]:
         """Host header values a request may carry: the bound address and the loopback names, with the port."""
         names = {self.host, "localhost", "127.0.0.1", "[::1]"}
-        return {f"{name}:{self.port}" for name in names} | ({f"[{self.host}]:{self.port}"} if ":" in self.host
-                                                           else set())
+        return {f"{name}:{self.port}" for name in names} | (
+            {f"[{self.host}]:{self.port}"} if ":" in self.host else set()
+        )
 
     def allowed_origins(self) -> set[str]:
         return {f"http://{host}" for host in self.allowed_hosts()}

@@ -20,56 +20,46 @@ import time
 from pathlib import Path
 from typing import Any, Literal
 
+from llmastar.advice.advisor import Expanded, Progress, StageDone
+from llmastar.advice.steering import Decision, Proposal, StopPlanning
+from llmastar.advisors import is_llm_advisor
 from llmastar.errors import InputError, LlmastarError
 from llmastar.grid.text import format_text
 from llmastar.hitl.decisions import edit_problem
 from llmastar.hitl.events import finished_event, proposal_event
 from llmastar.hitl.script import Script
-from llmastar.llm.spec import LlmSettings
-from llmastar.planners.env_value import DEFAULT_ENV_VALUE
-from llmastar.planners.advisor import Expanded, Progress, StageDone
-from llmastar.planners.steering import Decision, Proposal, StopPlanning
-from llmastar.registry import PlannerOptions, build_planner
+from llmastar.plan_spec import PlanSpec
+from llmastar.registry import Attached, build_planner
 from llmastar.report import result_record
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result
+from llmastar.usage import Usage
 
 Mode = Literal["auto", "approve-each", "on-request"]
 MODES: tuple[str, ...] = ("auto", "approve-each", "on-request")
-TRANSCRIPT_VERSION = 3
+#: 4: the plan spec, whole (motion model included), in place of version 3's hand-picked settings.
+TRANSCRIPT_VERSION = 4
 log = logging.getLogger("llmastar.session")
 
 
-@dataclasses.dataclass(frozen=True)
-class SessionSettings:
-    #: Any steerable planner of the registry (llm-astar, llm-astar-step, llm-greedy, llm-waypoints).
-    planner: str = "llm-astar"
-    #: "llm", "oracle", or "person" (the person answers every question alone).
-    advisor: str = "llm"
-    llm: LlmSettings = LlmSettings()
-    mode: Mode = "approve-each"
-    max_stages: int = 8
-    env_value: str = DEFAULT_ENV_VALUE
-    seed: int = 0
-    obstacle_style: str = "auto"
-    history: int = 0
-    max_steps: int | None = None
-    #: "textbook" or "seed" (the authors' ranking) for the A*-based planners; llm-greedy takes only "textbook".
-    ranking: str = "textbook"
-    #: Unseen terrain: the sensing radius, model and prior map (see PlannerOptions).
-    sensing: int | None = None
-    sensing_model: str = "square"
-    prior: str | None = None
-
-
 class Session:
-    """Both sides of a run: the person's (decide, wait, snapshot) and, as a Person, the planner's."""
+    """Both sides of a run: the person's (decide, wait, snapshot) and, as a Person, the planner's. The plan
+    is the spec's, on the problem's map; the problem's motion model must be the spec's."""
 
-    def __init__(self, problem: Problem, map_name: str, settings: SessionSettings, script: Script | None = None,
-                 llm_records: list[str] | None = None) -> None:
-        if settings.mode not in MODES:
-            raise InputError(f"unknown mode '{settings.mode}'; use one of {', '.join(MODES)}.")
-        self.problem, self.map_name, self.settings = problem, map_name, settings
+    def __init__(
+        self,
+        problem: Problem,
+        map_name: str,
+        spec: PlanSpec,
+        mode: str = "approve-each",
+        script: Script | None = None,
+        llm_records: list[str] | None = None,
+    ) -> None:
+        if mode not in MODES:
+            raise InputError(f"unknown mode '{mode}'; use one of {', '.join(MODES)}.")
+        if problem.motion != spec.motion:
+            raise InputError("the session's problem has another motion model than its plan spec.")
+        self.problem, self.map_name, self.spec, self.mode = problem, map_name, spec, mode
         self.events: list[dict[str, Any]] = []
         self.decisions: list[dict[str, Any]] = []
         self.guidance_log: list[dict[str, Any]] = []
@@ -84,19 +74,19 @@ class Session:
         self._stop_requested = self._interrupted = self._input_closed = False
         self._proposals = self._asks = self._observed = 0
         self._script = script
-        self._usage: dict[str, int] = {"llm_calls": 0, "prompt_tokens": 0, "completion_tokens": 0}
+        self._usage = Usage()
         self._expanded: list[list[int]] = []
         self._snapshot: dict[str, Any] = {"stages": 0, "path": [list(problem.start)], "searched": [], "expanded": 0}
         self._record_dir = tempfile.TemporaryDirectory(prefix="llmastar-session-")
         self._record = Path(self._record_dir.name) / "llm.jsonl"
         if llm_records is not None:
             self._record.write_text("".join(line + "\n" for line in llm_records))
-        llm = dataclasses.replace(settings.llm, cache=self._record, replay=llm_records is not None)
-        self._planner = build_planner(settings.planner, PlannerOptions(
-            advisor=settings.advisor, llm=llm, obstacle_style=settings.obstacle_style, history=settings.history,
-            max_stages=settings.max_stages, env_value=settings.env_value, seed=settings.seed,
-            max_steps=settings.max_steps, ranking=settings.ranking, person=self, sensing=settings.sensing,
-            sensing_model=settings.sensing_model, prior=Path(settings.prior) if settings.prior else None))
+        planned = spec
+        if is_llm_advisor(spec.advisor):  # the session records every reply, so its transcript replays
+            planned = spec.replace(
+                llm=dataclasses.replace(spec.llm, cache=self._record, replay=llm_records is not None)
+            )
+        self._planner = build_planner(planned, Attached(person=self))
         self._thread: threading.Thread | None = None
         self._started = time.time()
 
@@ -116,14 +106,13 @@ class Session:
         with self._lock:
             index, self._proposals = self._proposals, self._proposals + 1
             event = proposal_event(proposal, index, self.problem)
-            self._usage = {k: event[k] for k in self._usage}
+            self._usage = proposal.usage
             self._emit_locked(event)
             if self._stop_requested:
                 return self._log_locked(index, Decision("stop"))
             if self._script is not None:
                 self._inbox.put(self._script.decision_at(index))
-            elif not (self.settings.mode == "approve-each" or (self.settings.mode == "on-request"
-                                                               and self._interrupted)):
+            elif not (self.mode == "approve-each" or (self.mode == "on-request" and self._interrupted)):
                 return self._log_locked(index, Decision("accept"))
             elif self._input_closed:
                 return self._log_locked(index, Decision("stop", text="end of input"))
@@ -154,13 +143,26 @@ class Session:
             raise StopPlanning()
 
     def _stage_done_locked(self, progress: StageDone) -> None:
-        self._snapshot = {**self._snapshot, "stages": progress.stage, "path": [list(c) for c in progress.path],
-                          "searched": sorted(list(c) for c in progress.searched),
-                          "subgoals": [list(c) for c in progress.subgoals], "path_length": len(progress.path),
-                          "search_complexity": len(progress.searched)}
-        self._emit_locked({"type": "stage", "stage": progress.stage, "path": self._snapshot["path"],
-                           "subgoals": self._snapshot["subgoals"], "path_length": len(progress.path),
-                           "search_complexity": len(progress.searched), **self._usage})
+        self._snapshot = {
+            **self._snapshot,
+            "stages": progress.stage,
+            "path": [list(c) for c in progress.path],
+            "searched": sorted(list(c) for c in progress.searched),
+            "subgoals": [list(c) for c in progress.subgoals],
+            "path_length": len(progress.path),
+            "search_complexity": len(progress.searched),
+        }
+        self._emit_locked(
+            {
+                "type": "stage",
+                "stage": progress.stage,
+                "path": self._snapshot["path"],
+                "subgoals": self._snapshot["subgoals"],
+                "path_length": len(progress.path),
+                "search_complexity": len(progress.searched),
+                **_usage_counts(self._usage),
+            }
+        )
 
     def _log_locked(self, index: int, decision: Decision) -> Decision:
         self.decisions.append({"proposal": index, **decision.to_json()})
@@ -184,15 +186,20 @@ class Session:
                 result.extras["llm_error"] = self._private(result.extras["llm_error"])
             record = result_record(result, self.problem, self.map_name)
             with self._lock:
-                self._snapshot = {**self._snapshot, "path": record["path"], "searched": _searched(result),
-                                  "stages": record.get("stages", self._snapshot["stages"]),
-                                  "path_length": record["path_length"],
-                                  "search_complexity": record["search_complexity"],
-                                  "llm_calls": record["llm_calls"], "prompt_tokens": record["prompt_tokens"],
-                                  "completion_tokens": record["completion_tokens"]}
+                self._snapshot = {
+                    **self._snapshot,
+                    "path": record["path"],
+                    "searched": _searched(result),
+                    "stages": record.get("stages", self._snapshot["stages"]),
+                    "path_length": record["path_length"],
+                    "search_complexity": record["search_complexity"],
+                    "llm_calls": record["llm_calls"],
+                    "prompt_tokens": record["prompt_tokens"],
+                    "completion_tokens": record["completion_tokens"],
+                }
                 self.result = result
                 self._emit_locked(finished_event(record))
-        except Exception as error:  # noqa: BLE001 - a session must end with a message, never a dead thread
+        except Exception as error:
             if not isinstance(error, LlmastarError):
                 log.exception("the planner failed in a session")
             with self._lock:
@@ -272,8 +279,9 @@ class Session:
         for line in self._record.read_text().splitlines()[-last:]:
             entry = json.loads(line)
             messages = entry.get("request", {}).get("messages") or [{}]
-            exchanges.append({"question": str(messages[-1].get("content", "")),
-                              "reply": str(entry.get("reply", {}).get("text", ""))})
+            exchanges.append(
+                {"question": str(messages[-1].get("content", "")), "reply": str(entry.get("reply", {}).get("text", ""))}
+            )
         return exchanges
 
     def close(self) -> None:
@@ -291,8 +299,10 @@ class Session:
             here = tuple(pending["cell"])
             for cell in decision.cells:
                 if cell not in valid:
-                    return (f"({cell[0]}, {cell[1]}) is not a valid move from ({here[0]}, {here[1]}); "
-                            "the proposal is unchanged.")
+                    return (
+                        f"({cell[0]}, {cell[1]}) is not a valid move from ({here[0]}, {here[1]}); "
+                        "the proposal is unchanged."
+                    )
             return None
         for cell in decision.cells or ((decision.cell,) if decision.cell else ()):
             problem = edit_problem(self.problem.grid, cell)
@@ -312,21 +322,25 @@ class Session:
 
     def snapshot(self) -> dict[str, Any]:
         with self._lock:
-            return {**self._snapshot, **({} if self.result is not None else self._usage)}
+            return {**self._snapshot, **({} if self.result is not None else _usage_counts(self._usage))}
 
     def transcript(self) -> dict[str, Any]:
         grid = self.problem.grid
         records = self._record.read_text().splitlines() if self._record.exists() else []
-        settings = dataclasses.asdict(self.settings)
-        settings["llm"] = {k: v for k, v in settings["llm"].items() if k in ("spec", "base_url", "temperature",
-                                                                               "seed", "max_tokens")}
         with self._lock:
             return {
-                "version": TRANSCRIPT_VERSION, "map": {"name": self.map_name, "rows": format_text(grid).splitlines()},
-                "start": list(self.problem.start), "goal": list(self.problem.goal), "settings": settings,
-                "events": list(self.events), "decisions": list(self.decisions), "guidance": list(self.guidance_log),
+                "version": TRANSCRIPT_VERSION,
+                "map": {"name": self.map_name, "rows": format_text(grid).splitlines()},
+                "start": list(self.problem.start),
+                "goal": list(self.problem.goal),
+                "spec": self.spec.to_json(),
+                "mode": self.mode,
+                "events": list(self.events),
+                "decisions": list(self.decisions),
+                "guidance": list(self.guidance_log),
                 "result": result_record(self.result, self.problem, self.map_name) if self.result else None,
-                "error": self.error, "llm_records": records,
+                "error": self.error,
+                "llm_records": records,
             }
 
 
@@ -337,3 +351,12 @@ def _searched(result: Result) -> list[list[int]]:
 
     mask = result.trace.open_mask | result.trace.closed_mask
     return [[int(i), int(j)] for i, j in np.argwhere(mask)]
+
+
+def _usage_counts(usage: Usage) -> dict[str, int]:
+    """The counts a snapshot and a stage event carry (calls and tokens; seconds are in the result)."""
+    return {
+        "llm_calls": usage.calls,
+        "prompt_tokens": usage.prompt_tokens,
+        "completion_tokens": usage.completion_tokens,
+    }

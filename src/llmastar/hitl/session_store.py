@@ -10,9 +10,9 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from llmastar.advice.steering import Decision
 from llmastar.errors import LlmastarError
 from llmastar.hitl.session import Session
-from llmastar.planners.steering import Decision
 
 
 class StoreFull(LlmastarError):
@@ -42,8 +42,10 @@ class SessionStore:
         self.reap()
         with self._lock:
             if sum(not e.session.done for e in self._entries.values()) >= self.max_running:
-                raise StoreFull(f"{self.max_running} sessions are running, the most this server runs at once; "
-                                "finish or stop one first.")
+                raise StoreFull(
+                    f"{self.max_running} sessions are running, the most this server runs at once; "
+                    "finish or stop one first."
+                )
 
     def add(self, session_id: str, session: Session, folder: Path | None) -> None:
         self.reserve()

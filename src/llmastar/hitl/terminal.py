@@ -10,16 +10,26 @@ from typing import IO
 
 import numpy as np
 
+from llmastar.advice.steering import Decision
 from llmastar.hitl.decisions import parse_decision
 from llmastar.hitl.session import Session
-from llmastar.planners.steering import Decision
 
-HELP = ("commands: accept (a) | decline [reason] (d) | edit I,J [I,J ...] (e) | guide TEXT (g) | show (s) | "
-        "interrupt (i) | stop (q) | help (h)")
-ALIASES = {"a": "accept", "d": "decline", "e": "edit", "g": "guide", "s": "show", "q": "stop", "i": "interrupt",
-           "h": "help", "?": "help"}
-COLOURS = {"#": "\x1b[90m", "+": "\x1b[36m", "*": "\x1b[33m", "S": "\x1b[32;1m", "G": "\x1b[31;1m",
-           "P": "\x1b[35;1m"}
+HELP = (
+    "commands: accept (a) | decline [reason] (d) | edit I,J [I,J ...] (e) | guide TEXT (g) | show (s) | "
+    "interrupt (i) | stop (q) | help (h)"
+)
+ALIASES = {
+    "a": "accept",
+    "d": "decline",
+    "e": "edit",
+    "g": "guide",
+    "s": "show",
+    "q": "stop",
+    "i": "interrupt",
+    "h": "help",
+    "?": "help",
+}
+COLOURS = {"#": "\x1b[90m", "+": "\x1b[36m", "*": "\x1b[33m", "S": "\x1b[32;1m", "G": "\x1b[31;1m", "P": "\x1b[35;1m"}
 
 
 def draw(session: Session, proposal: list[list[int]] | None, color: bool) -> str:
@@ -60,7 +70,7 @@ def parse_line(line: str) -> Decision | str:
 def run_terminal(session: Session, lines: IO[str], say: Callable[[str], None], color: bool = False) -> None:
     """Drive a session from `lines` until it finishes. Everything shown goes through the session's event
     stream, so the screen keeps the order of events; end of input means nobody is left to answer."""
-    say(f"planning on {session.map_name} in {session.settings.mode} mode; {HELP}")
+    say(f"planning on {session.map_name} in {session.mode} mode; {HELP}")
 
     def read() -> None:
         for line in lines:
@@ -69,7 +79,7 @@ def run_terminal(session: Session, lines: IO[str], say: Callable[[str], None], c
             if line.strip():
                 _take(session, line)
         if not session.done:
-            if session.settings.mode == "approve-each":
+            if session.mode == "approve-each":
                 session.note("end of input: nobody is left to approve, so the run stops here.")
             else:
                 session.note("end of input: the run goes on alone, and stops if it needs an answer.")
@@ -106,9 +116,11 @@ def _take(session: Session, line: str) -> None:
 
 def _show(message: str) -> str:
     snapshot = json.loads(message)
-    return (f"so far: stage {snapshot.get('stages', 0)}, path {len(snapshot['path'])} cells, "
-            f"{len(snapshot.get('searched', []))} cells searched, {snapshot.get('llm_calls', 0)} LLM calls, "
-            f"{snapshot.get('prompt_tokens', 0)} prompt + {snapshot.get('completion_tokens', 0)} completion tokens")
+    return (
+        f"so far: stage {snapshot.get('stages', 0)}, path {len(snapshot['path'])} cells, "
+        f"{len(snapshot.get('searched', []))} cells searched, {snapshot.get('llm_calls', 0)} LLM calls, "
+        f"{snapshot.get('prompt_tokens', 0)} prompt + {snapshot.get('completion_tokens', 0)} completion tokens"
+    )
 
 
 def _cells(cells: list[list[int]]) -> str:
@@ -119,32 +131,45 @@ def _report(session: Session, event: dict, say: Callable[[str], None], color: bo
     kind = event["type"]
     if kind == "proposal":
         say(draw(session, event["cells"], color))
-        origin = ("" if event["from_advisor"] else " (the planner's default: you answer)"
-                  if session.settings.advisor == "person" else " (the advisor gave nothing usable: the planner's own choice)")
+        origin = (
+            ""
+            if event["from_advisor"]
+            else " (the planner's default: you answer)"
+            if session.spec.advisor == "person"
+            else " (the advisor gave nothing usable: the planner's own choice)"
+        )
         if event["kind"] == "moves":
             moves = ", ".join(f"({m[0]}, {m[1]}) cost {c}" for m, c in zip(event["moves"], event["costs"]))
             say(f"proposal {event['index']}: from ({event['cell'][0]}, {event['cell'][1]}) take {moves}{origin}")
         elif event["kind"] == "subgoal":
-            say(f"proposal {event['index']}: sub-goal ({event['cell'][0]}, {event['cell'][1]}) from "
-                f"({event['current'][0]}, {event['current'][1]}), straight-line distance {event['distance']}{origin}")
+            say(
+                f"proposal {event['index']}: sub-goal ({event['cell'][0]}, {event['cell'][1]}) from "
+                f"({event['current'][0]}, {event['current'][1]}), straight-line distance {event['distance']}{origin}"
+            )
         else:
             say(f"proposal {event['index']}: waypoints {_cells(event['cells'])}{origin}")
     elif kind == "decision":
         cells = " ".join(f"({c[0]}, {c[1]})" for c in event.get("cells") or [])
-        say(f"decision on proposal {event['proposal']}: {event['action']}"
+        say(
+            f"decision on proposal {event['proposal']}: {event['action']}"
             + (f" {cells}" if cells and event["action"] == "edit" else "")
-            + (f" - {event['text']}" if event.get("text") else ""))
+            + (f" - {event['text']}" if event.get("text") else "")
+        )
     elif kind == "guidance":
         say(f"guidance noted: {event['text']}")
     elif kind == "note":
         say(event["text"])
     elif kind == "stage":
-        say(f"stage {event['stage']} done: path {event['path_length']} cells, search complexity "
-            f"{event['search_complexity']}")
+        say(
+            f"stage {event['stage']} done: path {event['path_length']} cells, search complexity "
+            f"{event['search_complexity']}"
+        )
     elif kind == "finished":
         say(draw(session, None, color))
         length = f", path length {event['path_length']}, MDT {event['mdt']}" if event["found"] else ""
-        say(f"finished: {event['status']}{length}, search complexity {event['search_complexity']}, "
-            f"{event['llm_calls']} LLM calls")
+        say(
+            f"finished: {event['status']}{length}, search complexity {event['search_complexity']}, "
+            f"{event['llm_calls']} LLM calls"
+        )
     elif kind == "error":
         say(f"error: {event['message']}")

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import dataclasses
 import io
 import json
 import logging
@@ -27,7 +28,8 @@ from fastapi import FastAPI, File, Form, HTTPException, Request, UploadFile
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import HTMLResponse, JSONResponse, RedirectResponse, Response, StreamingResponse
 
-from llmastar.errors import InputError, LlmastarError
+from llmastar.advisors import ADVISOR_NAMES, is_llm_advisor
+from llmastar.errors import LlmastarError
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.core import parse_cell
 from llmastar.grid.load import MapSpec, load_map
@@ -35,17 +37,19 @@ from llmastar.grid.text import format_text
 from llmastar.hitl.decisions import parse_decision
 from llmastar.hitl.guard import COOKIE, guard, presented_token, token_matches
 from llmastar.hitl.server_config import ServerConfig
-from llmastar.hitl.session import MODES, Session, SessionSettings
+from llmastar.hitl.session import MODES, Session
 from llmastar.hitl.session_store import SessionStore, StoreFull
-from llmastar.llm.history import parse_history
-from llmastar.planners.env_value import DEFAULT_ENV_VALUE, ENV_VALUE_CHOICES
-from llmastar.registry import ADVISOR_NAMES, REGISTRY
-from llmastar.search.problem import Problem
+from llmastar.llm.spec import LlmSettings
+from llmastar.plan_spec import PlanSpec, form_schema, page_leaves, spec_from_leaves, validated
+from llmastar.planners.noisy_oracle import is_noisy_oracle
+from llmastar.registry import REGISTRY, check_spec, steerable_planners
 
 MAX_SIDE = 256
 UPLOAD_SUFFIXES = (".txt", ".map", ".yaml", ".yml", ".pgm", ".png", ".bmp")
 MAP_SUFFIXES = (".txt", ".map", ".yaml", ".yml", ".png", ".pgm", ".bmp")
-STEERABLE = tuple(name for name, entry in REGISTRY.items() if entry.steerable)
+STEERABLE = tuple(steerable_planners())
+#: The longest plan-options JSON a page may send.
+MAX_SPEC_CHARS = 4000
 REAP_EVERY_S = 5.0
 log = logging.getLogger("llmastar.web")
 
@@ -158,8 +162,9 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
     @app.get("/", response_class=HTMLResponse)
     def page(request: Request) -> Response:
         if not token_matches(config, presented_token(request)):
-            return HTMLResponse("<p>Open the URL that <code>llmastar serve</code> printed: it carries the token.</p>",
-                                status_code=401)
+            return HTMLResponse(
+                "<p>Open the URL that <code>llmastar serve</code> printed: it carries the token.</p>", status_code=401
+            )
         if "token" in request.query_params:  # keep the token in a cookie, out of the address bar and history
             moved = RedirectResponse("/", status_code=303)
             moved.set_cookie(COOKIE, config.token, httponly=True, samesite="strict")
@@ -184,37 +189,36 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
         store.reap()
         return {**store.counts(), "max_running": config.max_running, "max_kept": config.max_kept}
 
+    @app.get("/api/spec-schema")
+    def spec_schema() -> dict[str, Any]:
+        """The plan spec's options the page may set, from the spec itself: the page builds its form from it."""
+        return {
+            **form_schema(),
+            "planners": [{"name": n, "help": REGISTRY[n].help} for n in STEERABLE],
+            "llms": list(config.llms),
+            "modes": list(MODES),
+        }
+
     @app.post("/api/sessions")
-    async def create(map_name: str = Form(""), start: str = Form(""), goal: str = Form(""),
-                     planner: str = Form("llm-astar"), advisor: str = Form("llm"), llm: str = Form(""),
-                     mode: str = Form("approve-each"), env_value: str = Form(DEFAULT_ENV_VALUE),
-                     history: str = Form("reset"),
-                     sensing: str = Form(""), max_stages: int = Form(8),
-                     file: UploadFile | None = File(None), image: UploadFile | None = File(None)) -> dict[str, Any]:
+    async def create(
+        map_name: str = Form(""),
+        start: str = Form(""),
+        goal: str = Form(""),
+        planner: str = Form("llm-astar"),
+        llm: str = Form(""),
+        mode: str = Form("approve-each"),
+        spec: str = Form("{}"),
+        file: UploadFile | None = File(None),
+        image: UploadFile | None = File(None),
+    ) -> dict[str, Any]:
         if mode not in MODES:
             raise BadRequest(f"mode must be one of {', '.join(MODES)}.")
         if planner not in STEERABLE:
             raise BadRequest(f"the page steers {', '.join(STEERABLE)}, not '{planner[:40]}'.")
-        if advisor not in ADVISOR_NAMES:
-            raise BadRequest(f"advisor must be one of {', '.join(ADVISOR_NAMES)}.")
-        if env_value not in ENV_VALUE_CHOICES:
-            raise BadRequest(f"env_value must be one of {', '.join(ENV_VALUE_CHOICES)}.")
-        try:
-            kept = parse_history(history[:40])
-        except InputError as error:
-            raise BadRequest(str(error).replace("--llm-history", "history")) from None
-        if kept and advisor != "llm":
-            raise BadRequest(f"the LLM history has no effect with the advisor '{advisor}'; it asks no LLM.")
-        radius = None
-        if sensing.strip():
-            if not sensing.strip().isdigit() or not 1 <= int(sensing) <= MAX_SIDE:
-                raise BadRequest(f"the sensing radius must be a whole number of cells from 1 to {MAX_SIDE}.")
-            radius = int(sensing)
-        if not 1 <= max_stages <= 32:
-            raise BadRequest("max stages must be between 1 and 32.")
         chosen_llm = llm or next(iter(config.llms))
         if chosen_llm not in config.llms:
             raise BadRequest(f"this server offers the LLMs {', '.join(config.llms)}; '{chosen_llm[:60]}' is not one.")
+        plan = _page_spec(spec, planner, config.llms[chosen_llm])
         store.reserve()
         session_id = secrets.token_urlsafe(12)
         folder: Path | None = None
@@ -222,34 +226,38 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
             folder = Path(uploads.name) / session_id
             folder.mkdir()
             try:
-                spec, name = await _load_upload(file, image, folder, config.max_upload_bytes)
+                loaded, name = await _load_upload(file, image, folder, config.max_upload_bytes)
             except BaseException:
                 shutil.rmtree(folder, ignore_errors=True)
                 raise
         elif map_name:
-            spec, name = resolve_map_name(config, map_name), map_name
+            loaded, name = resolve_map_name(config, map_name), map_name
         else:
             raise BadRequest("pick a map or upload a map file.")
-        grid = spec.grid
+        grid = loaded.grid
         if grid.height > MAX_SIDE or grid.width > MAX_SIDE:
-            raise BadRequest(f"the page plans on maps up to {MAX_SIDE}x{MAX_SIDE}; this one is "
-                             f"{grid.height}x{grid.width}.")
-        start_cell = parse_cell(start, "start") if start else spec.start
-        goal_cell = parse_cell(goal, "goal") if goal else spec.goal
+            raise BadRequest(
+                f"the page plans on maps up to {MAX_SIDE}x{MAX_SIDE}; this one is {grid.height}x{grid.width}."
+            )
+        start_cell = parse_cell(start, "start") if start else loaded.start
+        goal_cell = parse_cell(goal, "goal") if goal else loaded.goal
         if start_cell is None or goal_cell is None:
             raise BadRequest("click the map to place the start and the goal.")
-        problem = Problem(grid, start_cell, goal_cell)
+        problem = plan.problem(grid, start_cell, goal_cell)
         invalid = problem.invalid_status()
         if invalid is not None:
             raise BadRequest(f"cannot plan: {invalid.value.replace('_', ' ')}.")
-        session = Session(problem, name, SessionSettings(planner=planner, advisor=advisor, llm=config.llms[chosen_llm],
-                                                         mode=mode,  # type: ignore[arg-type]
-                                                         max_stages=max_stages, env_value=env_value, history=kept,
-                                                         sensing=radius))
+        session = Session(problem, name, plan, mode=mode)
         store.add(session_id, session, folder)
         session.start()
-        return {"id": session_id, "map": name, "rows": format_text(grid).splitlines(),
-                "start": list(start_cell), "goal": list(goal_cell)}
+        return {
+            "id": session_id,
+            "map": name,
+            "rows": format_text(grid).splitlines(),
+            "start": list(start_cell),
+            "goal": list(goal_cell),
+            "spec": plan.to_json(),
+        }
 
     @app.get("/api/sessions/{session_id}")
     def state(session_id: str, since: int = 0) -> dict[str, Any]:
@@ -295,8 +303,10 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
 
     @app.get("/api/sessions/{session_id}/transcript")
     def transcript(session_id: str) -> JSONResponse:
-        return JSONResponse(get(session_id).transcript(),
-                            headers={"content-disposition": f'attachment; filename="transcript-{session_id}.json"'})
+        return JSONResponse(
+            get(session_id).transcript(),
+            headers={"content-disposition": f'attachment; filename="transcript-{session_id}.json"'},
+        )
 
     @app.get("/api/sessions/{session_id}/figure.png")
     def figure(session_id: str) -> Response:
@@ -308,15 +318,52 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
         from llmastar.viz import draw, figure_title
 
         buffer = io.BytesIO()
-        drawn = draw(session.problem.grid, session.problem.start, session.problem.goal, session.result,
-                     figure_title(session.settings.planner, session.map_name, session.result,
-                                  session.problem.start, session.problem.goal))
+        drawn = draw(
+            session.problem.grid,
+            session.problem.start,
+            session.problem.goal,
+            session.result,
+            figure_title(
+                session.spec.planner, session.map_name, session.result, session.problem.start, session.problem.goal
+            ),
+        )
         drawn.savefig(buffer, format="png")
         plt.close(drawn)
-        return Response(buffer.getvalue(), media_type="image/png",
-                        headers={"content-disposition": f'attachment; filename="path-{session_id}.png"'})
+        return Response(
+            buffer.getvalue(),
+            media_type="image/png",
+            headers={"content-disposition": f'attachment; filename="path-{session_id}.png"'},
+        )
 
     return app
+
+
+def _page_spec(text: str, planner: str, served: LlmSettings) -> PlanSpec:
+    """The plan spec from the page's form: the leaves a page may set (JSON, by dotted name) and the server's
+    LLM, whose own settings (how it is reached, what a plan may spend) the page cannot change."""
+    if len(text) > MAX_SPEC_CHARS:
+        raise BadRequest("the plan options are too long.")
+    try:
+        given = json.loads(text or "{}")
+    except ValueError:
+        raise BadRequest("the plan options must be a JSON object.") from None
+    if not isinstance(given, dict):
+        raise BadRequest("the plan options must be a JSON object.")
+    allowed = page_leaves()
+    for leaf in given:
+        if leaf not in allowed:
+            raise BadRequest(f"the page cannot set '{str(leaf)[:40]}'; it sets {', '.join(allowed)}.")
+    advisor = given.get("advisor", "llm")
+    if not isinstance(advisor, str) or not (advisor in ADVISOR_NAMES or is_noisy_oracle(advisor)):
+        raise BadRequest(f"advisor must be one of {', '.join(ADVISOR_NAMES)} or noisy-oracle:P.")
+    chosen = {leaf.removeprefix("llm."): value for leaf, value in given.items() if leaf.startswith("llm.")}
+    # The server's LLM only where one is asked; otherwise any LLM option given is refused by the registry.
+    base = served if is_llm_advisor(advisor) else LlmSettings()
+    llm = validated(lambda: dataclasses.replace(base, **chosen), "llm.")
+    plain = {leaf: value for leaf, value in given.items() if not leaf.startswith("llm.")}
+    spec = spec_from_leaves({**plain, "planner": planner, "llm": llm})
+    check_spec(spec, steered=True)
+    return spec
 
 
 def _state(session: Session, since: int) -> dict[str, Any]:
@@ -324,8 +371,13 @@ def _state(session: Session, since: int) -> dict[str, Any]:
     finished = next((e for e in reversed(session.events) if e["type"] in ("finished", "error")), None)
     # Done when the ending event is there: the session sets its result a moment before it emits the event,
     # and a poll in between must not read "done" without "finished".
-    return {"events": events, "pending": session.pending, "snapshot": session.snapshot(), "done": finished is not None,
-            "finished": finished}
+    return {
+        "events": events,
+        "pending": session.pending,
+        "snapshot": session.snapshot(),
+        "done": finished is not None,
+        "finished": finished,
+    }
 
 
 async def _load_upload(file: UploadFile, image: UploadFile | None, folder: Path, limit: int) -> tuple[MapSpec, str]:

@@ -35,12 +35,16 @@ def _load(path: Path) -> dict[str, ChatReply]:
             entry = json.loads(line)
             reply = entry["reply"]
             alternatives = reply.get("top_logprobs")
-            replies[entry["key"]] = ChatReply(text=str(reply["text"]), prompt_tokens=int(reply["prompt_tokens"]),
-                                              completion_tokens=int(reply["completion_tokens"]),
-                                              seconds=float(reply["seconds"]), model=str(reply["model"]),
-                                              cached=True, evaluated_tokens=reply.get("evaluated_tokens"),
-                                              top_logprobs=None if alternatives is None else
-                                              {str(k): float(v) for k, v in alternatives.items()})
+            replies[entry["key"]] = ChatReply(
+                text=str(reply["text"]),
+                prompt_tokens=int(reply["prompt_tokens"]),
+                completion_tokens=int(reply["completion_tokens"]),
+                seconds=float(reply["seconds"]),
+                model=str(reply["model"]),
+                cached=True,
+                evaluated_tokens=reply.get("evaluated_tokens"),
+                top_logprobs=None if alternatives is None else {str(k): float(v) for k, v in alternatives.items()},
+            )
         except (ValueError, KeyError, TypeError, AttributeError) as error:
             if number == len(lines):
                 break
@@ -72,13 +76,29 @@ class RecordingBackend:
         if hit is not None:
             return hit
         if self._replay or self._inner is None:
-            raise LlmError(f"{self._path} has no recorded reply for this request (model {self._model}); "
-                           "record it first with --llm-cache without --llm-replay.")
+            raise LlmError(
+                f"{self._path} has no recorded reply for this request (model {self._model}); "
+                "record it first with --llm-cache without --llm-replay."
+            )
         reply = self._inner.complete(request)
-        entry = {"key": key, "request": request.key_material(self._model),
-                 "reply": {k: v for k, v in asdict(reply).items() if k in
-                           ("text", "prompt_tokens", "completion_tokens", "seconds", "model", "top_logprobs",
-                            "evaluated_tokens")}}
+        entry = {
+            "key": key,
+            "request": request.key_material(self._model),
+            "reply": {
+                k: v
+                for k, v in asdict(reply).items()
+                if k
+                in (
+                    "text",
+                    "prompt_tokens",
+                    "completion_tokens",
+                    "seconds",
+                    "model",
+                    "top_logprobs",
+                    "evaluated_tokens",
+                )
+            },
+        }
         with self._lock:
             self._replies[key] = ChatReply(**{**asdict(reply), "cached": True})
             try:

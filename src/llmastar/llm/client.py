@@ -7,26 +7,17 @@ import json
 import re
 import time
 from dataclasses import dataclass, field
-from typing import Generic, TypeVar
+from typing import Any, Generic, TypeVar
 
-from pydantic import ValidationError
+from pydantic import BaseModel, ValidationError
 
 from llmastar.errors import LlmBudgetSpent
-from llmastar.llm.schemas import Reply, json_schema
 from llmastar.llm.types import Backend, ChatReply, ChatRequest
+from llmastar.usage import LlmBudget, Usage
 
-R = TypeVar("R", bound=Reply)
+R = TypeVar("R", bound=BaseModel)
 #: Longest reply text that is parsed at all.
 MAX_PARSE_CHARS = 20_000
-
-
-@dataclass(frozen=True)
-class LlmBudget:
-    """Per-plan limits; None is unlimited."""
-
-    max_calls: int | None = None
-    max_tokens: int | None = None
-    max_seconds: float | None = None
 
 
 @dataclass(frozen=True)
@@ -42,27 +33,19 @@ class CallRecord:
 
 
 @dataclass
-class LlmUsage:
-    calls: int = 0
-    prompt_tokens: int = 0
-    completion_tokens: int = 0
-    #: Prompt tokens the model evaluated (the prompt less its prefix cache; the whole prompt when unknown).
-    evaluated_tokens: int = 0
-    seconds: float = 0.0
+class CallLedger:
+    """Every call of a client, one record each, beside the totals (a `Usage`)."""
+
+    total: Usage = Usage()
     invalid_replies: int = 0
-    call_seconds: list[float] = field(default_factory=list)
     log: list[CallRecord] = field(default_factory=list)
 
     def add(self, reply: ChatReply, mode: str = "list") -> None:
-        self.calls += 1
-        self.prompt_tokens += reply.prompt_tokens
-        self.completion_tokens += reply.completion_tokens
         evaluated = reply.prompt_tokens if reply.evaluated_tokens is None else reply.evaluated_tokens
-        self.evaluated_tokens += evaluated
-        self.seconds += reply.seconds
-        self.call_seconds.append(reply.seconds)
-        self.log.append(CallRecord(mode, reply.prompt_tokens, evaluated, reply.completion_tokens, reply.seconds,
-                                   reply.cached))
+        self.total += Usage(1, reply.prompt_tokens, reply.completion_tokens, reply.seconds, evaluated)
+        self.log.append(
+            CallRecord(mode, reply.prompt_tokens, evaluated, reply.completion_tokens, reply.seconds, reply.cached)
+        )
 
 
 @dataclass(frozen=True)
@@ -106,32 +89,36 @@ class LlmClient:
         self.backend = backend
         self.options = options
         self.budget = budget
-        self.usage = LlmUsage()
+        self.ledger = CallLedger()
+
+    @property
+    def usage(self) -> Usage:
+        return self.ledger.total
 
     def _check_budget(self) -> None:
-        b, u = self.budget, self.usage
-        if b.max_calls is not None and u.calls >= b.max_calls:
-            raise LlmBudgetSpent(f"the LLM call budget of {b.max_calls} calls is used up.")
-        if b.max_tokens is not None and u.prompt_tokens + u.completion_tokens >= b.max_tokens:
-            raise LlmBudgetSpent(f"the LLM token budget of {b.max_tokens} tokens is used up.")
-        if b.max_seconds is not None and u.seconds >= b.max_seconds:
-            raise LlmBudgetSpent(f"the LLM time budget of {b.max_seconds:g} s is used up.")
+        spent = self.budget.spent_by(self.usage)
+        if spent is not None:
+            raise LlmBudgetSpent(spent)
 
-    def complete(self, messages: list[dict[str, str]], reply_type: type[Reply] | None,
-                 top_logprobs: int | None = None) -> ChatReply:
+    def complete(
+        self, messages: list[dict[str, str]], reply_type: type[BaseModel] | None, top_logprobs: int | None = None
+    ) -> ChatReply:
         """One counted call; raises LlmBudgetSpent before a call the budget does not allow. With
         `top_logprobs`, one token is asked for and its alternatives come back in the reply."""
         self._check_budget()
-        request = ChatRequest(messages=tuple(messages), schema=json_schema(reply_type) if reply_type else None,
-                              temperature=self.options.temperature, seed=self.options.seed,
-                              max_tokens=1 if top_logprobs else max(self.options.max_tokens,
-                                                                    reply_type.reply_tokens if reply_type else 0),
-                              top_logprobs=top_logprobs)
+        request = ChatRequest(
+            messages=tuple(messages),
+            schema=json_schema(reply_type) if reply_type else None,
+            temperature=self.options.temperature,
+            seed=self.options.seed,
+            max_tokens=1 if top_logprobs else max(self.options.max_tokens, reply_tokens(reply_type)),
+            top_logprobs=top_logprobs,
+        )
         started = time.perf_counter()
         reply = self.backend.complete(request)
         if reply.seconds <= 0.0 and not reply.cached:
             reply = ChatReply(**{**reply.__dict__, "seconds": time.perf_counter() - started})
-        self.usage.add(reply, "scores" if top_logprobs else "list")
+        self.ledger.add(reply, "scores" if top_logprobs else "list")
         return reply
 
     def ask(self, messages: list[dict[str, str]], reply_type: type[R]) -> Answer[R]:
@@ -144,12 +131,39 @@ class LlmClient:
             try:
                 return Answer(reply_type.model_validate(extract_json(reply.text)), attempts=attempts)
             except (ValueError, ValidationError, RecursionError) as problem:
-                self.usage.invalid_replies += 1
+                self.ledger.invalid_replies += 1
                 error = _short_error(problem)
-            conversation = [*messages, {"role": "assistant", "content": reply.text[:500]},
-                            {"role": "user", "content": f"That reply was not valid: {error}. Answer again with "
-                                                        "only the JSON object."}]
+            conversation = [
+                *messages,
+                {"role": "assistant", "content": reply.text[:500]},
+                {
+                    "role": "user",
+                    "content": f"That reply was not valid: {error}. Answer again with only the JSON object.",
+                },
+            ]
         return Answer(None, error=error, attempts=attempts)
+
+
+def json_schema(model: type[BaseModel]) -> dict[str, Any]:
+    """The JSON schema sent to the backend, with references inlined (llama.cpp's grammar wants that)."""
+    schema = model.model_json_schema()
+    definitions = schema.pop("$defs", {})
+
+    def inline(node: Any) -> Any:
+        if isinstance(node, dict):
+            if "$ref" in node:
+                return inline(definitions[node["$ref"].rsplit("/", 1)[-1]])
+            return {k: inline(v) for k, v in node.items() if k != "title"}
+        if isinstance(node, list):
+            return [inline(v) for v in node]
+        return node
+
+    return inline(schema)
+
+
+def reply_tokens(reply_type: type[BaseModel] | None) -> int:
+    """Completion tokens a reply of this type may need (its `reply_tokens`, when it declares one)."""
+    return int(getattr(reply_type, "reply_tokens", 0)) if reply_type is not None else 0
 
 
 def _short_error(problem: Exception) -> str:

@@ -26,17 +26,18 @@ class Conversation:
     _exchanges: list[tuple[Message, Message]] = field(default_factory=list)
 
     def messages_for(self, question: str) -> list[Message]:
-        earlier = [m for pair in self._exchanges[-self.window:] for m in pair] if self.window else []
+        earlier = [m for pair in self._exchanges[-self.window :] for m in pair] if self.window else []
         return [*self.initial, *earlier, {"role": "user", "content": question}]
 
     def key_for(self, question: str) -> str:
         """What decides the reply to `question` now: the question with the exchanges that go with it."""
         import json
 
-        return json.dumps(self.messages_for(question)[len(self.initial):])
+        return json.dumps(self.messages_for(question)[len(self.initial) :])
 
     def remember(self, question: str, reply: str) -> None:
         if self.window:
-            self._exchanges.append(({"role": "user", "content": question},
-                                    {"role": "assistant", "content": reply[:1000]}))
-            del self._exchanges[:-self.window]
+            self._exchanges.append(
+                ({"role": "user", "content": question}, {"role": "assistant", "content": reply[:1000]})
+            )
+            del self._exchanges[: -self.window]

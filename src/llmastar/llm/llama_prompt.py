@@ -23,8 +23,10 @@ def chat_formatter(llama: Any) -> Any | None:
             return None
         eos, bos = llama.token_eos(), llama.token_bos()
         return llama_chat_format.Jinja2ChatFormatter(
-            template=template, eos_token=llama._model.token_get_text(eos) if eos != -1 else "",
-            bos_token=llama._model.token_get_text(bos) if bos != -1 else "")
+            template=template,
+            eos_token=llama._model.token_get_text(eos) if eos != -1 else "",
+            bos_token=llama._model.token_get_text(bos) if bos != -1 else "",
+        )
     return getattr(llama_chat_format, f"format_{str(llama.chat_format).replace('-', '_')}", None)
 
 
@@ -36,7 +38,7 @@ def prompt_tokens(llama: Any, formatter: Any, messages: list[dict[str, str]]) ->
 
 def cached_prefix(llama: Any, tokens: list[int]) -> int:
     """How many leading tokens the context already holds (so need no evaluation)."""
-    held = llama.input_ids[:llama.n_tokens]
+    held = llama.input_ids[: llama.n_tokens]
     count = 0
     for a, b in zip(held, tokens):
         if int(a) != b:

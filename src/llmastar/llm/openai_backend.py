@@ -44,12 +44,12 @@ def _refuses_logprobs(error: openai.APIStatusError) -> bool:
 
 
 class OpenAIBackend:
-    def __init__(self, model: str, base_url: str | None = None, timeout_s: float = 60.0,
-                 policy: RetryPolicy = RetryPolicy()) -> None:
+    def __init__(
+        self, model: str, base_url: str | None = None, timeout_s: float = 60.0, policy: RetryPolicy = RetryPolicy()
+    ) -> None:
         self._key = os.environ.get("OPENAI_API_KEY") or PLACEHOLDER_KEY
         self._base_url = base_url or os.environ.get("OPENAI_BASE_URL") or None
-        self._client = openai.OpenAI(api_key=self._key, base_url=self._base_url, timeout=timeout_s,
-                                     max_retries=0)
+        self._client = openai.OpenAI(api_key=self._key, base_url=self._base_url, timeout=timeout_s, max_retries=0)
         self._model = model
         self._timeout_s = timeout_s
         self._policy = policy
@@ -70,9 +70,13 @@ class OpenAIBackend:
         return {"type": "json_object", "schema": schema}
 
     def _call(self, request: ChatRequest) -> Any:
-        options: dict[str, Any] = {"model": self._model, "messages": list(request.messages),
-                                   "temperature": request.temperature, "seed": request.seed,
-                                   "max_tokens": request.max_tokens}
+        options: dict[str, Any] = {
+            "model": self._model,
+            "messages": list(request.messages),
+            "temperature": request.temperature,
+            "seed": request.seed,
+            "max_tokens": request.max_tokens,
+        }
         if request.top_logprobs:
             options.update(logprobs=True, top_logprobs=min(int(request.top_logprobs), MAX_TOP_LOGPROBS))
         response_format = self._response_format(request.schema)
@@ -96,17 +100,24 @@ class OpenAIBackend:
         if request.top_logprobs and self._no_logprobs:
             return ChatReply(text="", model=self.model)  # no scores: the caller asks in list mode
         started = time.perf_counter()
-        retrying = Retrying(stop=stop_after_attempt(self._policy.attempts)
-                            | stop_after_delay(self._timeout_s * self._policy.attempts),
-                            wait=wait_seconds(self._policy), retry=retry_if_exception(is_transient),
-                            reraise=True)
+        retrying = Retrying(
+            stop=stop_after_attempt(self._policy.attempts) | stop_after_delay(self._timeout_s * self._policy.attempts),
+            wait=wait_seconds(self._policy),
+            retry=retry_if_exception(is_transient),
+            reraise=True,
+        )
         try:
             response = retrying(self._call_with_format_fallback, request)
         except openai.APIError as error:
             raise LlmError(self._describe(error)) from error
         except ValueError as error:  # a body that is not JSON at all
-            raise LlmError(_redact(f"the LLM server at {self._base_url} sent a reply that is not a chat "
-                                   f"completion ({str(error)[:120]}).", self._key)) from error
+            raise LlmError(
+                _redact(
+                    f"the LLM server at {self._base_url} sent a reply that is not a chat "
+                    f"completion ({str(error)[:120]}).",
+                    self._key,
+                )
+            ) from error
         seconds = time.perf_counter() - started
         if response is None:
             return ChatReply(text="", model=self.model, seconds=seconds)
@@ -135,10 +146,15 @@ class OpenAIBackend:
         usage = getattr(response, "usage", None)
         prompt = _count(getattr(usage, "prompt_tokens", 0))
         cached = _count(getattr(getattr(usage, "prompt_tokens_details", None), "cached_tokens", None))
-        return ChatReply(text=text[:MAX_REPLY_CHARS], prompt_tokens=prompt,
-                         completion_tokens=_count(getattr(usage, "completion_tokens", 0)),
-                         seconds=seconds, model=self.model, top_logprobs=_first_token_alternatives(choices[0]),
-                         evaluated_tokens=prompt - cached if cached else None)
+        return ChatReply(
+            text=text[:MAX_REPLY_CHARS],
+            prompt_tokens=prompt,
+            completion_tokens=_count(getattr(usage, "completion_tokens", 0)),
+            seconds=seconds,
+            model=self.model,
+            top_logprobs=_first_token_alternatives(choices[0]),
+            evaluated_tokens=prompt - cached if cached else None,
+        )
 
 
 def _count(value: Any) -> int:

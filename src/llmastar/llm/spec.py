@@ -2,21 +2,34 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from pathlib import Path
+from typing import Literal
+
+from pydantic import ConfigDict
+from pydantic.dataclasses import dataclass
 
 from llmastar.errors import InputError, LlmError
-from llmastar.llm.client import LlmBudget, LlmClient, LlmOptions
+from llmastar.llm.client import LlmClient, LlmOptions
+from llmastar.llm.history import parse_history
 from llmastar.llm.types import Backend
+from llmastar.usage import LlmBudget
 
-SPEC_HELP = ("'embedded' (SmolLM2-135M, offline, the default), 'gguf:PATH' (any GGUF file), or "
-             "'openai:MODEL' (any OpenAI-compatible server; --llm-base-url or OPENAI_BASE_URL, key from "
-             "OPENAI_API_KEY).")
+SPEC_HELP = (
+    "'embedded' (SmolLM2-135M, offline, the default), 'gguf:PATH' (any GGUF file), or "
+    "'openai:MODEL' (any OpenAI-compatible server; --llm-base-url or OPENAI_BASE_URL, key from "
+    "OPENAI_API_KEY)."
+)
 EMBEDDED_LABEL = "embedded:SmolLM2-135M-Instruct-Q4_1"
 
 
-@dataclass(frozen=True)
+MoveAdvice = Literal["list", "scores"]
+ObstacleStyle = Literal["auto", "rectangles", "grid", "coarse"]
+
+
+@dataclass(frozen=True, config=ConfigDict(extra="forbid"))
 class LlmSettings:
+    """Every LLM setting, the one shape the command line, a plan spec, a transcript and a bench job carry."""
+
     spec: str = "embedded"
     base_url: str | None = None
     temperature: float = 0.0
@@ -28,7 +41,19 @@ class LlmSettings:
     budget: LlmBudget = LlmBudget()
     #: How move questions are asked: 'list' (a generated JSON list) or 'scores' (option letters read off
     #: one forward pass, falling back to 'list' where the backend gives no log-probabilities).
-    move_advice: str = "list"
+    move_advice: MoveAdvice = "list"
+    #: How the prompt describes the map's obstacles.
+    obstacles: ObstacleStyle = "auto"
+    #: What earlier exchanges go with each question: 'reset' (none, the paper's choice) or 'window:N'.
+    history: str = "reset"
+
+    def __post_init__(self) -> None:
+        check_settings(self)
+
+    @property
+    def history_window(self) -> int:
+        """How many earlier exchanges each question carries."""
+        return parse_history(self.history)
 
     def label(self) -> str:
         """The model as it is named in records and cache keys (never a key or URL secret)."""
@@ -42,9 +67,7 @@ class LlmSettings:
 
 def check_settings(settings: LlmSettings) -> None:
     kind, _, rest = settings.spec.partition(":")
-    if kind == "embedded" and not rest:
-        pass
-    elif kind in ("gguf", "openai") and rest:
+    if (kind == "embedded" and not rest) or (kind in ("gguf", "openai") and rest):
         pass
     else:
         raise InputError(f"unknown --llm '{settings.spec}'; use {SPEC_HELP}")
@@ -56,6 +79,7 @@ def check_settings(settings: LlmSettings) -> None:
         raise InputError(f"--move-advice must be 'list' or 'scores', not '{settings.move_advice}'.")
     if settings.replay and settings.cache is None:
         raise InputError("--llm-replay needs --llm-cache FILE to replay from.")
+    parse_history(settings.history)
 
 
 def build_backend(settings: LlmSettings) -> Backend:
@@ -89,6 +113,8 @@ def _live_backend(settings: LlmSettings) -> Backend:
 
 
 def build_client(settings: LlmSettings) -> LlmClient:
-    return LlmClient(build_backend(settings),
-                     LlmOptions(temperature=settings.temperature, seed=settings.seed, max_tokens=settings.max_tokens),
-                     settings.budget)
+    return LlmClient(
+        build_backend(settings),
+        LlmOptions(temperature=settings.temperature, seed=settings.seed, max_tokens=settings.max_tokens),
+        settings.budget,
+    )

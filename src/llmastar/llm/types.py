@@ -21,8 +21,14 @@ class ChatRequest:
     def key_material(self, model: str) -> dict[str, Any]:
         """Everything that decides the reply: the cache key is made from this (top_logprobs only when
         asked, so the keys of records made before it existed still match)."""
-        material = {"model": model, "messages": list(self.messages), "schema": self.schema,
-                    "temperature": self.temperature, "seed": self.seed, "max_tokens": self.max_tokens}
+        material = {
+            "model": model,
+            "messages": list(self.messages),
+            "schema": self.schema,
+            "temperature": self.temperature,
+            "seed": self.seed,
+            "max_tokens": self.max_tokens,
+        }
         if self.top_logprobs is not None:
             material["top_logprobs"] = self.top_logprobs
         return material

@@ -14,15 +14,16 @@ from typing import Any, Generic, TypeVar
 
 import numpy as np
 
+from llmastar.advice.advisor import Advisor, AdvisorFactory
+from llmastar.advice.steering import StopPlanning
 from llmastar.errors import LlmBudgetSpent, LlmError
 from llmastar.grid.core import Cell, Grid
-from llmastar.planners.advisor import Advisor, AdvisorFactory, AdvisorUsage
 from llmastar.planners.hooked_search import SearchRecord
-from llmastar.planners.steering import StopPlanning
 from llmastar.search.budget import Budget
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result, SearchStats, Status, Trace
 from llmastar.search.validate import path_violation
+from llmastar.usage import Usage
 
 
 @dataclass
@@ -45,8 +46,11 @@ class Run:
     def take(self, record: SearchRecord) -> None:
         """Adopt a single hooked search as the whole run."""
         self.status, self.path, self.cost = record.status, record.path, record.cost
-        self.expansion_order, self.open_cells, self.closed_cells = (record.expansion_order, record.open_cells,
-                                                                    record.closed_cells)
+        self.expansion_order, self.open_cells, self.closed_cells = (
+            record.expansion_order,
+            record.open_cells,
+            record.closed_cells,
+        )
 
 
 #: What a planner consults: an Advisor for the advised planners, None for PPO.
@@ -113,18 +117,30 @@ def make_trace(grid: Grid, expansion_order: Sequence[Cell], open_cells: Iterable
 
 
 def _result(name: str, problem: Problem, advisor: Advisor | None, run: Run, started: float, trace: bool) -> Result:
-    usage = advisor.usage() if advisor is not None else AdvisorUsage()
+    usage = advisor.usage() if advisor is not None else Usage()
     wall = time.perf_counter() - started
-    stats = SearchStats(expanded=len(run.expansion_order), open_size=len(run.open_cells - run.closed_cells),
-                        closed_size=len(run.closed_cells), search_s=max(wall - usage.seconds, 0.0), wall_s=wall,
-                        llm_calls=usage.calls, prompt_tokens=usage.prompt_tokens,
-                        completion_tokens=usage.completion_tokens, llm_seconds=usage.seconds,
-                        evaluated_tokens=usage.evaluated_tokens, fallbacks=run.fallbacks, accessed=run.accessed)
+    stats = SearchStats(
+        expanded=len(run.expansion_order),
+        open_size=len(run.open_cells - run.closed_cells),
+        closed_size=len(run.closed_cells),
+        search_s=max(wall - usage.seconds, 0.0),
+        wall_s=wall,
+        llm=usage,
+        fallbacks=run.fallbacks,
+        accessed=run.accessed,
+    )
     search_trace = make_trace(problem.grid, run.expansion_order, run.open_cells) if trace else None
     extras = {"advisor": advisor.label, **run.extras} if advisor is not None else dict(run.extras)
     mode = getattr(getattr(advisor, "inner", advisor), "advice_mode", None)
     if mode is not None and usage.calls:
         extras["move_advice"] = mode
     found = run.status is Status.FOUND
-    return Result(name, run.status, checked_path(problem, run.status, run.path), run.cost if found else math.inf,
-                  stats, search_trace, extras)
+    return Result(
+        name,
+        run.status,
+        checked_path(problem, run.status, run.path),
+        run.cost if found else math.inf,
+        stats,
+        search_trace,
+        extras,
+    )

@@ -30,19 +30,21 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Literal
+from typing import Final, Literal
 
 import numpy as np
 
+from llmastar.advice.advisor import Region
 from llmastar.grid.core import Cell, Grid
-from llmastar.planners.advisor import Region
 
 PATCH_RADIUS = 2
 #: "off" (no value), "bonus" (pixel change rewarded, the paper's wording), "cost" (pixel change penalised).
 ENV_VALUE_CHOICES = ("off", "bonus", "cost")
 #: Off: neither sign beat no value in the ablation (BENCHMARKS.md, "Environment value").
-DEFAULT_ENV_VALUE = "off"
+DEFAULT_ENV_VALUE: Final = "off"
 Sign = Literal["bonus", "cost"]
+#: The choice a plan makes: no environment value, or one whose pixel-change reward has this sign.
+EnvValueChoice = Literal["off", "bonus", "cost"]
 
 
 @dataclass(frozen=True)
@@ -74,13 +76,15 @@ def layout_values(grid: Grid, regions: Sequence[Region]) -> np.ndarray:
         top, bottom = max(region.top, 0), min(region.bottom, grid.height - 1)
         left, right = max(region.left, 0), min(region.right, grid.width - 1)
         if top <= bottom and left <= right:
-            values[top:bottom + 1, left:right + 1] = region.value
+            values[top : bottom + 1, left : right + 1] = region.value
     return values
 
 
 def stage_box(grid: Grid, a: Cell, b: Cell, margin: int) -> tuple[slice, slice]:
-    return (slice(max(min(a[0], b[0]) - margin, 0), min(max(a[0], b[0]) + margin, grid.height - 1) + 1),
-            slice(max(min(a[1], b[1]) - margin, 0), min(max(a[1], b[1]) + margin, grid.width - 1) + 1))
+    return (
+        slice(max(min(a[0], b[0]) - margin, 0), min(max(a[0], b[0]) + margin, grid.height - 1) + 1),
+        slice(max(min(a[1], b[1]) - margin, 0), min(max(a[1], b[1]) + margin, grid.width - 1) + 1),
+    )
 
 
 def td_update(value: float, reward: float, next_value: float, terminal: bool, alpha: float, gamma: float) -> float:
@@ -111,7 +115,7 @@ class ValueNetwork:
         for _ in range(steps):
             hidden = np.tanh(features @ self.w1 + self.b1)
             error = hidden @ self.w2 + self.b2 - targets
-            grad_hidden = np.outer(error, self.w2) * (1.0 - hidden ** 2)
+            grad_hidden = np.outer(error, self.w2) * (1.0 - hidden**2)
             self.w2 -= learning_rate * hidden.T @ error / n
             self.b2 -= learning_rate * float(error.mean())
             self.w1 -= learning_rate * features.T @ grad_hidden / n
@@ -166,8 +170,14 @@ class EnvironmentValue:
         s = self.settings
         value = self.table.get(cell, 0.0)
         for successor in successors:
-            value = td_update(value, self.reward(cell, successor), self.bootstrap(successor),
-                              successor == self.terminal, s.alpha, s.gamma)
+            value = td_update(
+                value,
+                self.reward(cell, successor),
+                self.bootstrap(successor),
+                successor == self.terminal,
+                s.alpha,
+                s.gamma,
+            )
         self.table[cell] = value
         self.features[cell] = self._features(cell)
         self._since_refit += 1
@@ -183,8 +193,9 @@ class EnvironmentValue:
         targets = np.array([self.table[c] for c in cells])
         if not self.fitted:
             self.network.b2 = float(targets.mean())
-        self.network.fit(np.stack([self.features[c] for c in cells]), targets, self.settings.fit_steps,
-                         self.settings.learning_rate)
+        self.network.fit(
+            np.stack([self.features[c] for c in cells]), targets, self.settings.fit_steps, self.settings.learning_rate
+        )
         self.fitted = True
         self.refits += 1
         self._refresh_costs()

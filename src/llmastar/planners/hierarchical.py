@@ -8,10 +8,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from llmastar.advice.advisor import Advisor, RewardQuestion, StageDone, SubgoalQuestion, usable_subgoal
 from llmastar.grid.core import Cell, cell_text
-from llmastar.planners.advisor import Advisor, RewardQuestion, StageDone, SubgoalQuestion, usable_subgoal
 from llmastar.planners.base import AdvisedPlanner, Run
-from llmastar.planners.env_value import DEFAULT_ENV_VALUE, EnvironmentValue, ValueSettings
+from llmastar.planners.env_value import DEFAULT_ENV_VALUE, EnvironmentValue, EnvValueChoice, ValueSettings
 from llmastar.planners.hooked_search import SearchRecord, all_valid, hooked_astar
 from llmastar.search.budget import Budget
 from llmastar.search.problem import Problem
@@ -35,8 +35,12 @@ class History:
         searched = record.open_cells | record.closed_cells
         still_open = record.open_cells - record.closed_cells
         where = f"; its open list ended within {_box(still_open)}" if still_open else ""
-        reached = (f"went from {cell_text(record.path[0])} to {cell_text(record.path[-1])} in {len(record.path) - 1} moves "
-                   f"(cost {record.cost:.1f}) and " if record.path else "")
+        reached = (
+            f"went from {cell_text(record.path[0])} to {cell_text(record.path[-1])} in {len(record.path) - 1} moves "
+            f"(cost {record.cost:.1f}) and "
+            if record.path
+            else ""
+        )
         self.last_stage = f"the last stage {reached}searched {len(searched)} cells{where}"
 
 
@@ -58,7 +62,7 @@ def explored_summary(run: Run, history: History | None = None) -> str:
 class HierarchicalLlmAStar(AdvisedPlanner):
     max_stages: int = DEFAULT_MAX_STAGES
     #: "off", "bonus" or "cost": the environment value and the sign of its pixel-change reward.
-    env_value: str = DEFAULT_ENV_VALUE
+    env_value: EnvValueChoice = DEFAULT_ENV_VALUE
     value_settings: ValueSettings = ValueSettings()
     seed: int = 0
     #: "textbook" (f = g + h) or "seed" (the authors' ranking) for every stage's search.
@@ -77,41 +81,78 @@ class HierarchicalLlmAStar(AdvisedPlanner):
         try:
             run.status = self._stages(problem, advisor, run, budget, started, subgoals, history, stages)
         finally:
-            run.extras.update(stages=len(stages), subgoals=[list(c) for c in subgoals],
-                              jump_points=[list(c) for c in history.jump_points],
-                              key_points=[list(c) for c in history.key_points], stage_log=stages,
-                              env_value=self.env_value)
+            run.extras.update(
+                stages=len(stages),
+                subgoals=[list(c) for c in subgoals],
+                jump_points=[list(c) for c in history.jump_points],
+                key_points=[list(c) for c in history.key_points],
+                stage_log=stages,
+                env_value=self.env_value,
+            )
             if run.status is not Status.FOUND:
                 run.cost = float("inf")
 
-    def _pick(self, problem: Problem, advisor: Advisor, run: Run, current: Cell, subgoals: list[Cell],
-              history: History, last: bool) -> Cell:
+    def _pick(
+        self,
+        problem: Problem,
+        advisor: Advisor,
+        run: Run,
+        current: Cell,
+        subgoals: list[Cell],
+        history: History,
+        last: bool,
+    ) -> Cell:
         """The next sub-goal: the advisor's if usable, else the goal (a counted fallback). The last
         allowed stage always targets the goal."""
         if last:
             return problem.goal
-        question = SubgoalQuestion(current=current, goal=problem.goal, subgoals=tuple(subgoals),
-                                   explored=explored_summary(run, history), key_points=tuple(history.key_points))
+        question = SubgoalQuestion(
+            current=current,
+            goal=problem.goal,
+            subgoals=tuple(subgoals),
+            explored=explored_summary(run, history),
+            key_points=tuple(history.key_points),
+        )
         proposal = advisor.subgoal(question)
         if proposal is None or not usable_subgoal(problem.grid, question, proposal):
             run.fallbacks += 1
             return problem.goal
         return proposal
 
-    def _stages(self, problem: Problem, advisor: Advisor, run: Run, budget: Budget, started: float,
-                subgoals: list[Cell], history: History, stages: list[dict]) -> Status:
+    def _stages(
+        self,
+        problem: Problem,
+        advisor: Advisor,
+        run: Run,
+        budget: Budget,
+        started: float,
+        subgoals: list[Cell],
+        history: History,
+        stages: list[dict],
+    ) -> Status:
         current = problem.start
-        value = (EnvironmentValue(problem.grid, self.env_value, self.value_settings, seed=self.seed)  # type: ignore[arg-type]
-                 if self.env_value != "off" else None)
+        value = (
+            EnvironmentValue(problem.grid, self.env_value, self.value_settings, seed=self.seed)
+            if self.env_value != "off"
+            else None
+        )
         for stage in range(self.max_stages):
             if current == problem.goal:
                 return Status.FOUND
-            target = self._pick(problem, advisor, run, current, subgoals, history,
-                                last=stage == self.max_stages - 1)
+            target = self._pick(problem, advisor, run, current, subgoals, history, last=stage == self.max_stages - 1)
             if value is not None:
-                regions = advisor.reward_layout(RewardQuestion(
-                    current, target, problem.goal, explored=explored_summary(run, history),
-                    key_points=tuple(history.key_points))) or []
+                regions = (
+                    advisor.reward_layout(
+                        RewardQuestion(
+                            current,
+                            target,
+                            problem.goal,
+                            explored=explored_summary(run, history),
+                            key_points=tuple(history.key_points),
+                        )
+                    )
+                    or []
+                )
                 value.begin_stage(current, target, regions)
             record = self._search(problem, current, target, value, budget, started, run, history, self.ranking)
             if record.status is Status.NO_PATH and target != problem.goal:
@@ -119,32 +160,59 @@ class HierarchicalLlmAStar(AdvisedPlanner):
                 target = problem.goal
                 if value is not None:
                     value.begin_stage(current, target, regions)
-                record = self._search(problem, current, target, value, budget, started, run, history,
-                                      self.ranking)
+                record = self._search(problem, current, target, value, budget, started, run, history, self.ranking)
             if record.status is not Status.FOUND:
                 return record.status
             run.path.extend(record.path[1:])
             run.cost += record.cost
             subgoals.append(target)
-            stages.append({"target": list(target), "expanded": len(record.expansion_order),
-                           "path_cells": len(record.path), "jump_points": len(record.jump_points),
-                           "key_points": len(record.key_points),
-                           **({"value_cells": len(value.table), "value_refits": value.refits} if value else {})})
+            stages.append(
+                {
+                    "target": list(target),
+                    "expanded": len(record.expansion_order),
+                    "path_cells": len(record.path),
+                    "jump_points": len(record.jump_points),
+                    "key_points": len(record.key_points),
+                    **({"value_cells": len(value.table), "value_refits": value.refits} if value else {}),
+                }
+            )
             current = target
             if current != problem.goal:
-                advisor.observe(StageDone(len(stages), tuple(run.path), frozenset(run.closed_cells | run.open_cells),
-                                          tuple(subgoals)))
+                advisor.observe(
+                    StageDone(
+                        len(stages), tuple(run.path), frozenset(run.closed_cells | run.open_cells), tuple(subgoals)
+                    )
+                )
         return Status.FOUND if current == problem.goal else Status.NO_PATH
 
     @staticmethod
-    def _search(problem: Problem, current: Cell, target: Cell, value: EnvironmentValue | None, budget: Budget,
-                started: float, run: Run, history: History, ranking: str) -> SearchRecord:
+    def _search(
+        problem: Problem,
+        current: Cell,
+        target: Cell,
+        value: EnvironmentValue | None,
+        budget: Budget,
+        started: float,
+        run: Run,
+        history: History,
+        ranking: str,
+    ) -> SearchRecord:
         remaining = Budget(
-            max_expansions=None if budget.max_expansions is None
+            max_expansions=None
+            if budget.max_expansions is None
             else max(budget.max_expansions - len(run.expansion_order), 0),
-            max_seconds=budget.max_seconds)
-        record = hooked_astar(problem, current, [target], all_valid(problem), value, remaining, clock_start=started,
-                              seed_ranking=ranking == "seed")
+            max_seconds=budget.max_seconds,
+        )
+        record = hooked_astar(
+            problem,
+            current,
+            [target],
+            all_valid(problem),
+            value,
+            remaining,
+            clock_start=started,
+            seed_ranking=ranking == "seed",
+        )
         run.expansion_order.extend(record.expansion_order)
         run.extras["search_summed_over_stages"] += len(record.open_cells | record.closed_cells)
         run.closed_cells |= record.closed_cells

@@ -61,10 +61,18 @@ def all_valid(problem: Problem) -> Successors:
     return lambda cell, _parent, _g: problem.motion.neighbours(problem.grid, cell)
 
 
-def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], successors: Successors,
-                 shaping: Shaping | None = None, budget: Budget = Budget(),
-                 clock_start: float | None = None, record: SearchRecord | None = None,
-                 reserve: Reserve | None = None, seed_ranking: bool = False) -> SearchRecord:
+def hooked_astar(
+    problem: Problem,
+    start: Cell,
+    targets: Sequence[Cell],
+    successors: Successors,
+    shaping: Shaping | None = None,
+    budget: Budget = Budget(),
+    clock_start: float | None = None,
+    record: SearchRecord | None = None,
+    reserve: Reserve | None = None,
+    seed_ranking: bool = False,
+) -> SearchRecord:
     """A* from `start` through `targets` in turn (the last is the goal of this search).
 
     Open cells are ranked by g + h(target); when the current target is expanded the
@@ -182,8 +190,15 @@ def hooked_astar(problem: Problem, start: Cell, targets: Sequence[Cell], success
         for neighbour in generated:
             relax(cell, neighbour)
         if shaping is not None:
-            shaping.learn(cell, [n for n in generated if motion.is_valid_move(grid, cell, (n[0] - cell[0], n[1] - cell[1]))
-                                 and n not in record.closed_cells])
+            shaping.learn(
+                cell,
+                [
+                    n
+                    for n in generated
+                    if motion.is_valid_move(grid, cell, (n[0] - cell[0], n[1] - cell[1]))
+                    and n not in record.closed_cells
+                ],
+            )
     record.status = Status.NO_PATH
     return finish()
 

@@ -8,8 +8,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from llmastar.advice.advisor import Advisor, PathQuestion
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import Advisor, PathQuestion
 from llmastar.planners.base import AdvisedPlanner, Run
 from llmastar.search.budget import Budget
 from llmastar.search.problem import Problem
@@ -61,8 +61,12 @@ class LlmDirect(AdvisedPlanner):
         run.path = run.expansion_order = check.valid_prefix
         run.closed_cells = set(check.valid_prefix)
         run.accessed = len(run.closed_cells)
-        run.extras.update(invalid_moves=check.invalid_moves, reaches_goal=check.reaches_goal,
-                          written_cells=len(written), written_path=[list(c) for c in written])
+        run.extras.update(
+            invalid_moves=check.invalid_moves,
+            reaches_goal=check.reaches_goal,
+            written_cells=len(written),
+            written_path=[list(c) for c in written],
+        )
         if check.invalid_moves == 0 and check.reaches_goal:
             run.status, run.cost = Status.FOUND, problem.motion.path_cost(check.valid_prefix)
         else:

@@ -6,8 +6,8 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
+from llmastar.advice.advisor import Advisor, Expanded, move_question
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import Advisor, Expanded, move_question
 from llmastar.planners.base import AdvisedPlanner, Run
 from llmastar.search.budget import Budget
 from llmastar.search.problem import Problem

@@ -6,8 +6,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
+from llmastar.advice.advisor import Advisor, Expanded, move_question
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import Advisor, Expanded, move_question
 from llmastar.planners.base import AdvisedPlanner, Run
 from llmastar.planners.hooked_search import SearchRecord, hooked_astar
 from llmastar.search.budget import Budget
@@ -54,7 +54,16 @@ class LlmStepAStar(AdvisedPlanner):
         hook = PruningHook(problem, advisor, run)
         record = SearchRecord()
         try:
-            hooked_astar(problem, problem.start, [problem.goal], hook, budget=budget, clock_start=started,
-                         record=record, reserve=hook.reserve, seed_ranking=self.ranking == "seed")
+            hooked_astar(
+                problem,
+                problem.start,
+                [problem.goal],
+                hook,
+                budget=budget,
+                clock_start=started,
+                record=record,
+                reserve=hook.reserve,
+                seed_ranking=self.ranking == "seed",
+            )
         finally:
             run.take(record)

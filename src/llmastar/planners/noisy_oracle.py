@@ -12,10 +12,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from llmastar.errors import InputError
-from llmastar.grid.core import Cell
-from llmastar.llm.schemas import DIRECTION_DELTAS
-from llmastar.planners.advisor import (
+from llmastar.advice.advisor import (
     MoveQuestion,
     PathQuestion,
     QuietAdvisor,
@@ -24,7 +21,10 @@ from llmastar.planners.advisor import (
     SubgoalQuestion,
     WaypointQuestion,
 )
+from llmastar.errors import InputError
+from llmastar.grid.core import Cell
 from llmastar.planners.oracle import OracleAdvisor
+from llmastar.search.motion import DIRECTIONS as DIRECTION_DELTAS
 from llmastar.search.problem import Problem
 
 PREFIX = "noisy-oracle:"
@@ -44,8 +44,9 @@ def parse_accuracy(spec: str) -> float:
     except ValueError:
         accuracy = math.nan
     if not 0.0 <= accuracy <= 1.0:
-        raise InputError(f"the noisy oracle's accuracy must be a number from 0 to 1 ('noisy-oracle:0.75'), "
-                         f"not '{text}'.")
+        raise InputError(
+            f"the noisy oracle's accuracy must be a number from 0 to 1 ('noisy-oracle:0.75'), not '{text}'."
+        )
     return accuracy
 
 

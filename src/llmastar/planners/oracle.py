@@ -8,9 +8,16 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from llmastar.advice.advisor import (
+    MoveQuestion,
+    PathQuestion,
+    QuietAdvisor,
+    Region,
+    RewardQuestion,
+    SubgoalQuestion,
+    WaypointQuestion,
+)
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import (MoveQuestion, PathQuestion, QuietAdvisor, Region, RewardQuestion,
-                                       SubgoalQuestion, WaypointQuestion)
 from llmastar.search.distance import cost_to_goal
 from llmastar.search.problem import Problem
 
@@ -35,9 +42,12 @@ class OracleAdvisor(QuietAdvisor):
     def _optimal_moves(self, cell: Cell) -> list[Cell]:
         grid, motion = self.problem.grid, self.problem.motion
         here = self._dist[cell] if grid.in_bounds(cell) else math.inf
-        return [(cell[0] + m[0], cell[1] + m[1]) for m in motion.moves
-                if motion.is_valid_move(grid, cell, m)
-                and abs(motion.step_cost(m) + self._dist[cell[0] + m[0], cell[1] + m[1]] - here) < 1e-6]
+        return [
+            (cell[0] + m[0], cell[1] + m[1])
+            for m in motion.moves
+            if motion.is_valid_move(grid, cell, m)
+            and abs(motion.step_cost(m) + self._dist[cell[0] + m[0], cell[1] + m[1]] - here) < 1e-6
+        ]
 
     def optimal_path(self, start: Cell) -> list[Cell]:
         """One optimal path from `start` to the goal, preferring straight moves (empty if unreachable)."""
@@ -58,8 +68,9 @@ class OracleAdvisor(QuietAdvisor):
     def waypoints(self, question: WaypointQuestion) -> Sequence[Cell] | None:
         """The turning points of an optimal path, at most 8."""
         path = self.optimal_path(self.problem.start)
-        turns = [b for a, b, c in zip(path, path[1:], path[2:])
-                 if (b[0] - a[0], b[1] - a[1]) != (c[0] - b[0], c[1] - b[1])]
+        turns = [
+            b for a, b, c in zip(path, path[1:], path[2:]) if (b[0] - a[0], b[1] - a[1]) != (c[0] - b[0], c[1] - b[1])
+        ]
         step = max(1, math.ceil(len(turns) / 8))
         return turns[::step][:8]
 
@@ -71,7 +82,7 @@ class OracleAdvisor(QuietAdvisor):
         subgoal = question.subgoal
         path = self.optimal_path(question.current)
         if subgoal in path:
-            path = path[:path.index(subgoal) + 1]
+            path = path[: path.index(subgoal) + 1]
         if not path:
             return []
         rows, cols = [c[0] for c in path], [c[1] for c in path]

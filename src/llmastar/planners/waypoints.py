@@ -6,8 +6,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from llmastar.advice.advisor import Advisor, WaypointQuestion
 from llmastar.grid.core import Cell
-from llmastar.planners.advisor import Advisor, WaypointQuestion
 from llmastar.planners.base import AdvisedPlanner, Run
 from llmastar.planners.hooked_search import SearchRecord, all_valid, hooked_astar
 from llmastar.search.budget import Budget
@@ -31,7 +31,15 @@ class LlmWaypoints(AdvisedPlanner):
         run.extras["waypoints"] = [list(c) for c in waypoints]
         record = SearchRecord()
         try:
-            hooked_astar(problem, problem.start, [*waypoints, problem.goal], all_valid(problem), budget=budget,
-                         clock_start=started, record=record, seed_ranking=self.ranking == "seed")
+            hooked_astar(
+                problem,
+                problem.start,
+                [*waypoints, problem.goal],
+                all_valid(problem),
+                budget=budget,
+                clock_start=started,
+                record=record,
+                seed_ranking=self.ranking == "seed",
+            )
         finally:
             run.take(record)

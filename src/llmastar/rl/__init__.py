@@ -8,5 +8,4 @@ def register_env() -> None:
     import gymnasium
 
     if "llmastar/GridNav-v0" not in gymnasium.registry:
-        gymnasium.register(id="llmastar/GridNav-v0", entry_point="llmastar.rl.env:GridNavEnv",
-                           max_episode_steps=None)
+        gymnasium.register(id="llmastar/GridNav-v0", entry_point="llmastar.rl.env:GridNavEnv", max_episode_steps=None)

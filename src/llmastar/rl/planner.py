@@ -40,15 +40,24 @@ class PpoPlanner(PlannerBase[None]):
             log = load_log(self.model_path)
         else:
             model, log = train_ppo(problem, problem.grid.name, self.train_episodes, self.seed, progress=False)
-        env = GridNavEnv(grid=problem.grid, start=problem.start, goal=problem.goal)
+        env = GridNavEnv(grid=problem.grid, start=problem.start, goal=problem.goal, motion=problem.motion)
         expected = env.observation_space.shape
+        if model.action_space != env.action_space:
+            raise InputError(
+                f"the PPO model was trained with {getattr(model.action_space, 'n', '?')} moves a step; "
+                f"this motion model has {len(env.moves)} (train it with the same --connectivity)."
+            )
         if model.observation_space.shape != expected:
-            raise InputError(f"the PPO model was trained on a map of another size (observation "
-                             f"{model.observation_space.shape}, this map needs {expected}).")
-        run.extras.update(trained_on=log.map if log else None,
-                          training_cells_visited=log.distinct_cells_visited if log else None,
-                          training_episodes=log.episodes if log else None,
-                          training_seconds=round(log.seconds, 3) if log else None)
+            raise InputError(
+                f"the PPO model was trained on a map of another size (observation "
+                f"{model.observation_space.shape}, this map needs {expected})."
+            )
+        run.extras.update(
+            trained_on=log.map if log else None,
+            training_cells_visited=log.distinct_cells_visited if log else None,
+            training_episodes=log.episodes if log else None,
+            training_seconds=round(log.seconds, 3) if log else None,
+        )
         observation, _ = env.reset(options={"start": problem.start})
         env.visited = {problem.start}
         path: list[Cell] = [problem.start]

@@ -21,8 +21,10 @@ def require_torch() -> None:
         import stable_baselines3  # noqa: F401
         import torch  # noqa: F401
     except ImportError as error:
-        raise InputError("the PPO baseline needs the 'rl' extra: pip install 'llmastar[rl]' "
-                         "(here `pip install torch==2.13.0` installs a CPU build from disk).") from error
+        raise InputError(
+            "the PPO baseline needs the 'rl' extra: pip install 'llmastar[rl]' "
+            "(here `pip install torch==2.13.0` installs a CPU build from disk)."
+        ) from error
 
 
 @dataclass
@@ -49,8 +51,14 @@ class Curriculum:
     threshold: float = 0.8
 
 
-def train_ppo(problem: Problem, map_name: str, episodes: int = DEFAULT_EPISODES, seed: int = 0,
-              curriculum: Curriculum = Curriculum(), progress: bool = True):
+def train_ppo(
+    problem: Problem,
+    map_name: str,
+    episodes: int = DEFAULT_EPISODES,
+    seed: int = 0,
+    curriculum: Curriculum = Curriculum(),
+    progress: bool = True,
+):
     """Train until `episodes` episodes have ended; returns (model, log)."""
     require_torch()
     import time
@@ -65,8 +73,13 @@ def train_ppo(problem: Problem, map_name: str, episodes: int = DEFAULT_EPISODES,
     if episodes < 1:
         raise InputError(f"--episodes must be at least 1, not {episodes}.")
     torch.manual_seed(seed)
-    env = GridNavEnv(grid=problem.grid, start=problem.start, goal=problem.goal,
-                     start_radius=curriculum.first_radius)
+    env = GridNavEnv(
+        grid=problem.grid,
+        start=problem.start,
+        goal=problem.goal,
+        start_radius=curriculum.first_radius,
+        motion=problem.motion,
+    )
     real_start_radius = env.motion.heuristic(problem.start, problem.goal)
     log = TrainingLog(seed=seed, map=map_name)
 
@@ -89,9 +102,12 @@ def train_ppo(problem: Problem, map_name: str, episodes: int = DEFAULT_EPISODES,
             log.radius.append(env.start_radius if env.start_radius is not None else real_start_radius)
             self.score = 0.0
             self.bar.update(1)
-            recent = log.successes[max(self.window_start, log.episodes - curriculum.window):]
-            if (env.start_radius is not None and len(recent) == curriculum.window
-                    and np.mean(recent) >= curriculum.threshold):
+            recent = log.successes[max(self.window_start, log.episodes - curriculum.window) :]
+            if (
+                env.start_radius is not None
+                and len(recent) == curriculum.window
+                and np.mean(recent) >= curriculum.threshold
+            ):
                 grown = env.start_radius + curriculum.growth
                 env.start_radius = None if grown >= real_start_radius else grown
                 self.window_start = log.episodes  # judge the new radius on its own episodes
@@ -107,9 +123,19 @@ def train_ppo(problem: Problem, map_name: str, episodes: int = DEFAULT_EPISODES,
     threads = torch.get_num_threads()
     torch.set_num_threads(1)
     try:
-        model = PPO("MlpPolicy", env, learning_rate=3e-4, n_steps=512, batch_size=64, n_epochs=10, gamma=0.99,
-                    seed=seed, verbose=0, device="cpu",
-                    policy_kwargs={"net_arch": {"pi": [128, 128], "vf": [128, 128]}, "activation_fn": torch.nn.Tanh})
+        model = PPO(
+            "MlpPolicy",
+            env,
+            learning_rate=3e-4,
+            n_steps=512,
+            batch_size=64,
+            n_epochs=10,
+            gamma=0.99,
+            seed=seed,
+            verbose=0,
+            device="cpu",
+            policy_kwargs={"net_arch": {"pi": [128, 128], "vf": [128, 128]}, "activation_fn": torch.nn.Tanh},
+        )
         started = time.perf_counter()
         model.learn(total_timesteps=episodes * env.max_steps, callback=EpisodeCallback())
         log.seconds = time.perf_counter() - started

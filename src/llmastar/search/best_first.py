@@ -5,8 +5,8 @@ from __future__ import annotations
 import threading
 import time
 from collections.abc import Callable
-from typing import Any
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -66,8 +66,9 @@ def _warm_up() -> None:
         run_best_first("warm-up", tiny, Ranking(), Budget(max_seconds=1.0))
 
 
-def run_best_first(name: str, problem: Problem, ranking: Ranking, budget: Budget = Budget(),
-                   trace: bool = False) -> Result:
+def run_best_first(
+    name: str, problem: Problem, ranking: Ranking, budget: Budget = Budget(), trace: bool = False
+) -> Result:
     _warm_up()  # once per process, before the clock: loading machine code is not the query's time
     wall_start = time.perf_counter()
     invalid = problem.invalid_status()
@@ -84,13 +85,44 @@ def run_best_first(name: str, problem: Problem, ranking: Ranking, budget: Budget
     counters = ws.counters
 
     search_start = time.perf_counter()
-    kernel.start_search(start, goal, width, h_code, ranking.h_weight, ranking.seed,
-                        ws.g, ws.parent, ws.state, ws.touched, ws.heap, counters)
+    kernel.start_search(
+        start,
+        goal,
+        width,
+        h_code,
+        ranking.h_weight,
+        ranking.seed,
+        ws.g,
+        ws.parent,
+        ws.state,
+        ws.touched,
+        ws.heap,
+        counters,
+    )
 
     def advance(limit: int) -> int:
-        return kernel.advance(free, start, goal, moves, motion.corner_cutting, motion.diagonal_cost, h_code,
-                              ranking.g_weight, ranking.h_weight, ranking.seed, limit, ws.g, ws.parent,
-                              ws.state, ws.order, ws.touched, ws.heap, ws.stack, counters, ws.current_f)
+        return kernel.advance(
+            free,
+            start,
+            goal,
+            moves,
+            motion.corner_cutting,
+            motion.diagonal_cost,
+            h_code,
+            ranking.g_weight,
+            ranking.h_weight,
+            ranking.seed,
+            limit,
+            ws.g,
+            ws.parent,
+            ws.state,
+            ws.order,
+            ws.touched,
+            ws.heap,
+            ws.stack,
+            counters,
+            ws.current_f,
+        )
 
     status = drive(advance, counters, budget, ws.n_cells + 1, search_start)
     search_s = time.perf_counter() - search_start
@@ -98,8 +130,18 @@ def run_best_first(name: str, problem: Problem, ranking: Ranking, budget: Budget
     return workspace_result(name, status, ws, grid, goal, flat, search_s, wall_start, trace)
 
 
-def workspace_result(name: str, status: Status, ws: kernel.Workspace, grid: Grid, goal: int, flat: np.ndarray | None,
-                     search_s: float, wall_start: float, trace: bool, extras: dict[str, Any] | None = None) -> Result:
+def workspace_result(
+    name: str,
+    status: Status,
+    ws: kernel.Workspace,
+    grid: Grid,
+    goal: int,
+    flat: np.ndarray | None,
+    search_s: float,
+    wall_start: float,
+    trace: bool,
+    extras: dict[str, Any] | None = None,
+) -> Result:
     """The Result of a kernel search left in `ws`: `flat` is the path as flat indices (None if not found)."""
     width = grid.width
     path: tuple[tuple[int, int], ...] = ()
@@ -110,13 +152,19 @@ def workspace_result(name: str, status: Status, ws: kernel.Workspace, grid: Grid
     expanded = int(ws.counters[kernel.EXPANDED])
     touched = int(ws.counters[kernel.TOUCHED])
     found_trace = search_trace(ws, grid, expanded, touched) if trace else None
-    stats = SearchStats(expanded=expanded, open_size=touched - expanded, closed_size=expanded,
-                        search_s=search_s, wall_s=time.perf_counter() - wall_start)
+    stats = SearchStats(
+        expanded=expanded,
+        open_size=touched - expanded,
+        closed_size=expanded,
+        search_s=search_s,
+        wall_s=time.perf_counter() - wall_start,
+    )
     return Result(name, status, path, cost, stats, found_trace, extras or {})
 
 
-def drive(advance: Callable[[int], int], counters: np.ndarray, budget: Budget, most: int,
-          search_start: float) -> Status:
+def drive(
+    advance: Callable[[int], int], counters: np.ndarray, budget: Budget, most: int, search_start: float
+) -> Status:
     """Call a resumable kernel's `advance(expansion_limit)` until it ends or the budget runs out; a time
     budget is checked every CHUNK expansions, and before any work, so a budget of 0 s is honoured."""
     expansion_cap = budget.max_expansions if budget.max_expansions is not None else most
@@ -142,5 +190,8 @@ def search_trace(ws: kernel.Workspace, grid: Grid, expanded: int, touched: int) 
     open_mask = np.zeros(grid.height * width, dtype=bool)
     open_mask[ws.touched[:touched]] = True
     open_mask &= ~closed_mask
-    return Trace(expansion_order=np.stack([order // width, order % width], axis=1),
-                 open_mask=open_mask.reshape(grid.shape), closed_mask=closed_mask.reshape(grid.shape))
+    return Trace(
+        expansion_order=np.stack([order // width, order % width], axis=1),
+        open_mask=open_mask.reshape(grid.shape),
+        closed_mask=closed_mask.reshape(grid.shape),
+    )

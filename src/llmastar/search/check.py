@@ -28,8 +28,9 @@ def result_problems(problem: Problem, result: Result) -> list[str]:
         if violation is not None:
             found.append(f"the path is invalid: {violation}")
         elif abs(result.cost - problem.motion.path_cost(result.path)) > COST_TOLERANCE:
-            found.append(f"the reported cost {result.cost} is not the path's cost "
-                         f"{problem.motion.path_cost(result.path)}")
+            found.append(
+                f"the reported cost {result.cost} is not the path's cost {problem.motion.path_cost(result.path)}"
+            )
     else:
         if not math.isinf(result.cost):
             found.append(f"a run that found no path reports the cost {result.cost}")
@@ -40,18 +41,25 @@ def result_problems(problem: Problem, result: Result) -> list[str]:
             if violation is not None:
                 found.append(f"the partial walk is invalid: {violation}")
     free = problem.grid.free_count()
-    counts = {"expanded": stats.expanded, "open_size": stats.open_size, "closed_size": stats.closed_size,
-              "llm_calls": stats.llm_calls, "prompt_tokens": stats.prompt_tokens,
-              "completion_tokens": stats.completion_tokens, "fallbacks": stats.fallbacks}
+    counts = {
+        "expanded": stats.expanded,
+        "open_size": stats.open_size,
+        "closed_size": stats.closed_size,
+        "llm_calls": stats.llm_calls,
+        "prompt_tokens": stats.prompt_tokens,
+        "completion_tokens": stats.completion_tokens,
+        "fallbacks": stats.fallbacks,
+    }
     found.extend(f"{name} is negative ({value})" for name, value in counts.items() if value < 0)
     if stats.open_size + stats.closed_size > free:
         found.append(f"open + closed ({stats.open_size + stats.closed_size}) exceeds the {free} free cells")
     if stats.closed_size > stats.expanded:
         found.append(f"more cells closed ({stats.closed_size}) than expanded ({stats.expanded})")
-    if stats.accessed is not None:
-        if stats.accessed > free or stats.accessed < len(set(result.path)):
-            found.append(f"cells accessed ({stats.accessed}) is not between the walk's distinct cells "
-                         f"({len(set(result.path))}) and the free cells ({free})")
+    if stats.accessed is not None and (stats.accessed > free or stats.accessed < len(set(result.path))):
+        found.append(
+            f"cells accessed ({stats.accessed}) is not between the walk's distinct cells "
+            f"({len(set(result.path))}) and the free cells ({free})"
+        )
     if stats.llm_seconds < 0 or stats.llm_seconds > stats.wall_s + 1e-3 or stats.search_s > stats.wall_s + 1e-3:
         found.append(f"times do not add up (search {stats.search_s}, LLM {stats.llm_seconds}, wall {stats.wall_s})")
     if result.trace is not None:

@@ -24,9 +24,40 @@ def cost_to_goal(problem: Problem) -> np.ndarray:
     width = grid.width
     ws = workspace(grid.height * width)
     source = problem.goal[0] * width + problem.goal[1]
-    kernel.start_search(source, _NOWHERE, width, motion.heuristic_code, 0.0, False,
-                        ws.g, ws.parent, ws.state, ws.touched, ws.heap, ws.counters)
-    kernel.advance(_free_bytes(grid), source, _NOWHERE, motion.moves_array(), motion.corner_cutting,
-                   motion.diagonal_cost, motion.heuristic_code, 1.0, 0.0, False, ws.n_cells + 1, ws.g, ws.parent,
-                   ws.state, ws.order, ws.touched, ws.heap, ws.stack, ws.counters, ws.current_f)
+    kernel.start_search(
+        source,
+        _NOWHERE,
+        width,
+        motion.heuristic_code,
+        0.0,
+        False,
+        ws.g,
+        ws.parent,
+        ws.state,
+        ws.touched,
+        ws.heap,
+        ws.counters,
+    )
+    kernel.advance(
+        _free_bytes(grid),
+        source,
+        _NOWHERE,
+        motion.moves_array(),
+        motion.corner_cutting,
+        motion.diagonal_cost,
+        motion.heuristic_code,
+        1.0,
+        0.0,
+        False,
+        ws.n_cells + 1,
+        ws.g,
+        ws.parent,
+        ws.state,
+        ws.order,
+        ws.touched,
+        ws.heap,
+        ws.stack,
+        ws.counters,
+        ws.current_f,
+    )
     return ws.g.reshape(grid.shape).copy()

@@ -41,8 +41,10 @@ def _bit_grid(grid: Grid) -> jps_kernel.BitGrid:
 def refuse_motion(motion: MotionModel) -> None:
     """One sentence for a motion model the pruning rules do not cover."""
     if motion != JPS_MOTION:
-        raise InputError("jps supports only 8-connected moves with octile costs and no corner cutting "
-                         f"(MovingAI's rules); for this motion model use {ANY_MOTION}.")
+        raise InputError(
+            "jps supports only 8-connected moves with octile costs and no corner cutting "
+            f"(MovingAI's rules); for this motion model use {ANY_MOTION}."
+        )
 
 
 @dataclass(frozen=True)
@@ -66,13 +68,31 @@ class JumpPointSearch:
 
         directions = np.empty((8, 2), dtype=np.int64)
         search_start = time.perf_counter()
-        kernel.start_search(start, goal, width, jps_kernel.OCTILE, 1.0, False, ws.g, ws.parent, ws.state, ws.touched,
-                            ws.heap, counters)
+        kernel.start_search(
+            start, goal, width, jps_kernel.OCTILE, 1.0, False, ws.g, ws.parent, ws.state, ws.touched, ws.heap, counters
+        )
 
         def advance(limit: int) -> int:
-            return jps_kernel.advance(grid.height, width, bits.padded, bits.rows, bits.rows_mirrored, bits.cols,
-                                      bits.cols_mirrored, start, goal, limit, ws.g, ws.parent, ws.state, ws.order,
-                                      ws.touched, ws.heap, directions, counters)
+            return jps_kernel.advance(
+                grid.height,
+                width,
+                bits.padded,
+                bits.rows,
+                bits.rows_mirrored,
+                bits.cols,
+                bits.cols_mirrored,
+                start,
+                goal,
+                limit,
+                ws.g,
+                ws.parent,
+                ws.state,
+                ws.order,
+                ws.touched,
+                ws.heap,
+                directions,
+                counters,
+            )
 
         status = drive(advance, counters, budget, ws.n_cells + 1, search_start)
         search_s = time.perf_counter() - search_start

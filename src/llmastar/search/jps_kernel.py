@@ -23,8 +23,21 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, uint64
 
-from llmastar.search.kernel import (CLOSED, EXHAUSTED, EXPANDED, FOUND, HEAP_SIZE, OPEN, PUSHES, RUNNING,
-                                    SCANNED, TOUCHED, _heuristic, _pop, _push)
+from llmastar.search.kernel import (
+    CLOSED,
+    EXHAUSTED,
+    EXPANDED,
+    FOUND,
+    HEAP_SIZE,
+    OPEN,
+    PUSHES,
+    RUNNING,
+    SCANNED,
+    TOUCHED,
+    _heuristic,
+    _pop,
+    _push,
+)
 
 #: The kernel's heuristic code for the octile distance, the exact cost of a diagonal-then-straight run.
 OCTILE = 0
@@ -59,7 +72,7 @@ def _pack(lines: np.ndarray) -> np.ndarray:
     n_lines, length = lines.shape
     n_words = (length + 2 + 63) // 64 + 1
     bits = np.zeros((n_lines + 2, n_words * 64), dtype=bool)
-    bits[1:-1, 1:length + 1] = lines
+    bits[1:-1, 1 : length + 1] = lines
     return np.packbits(bits, axis=1, bitorder="little").view("<u8").astype(np.uint64)
 
 
@@ -98,9 +111,21 @@ def _scan(words: np.ndarray, line: int, pos: int) -> tuple[int, bool]:
 
 
 @njit(cache=True, nogil=True, inline="always")
-def _jump_straight(i: int, j: int, di: int, dj: int, gi: int, gj: int, height: int, width: int,
-                   rows: np.ndarray, rows_m: np.ndarray, cols: np.ndarray, cols_m: np.ndarray,
-                   counters: np.ndarray) -> int:
+def _jump_straight(
+    i: int,
+    j: int,
+    di: int,
+    dj: int,
+    gi: int,
+    gj: int,
+    height: int,
+    width: int,
+    rows: np.ndarray,
+    rows_m: np.ndarray,
+    cols: np.ndarray,
+    cols_m: np.ndarray,
+    counters: np.ndarray,
+) -> int:
     """The jump point reached from (i, j) moving straight by (di, dj), as a flat index, or -1."""
     if dj == 1:
         start = j + 1
@@ -175,9 +200,21 @@ def _directions(i: int, j: int, pi: int, pj: int, padded: np.ndarray, out: np.nd
 
 
 @njit(cache=True, nogil=True, inline="always")
-def _relax(nb: int, cell: int, gi: int, gj: int, width: int, g: np.ndarray, parent: np.ndarray,
-           state: np.ndarray, touched: np.ndarray, heap: np.ndarray, heap_size: int, n_touched: int,
-           pushes: int) -> tuple[int, int, int]:
+def _relax(
+    nb: int,
+    cell: int,
+    gi: int,
+    gj: int,
+    width: int,
+    g: np.ndarray,
+    parent: np.ndarray,
+    state: np.ndarray,
+    touched: np.ndarray,
+    heap: np.ndarray,
+    heap_size: int,
+    n_touched: int,
+    pushes: int,
+) -> tuple[int, int, int]:
     """Put jump point `nb` on the open list with parent `cell`, unless it is closed or already cheaper. The
     edge is a diagonal run then a straight run, so its cost is the octile distance between the two."""
     seen = state[nb]
@@ -199,10 +236,26 @@ def _relax(nb: int, cell: int, gi: int, gj: int, width: int, g: np.ndarray, pare
 
 
 @njit(cache=True, nogil=True, _nrt=False)  # type: ignore[call-overload]  # no reference counting: it allocates nothing
-def advance(height: int, width: int, padded: np.ndarray, rows: np.ndarray, rows_m: np.ndarray, cols: np.ndarray,
-            cols_m: np.ndarray, start: int, goal: int, expansion_limit: int,
-            g: np.ndarray, parent: np.ndarray, state: np.ndarray, order: np.ndarray, touched: np.ndarray,
-            heap: np.ndarray, directions: np.ndarray, counters: np.ndarray) -> int:
+def advance(
+    height: int,
+    width: int,
+    padded: np.ndarray,
+    rows: np.ndarray,
+    rows_m: np.ndarray,
+    cols: np.ndarray,
+    cols_m: np.ndarray,
+    start: int,
+    goal: int,
+    expansion_limit: int,
+    g: np.ndarray,
+    parent: np.ndarray,
+    state: np.ndarray,
+    order: np.ndarray,
+    touched: np.ndarray,
+    heap: np.ndarray,
+    directions: np.ndarray,
+    counters: np.ndarray,
+) -> int:
     """Expand jump points until the goal is closed, the open list is empty or `expansion_limit` jump points
     are expanded; resumable like the A* kernel.
 
@@ -242,7 +295,8 @@ def advance(height: int, width: int, padded: np.ndarray, rows: np.ndarray, rows_
                 nb = _jump_straight(ci, cj, di, dj, gi, gj, height, width, rows, rows_m, cols, cols_m, counters)
                 if nb >= 0:
                     heap_size, n_touched, pushes = _relax(
-                        nb, cell, gi, gj, width, g, parent, state, touched, heap, heap_size, n_touched, pushes)
+                        nb, cell, gi, gj, width, g, parent, state, touched, heap, heap_size, n_touched, pushes
+                    )
                 continue
             i, j = ci, cj
             while padded[i + di + 1, j + 1] and padded[i + 1, j + dj + 1] and padded[i + di + 1, j + dj + 1]:
@@ -251,13 +305,15 @@ def advance(height: int, width: int, padded: np.ndarray, rows: np.ndarray, rows_
                 counters[SCANNED] += 1
                 if i == gi and j == gj:
                     heap_size, n_touched, pushes = _relax(
-                        goal, cell, gi, gj, width, g, parent, state, touched, heap, heap_size, n_touched, pushes)
+                        goal, cell, gi, gj, width, g, parent, state, touched, heap, heap_size, n_touched, pushes
+                    )
                     break
                 for si, sj in ((0, dj), (di, 0)):
                     nb = _jump_straight(i, j, si, sj, gi, gj, height, width, rows, rows_m, cols, cols_m, counters)
                     if nb >= 0:
                         heap_size, n_touched, pushes = _relax(
-                            nb, cell, gi, gj, width, g, parent, state, touched, heap, heap_size, n_touched, pushes)
+                            nb, cell, gi, gj, width, g, parent, state, touched, heap, heap_size, n_touched, pushes
+                        )
     counters[HEAP_SIZE] = heap_size
     counters[EXPANDED] = expanded
     counters[PUSHES] = pushes

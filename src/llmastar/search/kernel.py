@@ -140,8 +140,28 @@ def start_search(start, goal, width, h_code, h_weight, seed_ranking, g, parent, 
 
 
 @njit(cache=True, nogil=True, _nrt=False)  # type: ignore[call-overload]  # no reference counting: it allocates nothing
-def advance(free, start, goal, moves, corner_cutting, diag_cost, h_code, g_weight, h_weight, seed_ranking,
-            expansion_limit, g, parent, state, order, touched, heap, stack, counters, current_f) -> int:
+def advance(
+    free,
+    start,
+    goal,
+    moves,
+    corner_cutting,
+    diag_cost,
+    h_code,
+    g_weight,
+    h_weight,
+    seed_ranking,
+    expansion_limit,
+    g,
+    parent,
+    state,
+    order,
+    touched,
+    heap,
+    stack,
+    counters,
+    current_f,
+) -> int:
     """Expand cells until the goal is closed, the open list is empty or `expansion_limit` is reached.
 
     Counters live in locals inside the loop (arrays could alias them, which would force a memory

@@ -5,18 +5,35 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, Protocol
 
 import numpy as np
 
 from llmastar.grid.core import Cell, Grid
 
-#: The eight moves in the order the authors' code tried them (N, S, W, E, NW, NE, SW, SE);
-#: the order matters for reproducing their tie-breaking, so every planner uses it.
-MOVES_8: tuple[Cell, ...] = ((-1, 0), (1, 0), (0, -1), (0, 1), (-1, -1), (-1, 1), (1, -1), (1, 1))
+#: The move table, written once: each move's compass name and (row change, column change), in the order the
+#: authors' code tried them; the order matters for reproducing their tie-breaking, so every planner uses it,
+#: and the LLM's reply schema takes its direction names from here.
+DIRECTIONS: dict[str, Cell] = {
+    "N": (-1, 0),
+    "S": (1, 0),
+    "W": (0, -1),
+    "E": (0, 1),
+    "NW": (-1, -1),
+    "NE": (-1, 1),
+    "SW": (1, -1),
+    "SE": (1, 1),
+}
+MOVES_8: tuple[Cell, ...] = tuple(DIRECTIONS.values())
 MOVES_4: tuple[Cell, ...] = MOVES_8[:4]
 
 CostName = Literal["octile", "manhattan"]
+
+
+class Occupancy(Protocol):
+    """What a move is checked against: a Grid, or a belief's free cells (unknown.graph.FreeArray)."""
+
+    def is_free(self, cell: Cell) -> bool: ...
 
 
 @dataclass(frozen=True)
@@ -64,7 +81,7 @@ class MotionModel:
             return float(di + dj)
         return max(di, dj) + (math.sqrt(2.0) - 1.0) * min(di, dj)
 
-    def is_valid_move(self, grid: Grid, cell: Cell, move: Cell) -> bool:
+    def is_valid_move(self, grid: Occupancy, cell: Cell, move: Cell) -> bool:
         """Whether moving from a free `cell` by `move` is allowed on `grid` under this model."""
         if move not in self.moves:
             return False

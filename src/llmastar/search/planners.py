@@ -77,8 +77,7 @@ PLANNER_HELP: dict[str, str] = {
     "dijkstra": "uniform-cost search (A* with a zero heuristic)",
     "wastar": "weighted A* (g + w*h), at most w times the optimal cost; --weight, default 2",
     "gbfs": "greedy best-first search (h only); fast, not optimal",
-    "jps": "jump point search: A*'s optimal paths, expanding only jump points (8-connected, octile, no corner "
-           "cutting)",
+    "jps": "jump point search: A*'s optimal paths, expanding only jump points (8-connected, octile, no corner cutting)",
 }
 
 

@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from llmastar.grid.core import Cell
+from llmastar.usage import Usage
 
 
 class Status(str, Enum):
@@ -41,8 +42,13 @@ class Status(str, Enum):
     def ended_early(self) -> bool:
         """Ended without a path before the search was done: a budget ran out, a walk stalled or a person
         stopped it."""
-        return self in (Status.BUDGET_EXPANSIONS, Status.BUDGET_SECONDS, Status.BUDGET_LLM, Status.STALLED,
-                        Status.STOPPED)
+        return self in (
+            Status.BUDGET_EXPANSIONS,
+            Status.BUDGET_SECONDS,
+            Status.BUDGET_LLM,
+            Status.STALLED,
+            Status.STOPPED,
+        )
 
 
 @dataclass(frozen=True)
@@ -52,16 +58,33 @@ class SearchStats:
     closed_size: int = 0
     search_s: float = 0.0
     wall_s: float = 0.0
-    llm_calls: int = 0
-    prompt_tokens: int = 0
-    completion_tokens: int = 0
-    llm_seconds: float = 0.0
-    #: Prompt tokens the LLM actually evaluated (the rest came from its prefix cache).
-    evaluated_tokens: int = 0
+    #: What the advisor's LLM cost (all zero when no LLM was asked).
+    llm: Usage = Usage()
     #: Times an advisor's answer was unusable and the planner fell back to all valid moves or the goal.
     fallbacks: int = 0
     #: Distinct cells accessed, for walkers without an open list (greedy, RL); None for A*-family search.
     accessed: int | None = None
+
+    @property
+    def llm_calls(self) -> int:
+        return self.llm.calls
+
+    @property
+    def prompt_tokens(self) -> int:
+        return self.llm.prompt_tokens
+
+    @property
+    def completion_tokens(self) -> int:
+        return self.llm.completion_tokens
+
+    @property
+    def llm_seconds(self) -> float:
+        return self.llm.seconds
+
+    @property
+    def evaluated_tokens(self) -> int:
+        """Prompt tokens the LLM actually evaluated (the rest came from its prefix cache)."""
+        return self.llm.evaluated_tokens
 
 
 @dataclass(frozen=True, eq=False)

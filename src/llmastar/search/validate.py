@@ -20,7 +20,7 @@ def path_violation(problem: Problem, path: Sequence[Cell]) -> str | None:
         return f"the start {problem.start} is not a free cell"
     for k, (a, b) in enumerate(zip(path, path[1:])):
         move = (b[0] - a[0], b[1] - a[1])
-        if not problem.motion.is_valid_move(problem.grid, tuple(a), move):
+        if not problem.motion.is_valid_move(problem.grid, (a[0], a[1]), move):
             return f"step {k} from {tuple(a)} to {tuple(b)} is not a legal move"
     return None
 
@@ -32,6 +32,6 @@ def walk_violation(problem: Problem, walk: Sequence[Cell]) -> str | None:
     if tuple(walk[0]) != problem.start:
         return f"the walk starts at {tuple(walk[0])}, not at the start {problem.start}"
     for k, (a, b) in enumerate(zip(walk, walk[1:])):
-        if not problem.motion.is_valid_move(problem.grid, tuple(a), (b[0] - a[0], b[1] - a[1])):
+        if not problem.motion.is_valid_move(problem.grid, (a[0], a[1]), (b[0] - a[0], b[1] - a[1])):
             return f"step {k} from {tuple(a)} to {tuple(b)} is not a legal move"
     return None

@@ -7,16 +7,15 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.animation import FuncAnimation, PillowWriter
+
+from llmastar.errors import InputError
+from llmastar.search.problem import Problem
+from llmastar.search.result import Result
+from llmastar.unknown.sensing import SensingModel
 from llmastar.viz import save_figure  # first: it selects matplotlib's Agg backend
-
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.animation import FuncAnimation, PillowWriter  # noqa: E402
-
-from llmastar.errors import InputError  # noqa: E402
-from llmastar.search.problem import Problem  # noqa: E402
-from llmastar.search.result import Result  # noqa: E402
-from llmastar.unknown.sensing import SensingModel  # noqa: E402
 
 #: At most this many frames: long walks are sampled, the last step always kept.
 MAX_FRAMES = 240
@@ -37,7 +36,7 @@ def _known_masks(problem: Problem, result: Result) -> list[np.ndarray]:
 
 def _picture(problem: Problem, known: np.ndarray) -> np.ndarray:
     free = problem.grid.free
-    image = np.full(free.shape + (3,), 0.78)
+    image = np.full((*free.shape, 3), 0.78)
     image[~free & ~known] = 0.62
     image[free & known] = 1.0
     image[~free & known] = 0.0
@@ -47,7 +46,7 @@ def _picture(problem: Problem, known: np.ndarray) -> np.ndarray:
 def _draw(ax, problem: Problem, result: Result, step: int, known: np.ndarray, title: str) -> None:
     ax.clear()
     ax.imshow(_picture(problem, known), interpolation="nearest")
-    walked = np.array(result.path[:step + 1])
+    walked = np.array(result.path[: step + 1])
     ax.plot(walked[:, 1], walked[:, 0], color="#ff9900", linewidth=2.5)
     steps = result.extras.get("steps", [])
     if 0 < step <= len(steps) and steps[step - 1]["plan"]:
@@ -76,8 +75,10 @@ def write_walk_figures(problem: Problem, result: Result, path: Path, label: str)
     figure, ax = plt.subplots(figsize=(5.5, 5.5), dpi=90)
 
     def title(step: int) -> str:
-        return (f"{label}, sensing {sensing['radius']} ({sensing['model']}): step {step} of {count - 1}, "
-                f"{result.extras['replans']} replans, {result.status.value}")
+        return (
+            f"{label}, sensing {sensing['radius']} ({sensing['model']}): step {step} of {count - 1}, "
+            f"{result.extras['replans']} replans, {result.status.value}"
+        )
 
     def frame(step: int) -> list:
         _draw(ax, problem, result, step, masks[step], title(step))

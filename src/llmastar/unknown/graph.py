@@ -35,12 +35,13 @@ def edges(motion: MotionModel, grid: FreeArray, cell: Cell) -> Iterator[tuple[Ce
     if not grid.is_free(cell):
         return
     for move in motion.moves:
-        if motion.is_valid_move(grid, cell, move):  # type: ignore[arg-type]
+        if motion.is_valid_move(grid, cell, move):
             yield (cell[0] + move[0], cell[1] + move[1]), motion.step_cost(move)
 
 
-def canonical_path(motion: MotionModel, grid: FreeArray, start: Cell, goal: Cell,
-                   cost_to_goal: Callable[[Cell], float]) -> list[Cell] | None:
+def canonical_path(
+    motion: MotionModel, grid: FreeArray, start: Cell, goal: Cell, cost_to_goal: Callable[[Cell], float]
+) -> list[Cell] | None:
     """From `start`, repeatedly the first neighbour (in move order) whose step cost plus cost-to-goal is
     the least, within TIE. `cost_to_goal` must be exact on every cell of every shortest path and never
     below the truth elsewhere; then the path is a shortest one and the same whoever computed the costs."""

@@ -1,8 +1,8 @@
 """Replanners: what a robot uses to plan again from where it stands on its current belief.
 
-- RepeatedAStar (`astar`, `--replan-search backward`) starts from nothing every time: A* from the goal back to the robot (backward, so its g
-  is the cost to the goal), kept going until every cell with f <= the robot's cost is expanded, which
-  makes g exact on every shortest path (ties included).
+- RepeatedAStar (`astar`, `--replan-search backward`) starts from nothing every time: A* from the goal back
+  to the robot (backward, so its g is the cost to the goal), kept going until every cell with f <= the
+  robot's cost is expanded, which makes g exact on every shortest path (ties included).
 - DStarLite (Koenig and Likhachev, 2002, the basic version of their Fig. 3) repairs its previous search:
   only the cells around what changed are updated, and the search continues while the top key is at most
   the robot's key (ties included, for the same reason).
@@ -24,11 +24,12 @@ from typing import Protocol
 import numpy as np
 
 from llmastar.grid.core import Cell, Grid
-from llmastar.llm.client import LlmBudget
 from llmastar.search.motion import MotionModel
+from llmastar.search.planners import Planner
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result, Status
 from llmastar.unknown.graph import TIE, FreeArray, canonical_path, edges
+from llmastar.usage import LlmBudget, Usage
 
 INF = math.inf
 #: D* Lite's keys are compared to this many decimals (far above the sums' rounding noise).
@@ -131,11 +132,13 @@ class DStarLite:
 
     def _update(self, cell: Cell, at: Cell) -> None:
         if cell != self.goal:
-            self.rhs[cell] = min((cost + self.g.get(n, INF) for n, cost in edges(self.motion, self.grid, cell)),
-                                 default=INF)
+            self.rhs[cell] = min(
+                (cost + self.g.get(n, INF) for n, cost in edges(self.motion, self.grid, cell)), default=INF
+            )
         self.queued.pop(cell, None)
-        if not math.isclose(self.g.get(cell, INF), self.rhs.get(cell, INF), abs_tol=TIE) \
-                and not (self.g.get(cell, INF) == INF and self.rhs.get(cell, INF) == INF):
+        if not math.isclose(self.g.get(cell, INF), self.rhs.get(cell, INF), abs_tol=TIE) and not (
+            self.g.get(cell, INF) == INF and self.rhs.get(cell, INF) == INF
+        ):
             self._push(cell, self._key(cell, at))
 
     def _compute(self, at: Cell, touched: set[Cell], closed: set[Cell]) -> int:
@@ -143,8 +146,9 @@ class DStarLite:
         while True:
             top = self._top()
             start_key = self._key(at, at)
-            consistent = math.isclose(self.g.get(at, INF), self.rhs.get(at, INF), abs_tol=TIE) or \
-                self.g.get(at, INF) == self.rhs.get(at, INF)
+            consistent = math.isclose(self.g.get(at, INF), self.rhs.get(at, INF), abs_tol=TIE) or self.g.get(
+                at, INF
+            ) == self.rhs.get(at, INF)
             if top is None or (top[0] > start_key and consistent):
                 return expanded
             key, cell = top
@@ -192,29 +196,23 @@ class DStarLite:
         return Replan(path, expanded, len(touched), closed, touched)
 
 
-
-
 @dataclass
 class PlannerReplanner:
     """Any registry planner, given the belief as its map and the robot's cell as its start. The LLM budget
     is the walk's: each plan is built with what the plans before it left (`build` takes that budget)."""
 
-    build: Callable[[LlmBudget], object]
+    build: Callable[[LlmBudget], Planner]
     motion: MotionModel
     name: str
     budget: LlmBudget = LlmBudget()
-    used: LlmBudget = LlmBudget(0, 0, 0.0)
+    used: Usage = Usage()
 
     def remaining(self) -> LlmBudget:
-        b, u = self.budget, self.used
-        return LlmBudget(None if b.max_calls is None else max(b.max_calls - (u.max_calls or 0), 0),
-                         None if b.max_tokens is None else max(b.max_tokens - (u.max_tokens or 0), 0),
-                         None if b.max_seconds is None else max(b.max_seconds - (u.max_seconds or 0.0), 0.0))
+        return self.budget.less(self.used)
 
     def plan(self, free: np.ndarray, at: Cell, goal: Cell, changed: Sequence[Cell]) -> Replan:
         planner = self.build(self.remaining())
-        result: Result = planner.plan(Problem(Grid(free, "belief"), at, goal, self.motion),  # type: ignore[attr-defined]
-                                      trace=True)
+        result = planner.plan(Problem(Grid(free, "belief"), at, goal, self.motion), trace=True)
         closed: set[Cell] = set()
         opened: set[Cell] = set()
         if result.trace is not None:
@@ -223,9 +221,6 @@ class PlannerReplanner:
         searched = result.stats.open_size + result.stats.closed_size
         if result.stats.accessed is not None:
             searched = result.stats.accessed
-        s = result.stats
-        self.used = LlmBudget((self.used.max_calls or 0) + s.llm_calls,
-                              (self.used.max_tokens or 0) + s.prompt_tokens + s.completion_tokens,
-                              (self.used.max_seconds or 0.0) + s.llm_seconds)
+        self.used += result.stats.llm
         path = list(result.path) if result.found else None
         return Replan(path, result.stats.expanded, searched, closed, opened, result, result.status)

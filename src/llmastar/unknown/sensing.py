@@ -12,7 +12,7 @@ Unsensed cells are believed free (the free-space assumption) unless a prior map 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Literal, cast
 
 import numpy as np
 
@@ -21,6 +21,13 @@ from llmastar.grid.core import Cell, Grid
 
 SensingKind = Literal["square", "sight"]
 SENSING_KINDS: tuple[str, ...] = ("square", "sight")
+
+
+def sensing_kind(text: str) -> SensingKind:
+    """A sensing model's name, checked: one sentence for any other."""
+    if text not in SENSING_KINDS:
+        raise InputError(f"--sensing-model must be one of {', '.join(SENSING_KINDS)}, not '{text}'.")
+    return cast(SensingKind, text)
 
 
 @dataclass(frozen=True)
@@ -41,9 +48,13 @@ class SensingModel:
         cols = range(max(at[1] - r, 0), min(at[1] + r, truth.width - 1) + 1)
         if self.kind == "square":
             return [(i, j) for i in rows for j in cols]
-        return [(i, j) for i in rows for j in cols
-                if max(abs(i - at[0]), abs(j - at[1])) <= 1
-                or ((i - at[0]) ** 2 + (j - at[1]) ** 2 <= r * r and _line_is_clear(truth, at, (i, j)))]
+        return [
+            (i, j)
+            for i in rows
+            for j in cols
+            if max(abs(i - at[0]), abs(j - at[1])) <= 1
+            or ((i - at[0]) ** 2 + (j - at[1]) ** 2 <= r * r and _line_is_clear(truth, at, (i, j)))
+        ]
 
 
 def _line_is_clear(truth: Grid, a: Cell, b: Cell) -> bool:
@@ -77,8 +88,10 @@ class Belief:
 
     def __post_init__(self) -> None:
         if self.prior.shape != self.truth.shape:
-            raise InputError(f"the prior map is {self.prior.shape[0]}x{self.prior.shape[1]} but the map is "
-                             f"{self.truth.height}x{self.truth.width}; they must be the same size.")
+            raise InputError(
+                f"the prior map is {self.prior.shape[0]}x{self.prior.shape[1]} but the map is "
+                f"{self.truth.height}x{self.truth.width}; they must be the same size."
+            )
         self.known = np.zeros(self.truth.shape, dtype=bool)
         self.free = self.prior.astype(bool).copy()
 

@@ -21,6 +21,7 @@ from llmastar.search.result import Result, SearchStats, Status
 from llmastar.unknown.graph import FreeArray
 from llmastar.unknown.replanners import Replan, Replanner
 from llmastar.unknown.sensing import Belief, SensingModel
+from llmastar.usage import Usage
 
 
 @dataclass
@@ -32,11 +33,7 @@ class Effort:
     searched: int = 0
     closed: set[Cell] = field(default_factory=set)
     touched: set[Cell] = field(default_factory=set)
-    llm_calls: int = 0
-    prompt_tokens: int = 0
-    completion_tokens: int = 0
-    evaluated_tokens: int = 0
-    llm_seconds: float = 0.0
+    llm: Usage = Usage()
     fallbacks: int = 0
     subgoals: list[list[int]] = field(default_factory=list)
 
@@ -48,11 +45,7 @@ class Effort:
         self.touched |= replan.touched | replan.closed
         if replan.result is not None:
             s = replan.result.stats
-            self.llm_calls += s.llm_calls
-            self.prompt_tokens += s.prompt_tokens
-            self.completion_tokens += s.completion_tokens
-            self.evaluated_tokens += s.evaluated_tokens
-            self.llm_seconds += s.llm_seconds
+            self.llm += s.llm
             self.fallbacks += s.fallbacks
             self.subgoals.extend(replan.result.extras.get("subgoals", []))
 
@@ -131,23 +124,39 @@ class Traversal:
                 made = replan()
                 plan, replans, replanned = made.path, replans + 1, True
             if trace:
-                steps.append({"at": list(at), "seen": [list(c) for c in seen], "replanned": replanned,
-                              "plan": [list(c) for c in plan] if plan is not None else []})
+                steps.append(
+                    {
+                        "at": list(at),
+                        "seen": [list(c) for c in seen],
+                        "replanned": replanned,
+                        "plan": [list(c) for c in plan] if plan is not None else [],
+                    }
+                )
         found = status is Status.FOUND
         wall = time.perf_counter() - started
         # The plans searched the belief; figures and counts keep the cells that are free on the true map.
         closed = {c for c in effort.closed if truth.free[c]}
         opened = {c for c in effort.touched if truth.free[c]} - closed
-        stats = SearchStats(expanded=effort.expanded, open_size=len(opened), closed_size=len(closed),
-                            search_s=max(wall - effort.llm_seconds, 0.0), wall_s=wall,
-                            llm_calls=effort.llm_calls, prompt_tokens=effort.prompt_tokens,
-                            completion_tokens=effort.completion_tokens, llm_seconds=effort.llm_seconds,
-                            evaluated_tokens=effort.evaluated_tokens, fallbacks=effort.fallbacks,
-                            accessed=None)
-        extras: dict[str, Any] = {"sensing": {"radius": self.sensing.radius, "model": self.sensing.kind},
-                  "prior": self.prior_name or None, "replans": replans, "plans": effort.plans,
-                  "search_effort": effort.searched, "expanded_summed": effort.expanded,
-                  "cells_known": int(belief.known.sum()), "travelled_cost": motion.path_cost(walk)}
+        stats = SearchStats(
+            expanded=effort.expanded,
+            open_size=len(opened),
+            closed_size=len(closed),
+            search_s=max(wall - effort.llm.seconds, 0.0),
+            wall_s=wall,
+            llm=effort.llm,
+            fallbacks=effort.fallbacks,
+            accessed=None,
+        )
+        extras: dict[str, Any] = {
+            "sensing": {"radius": self.sensing.radius, "model": self.sensing.kind},
+            "prior": self.prior_name or None,
+            "replans": replans,
+            "plans": effort.plans,
+            "search_effort": effort.searched,
+            "expanded_summed": effort.expanded,
+            "cells_known": int(belief.known.sum()),
+            "travelled_cost": motion.path_cost(walk),
+        }
         if effort.subgoals:
             extras["subgoals"] = effort.subgoals
         if made.result is not None:
@@ -156,5 +165,6 @@ class Traversal:
         if trace:
             extras["steps"] = steps
             search_trace = make_trace(truth, sorted(closed), opened)
-        return Result(name, status, tuple(walk), motion.path_cost(walk) if found else math.inf, stats, search_trace,
-                      extras)
+        return Result(
+            name, status, tuple(walk), motion.path_cost(walk) if found else math.inf, stats, search_trace, extras
+        )

@@ -20,6 +20,7 @@ from typing import Any
 
 from llmastar.bench.jobs import Job
 from llmastar.bench.tables import is_found, number
+from llmastar.plan_spec import PlanSpec
 
 ACCURACIES = (0.0, 0.25, 0.5, 0.75, 0.9, 1.0)
 ADVISED = ("llm-astar-step", "llm-astar", "llm-greedy", "llm-waypoints")
@@ -39,13 +40,19 @@ def parse_label(label: str) -> tuple[str, float | None]:
 
 
 def advice_jobs(maps: Sequence[str], planners: Sequence[str], accuracies: Sequence[float], seeds: int) -> list[Job]:
-    jobs = [Job(suite="advice", map=name, row=base, planner=base) for name in maps for base in BASELINES]
+    jobs = [Job(suite="advice", map=name, row=base, spec=PlanSpec(planner=base)) for name in maps for base in BASELINES]
     for name in maps:
         for planner in planners:
             for accuracy in accuracies:
                 for seed in range(seeds):
-                    jobs.append(Job(suite="advice", map=name, row=row_label(planner, accuracy), planner=planner,
-                                    seed=seed, advisor=f"noisy-oracle:{accuracy:g}"))
+                    jobs.append(
+                        Job(
+                            suite="advice",
+                            map=name,
+                            row=row_label(planner, accuracy),
+                            spec=PlanSpec(planner=planner, seed=seed, advisor=f"noisy-oracle:{accuracy:g}"),
+                        )
+                    )
     return jobs
 
 
@@ -85,15 +92,25 @@ def curve(rows: Sequence[Row]) -> dict[str, list[Point]]:
             grouped.setdefault((planner, accuracy), {}).setdefault(int(row["seed"]), []).append(row)
     points: dict[str, list[Point]] = {}
     for (planner, accuracy), by_seed in sorted(grouped.items(), key=lambda item: (_order(item[0][0]), item[0][1])):
-        per_seed = [statistics.fmean(r) for r in (_ratios(s, "search_complexity", search_ref, False)
-                                                  for s in by_seed.values()) if r]
+        per_seed = [
+            statistics.fmean(r)
+            for r in (_ratios(s, "search_complexity", search_ref, False) for s in by_seed.values())
+            if r
+        ]
         everything = [r for s in by_seed.values() for r in s]
         paths = _ratios(everything, "path_length", length_ref, True)
         if not per_seed:
             continue
-        points.setdefault(planner, []).append(Point(
-            accuracy, statistics.fmean(per_seed), statistics.stdev(per_seed) if len(per_seed) > 1 else 0.0,
-            statistics.fmean(paths) if paths else None, sum(is_found(r) for r in everything), len(everything)))
+        points.setdefault(planner, []).append(
+            Point(
+                accuracy,
+                statistics.fmean(per_seed),
+                statistics.stdev(per_seed) if len(per_seed) > 1 else 0.0,
+                statistics.fmean(paths) if paths else None,
+                sum(is_found(r) for r in everything),
+                len(everything),
+            )
+        )
     return points
 
 
@@ -153,19 +170,27 @@ def break_even_text(points: Sequence[Point], level: float) -> str:
 def advice_table(rows: list[Row]) -> str:
     points, baselines = curve(rows), baseline_ratios(rows)
     maps = sorted({r["map"] for r in rows})
-    lines = [f"Ratios to A* on each map, averaged over {len(maps)} maps ({', '.join(maps)}); ± is the spread over "
-             "seeds.\n", "| row | P | found | search / A* | path length / A* |", "|---|---|---|---|---|"]
+    lines = [
+        f"Ratios to A* on each map, averaged over {len(maps)} maps ({', '.join(maps)}); ± is the spread over seeds.\n",
+        "| row | P | found | search / A* | path length / A* |",
+        "|---|---|---|---|---|",
+    ]
     for base, (search, path) in baselines.items():
         lines.append(f"| {BASELINE_NAMES[base]} | - | | {search:.3f} | {_maybe(path)} |")
     for planner, series in points.items():
         for p in series:
             spread = f" ± {p.search_spread:.3f}" if p.search_spread > 0 else ""
-            lines.append(f"| {planner} | {p.accuracy:g} | {p.found}/{p.runs} | {p.search_ratio:.3f}{spread} | "
-                         f"{_maybe(p.path_ratio)} |")
-    lines += ["", "Break-even accuracy: the P from which a planner searches fewer cells than the baseline and "
-                  "reaches the goal in every run (interpolated between the two accuracies around it).\n",
-              "| planner | beats A* from | beats weighted A* from | beats greedy best-first from |",
-              "|---|---|---|---|"]
+            lines.append(
+                f"| {planner} | {p.accuracy:g} | {p.found}/{p.runs} | {p.search_ratio:.3f}{spread} | "
+                f"{_maybe(p.path_ratio)} |"
+            )
+    lines += [
+        "",
+        "Break-even accuracy: the P from which a planner searches fewer cells than the baseline and "
+        "reaches the goal in every run (interpolated between the two accuracies around it).\n",
+        "| planner | beats A* from | beats weighted A* from | beats greedy best-first from |",
+        "|---|---|---|---|",
+    ]
     for planner, series in points.items():
         cells = [break_even_text(series, baselines[b][0]) if b in baselines else "-" for b in BASELINES]
         lines.append(f"| {planner} | " + " | ".join(cells) + " |")
@@ -179,16 +204,18 @@ def _maybe(value: float | None) -> str:
 def curve_record(rows: list[Row]) -> dict[str, Any]:
     """The curve as plain data (curve.json), which `llmastar llm eval` reads to place a model on it."""
     baselines = baseline_ratios(rows)
-    return {"maps": sorted({r["map"] for r in rows}),
-            "baselines": {b: {"search_ratio": s, "path_ratio": p} for b, (s, p) in baselines.items()},
-            "planners": {planner: [p.__dict__ for p in series] for planner, series in curve(rows).items()}}
+    return {
+        "maps": sorted({r["map"] for r in rows}),
+        "baselines": {b: {"search_ratio": s, "path_ratio": p} for b, (s, p) in baselines.items()},
+        "planners": {planner: [p.__dict__ for p in series] for planner, series in curve(rows).items()},
+    }
 
 
 def plot_curves(rows: list[Row], folder: Path) -> list[Path]:
     """One figure per advised planner: search and path length against P, the baselines as lines."""
-    from llmastar.viz import save_figure  # first: it selects matplotlib's Agg backend
-
     import matplotlib.pyplot as plt
+
+    from llmastar.viz import save_figure  # first: it selects matplotlib's Agg backend
 
     baselines = baseline_ratios(rows)
     folder.mkdir(parents=True, exist_ok=True)
@@ -197,11 +224,22 @@ def plot_curves(rows: list[Row], folder: Path) -> list[Path]:
     for planner, series in curve(rows).items():
         figure, (left, right) = plt.subplots(1, 2, figsize=(10, 4), dpi=110)
         xs = [p.accuracy for p in series]
-        left.errorbar(xs, [p.search_ratio for p in series], yerr=[p.search_spread for p in series], marker="o",
-                      color="tab:green", capsize=3, label=f"{planner}, noisy oracle")
-        right.plot([x for x, p in zip(xs, series) if p.path_ratio is not None],
-                   [p.path_ratio for p in series if p.path_ratio is not None], marker="o", color="tab:green",
-                   label=f"{planner}, noisy oracle")
+        left.errorbar(
+            xs,
+            [p.search_ratio for p in series],
+            yerr=[p.search_spread for p in series],
+            marker="o",
+            color="tab:green",
+            capsize=3,
+            label=f"{planner}, noisy oracle",
+        )
+        right.plot(
+            [x for x, p in zip(xs, series) if p.path_ratio is not None],
+            [p.path_ratio for p in series if p.path_ratio is not None],
+            marker="o",
+            color="tab:green",
+            label=f"{planner}, noisy oracle",
+        )
         for base, (search, length) in baselines.items():
             colour, dash = styles[base]
             left.axhline(search, color=colour, linestyle=dash, label=BASELINE_NAMES[base])
@@ -213,10 +251,14 @@ def plot_curves(rows: list[Row], folder: Path) -> list[Path]:
             if where is not None and where > series[0].accuracy:
                 left.axvline(where, color=styles[base][0], linewidth=0.6, alpha=0.6)
                 left.annotate(f"P≈{where:.2f}", (where, left.get_ylim()[1]), fontsize=7, ha="left", va="top")
-        left.set(xlabel="adviser accuracy P", ylabel="search complexity / A*'s (mean over maps)",
-                 title=f"{planner}: cells searched")
-        right.set(xlabel="adviser accuracy P", ylabel="path length / A*'s (mean over maps)",
-                  title=f"{planner}: path length")
+        left.set(
+            xlabel="adviser accuracy P",
+            ylabel="search complexity / A*'s (mean over maps)",
+            title=f"{planner}: cells searched",
+        )
+        right.set(
+            xlabel="adviser accuracy P", ylabel="path length / A*'s (mean over maps)", title=f"{planner}: path length"
+        )
         left.legend(fontsize=7)
         right.legend(fontsize=7)
         figure.tight_layout()

@@ -6,38 +6,69 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from llmastar.bench.jobs import Job
-from llmastar.bench.meng_maps import meng_map
 from llmastar.bench.tables import jump_point_note, size_table
 from llmastar.grid.builtin import PAPER_MAPS
+from llmastar.grid.meng_maps import meng_map
 from llmastar.grid.movingai import load_scen
+from llmastar.llm.spec import LlmSettings
+from llmastar.registry import fit_spec
 
 SCALE_FACTORS = (2, 4, 6, 8, 10)
 
 
-def meng_jobs(seed: int, maps: int, planners: Sequence[str], llm: dict, advisor: str = "llm") -> list[Job]:
+def meng_jobs(seed: int, maps: int, planners: Sequence[str], llm: LlmSettings, advisor: str = "llm") -> list[Job]:
     jobs = []
     for index in range(maps):
         _, pairs = meng_map(seed, index)
         for query, (start, goal) in enumerate(pairs):
             for planner in planners:
-                jobs.append(Job(suite="meng", map=f"meng:{seed}:{index}", row=planner, planner=planner, query=query,
-                                start=start, goal=goal, seed=seed, advisor=advisor, llm=llm))
+                jobs.append(
+                    Job(
+                        suite="meng",
+                        map=f"meng:{seed}:{index}",
+                        row=planner,
+                        spec=fit_spec(planner, seed=seed, advisor=advisor, llm=llm),
+                        query=query,
+                        start=start,
+                        goal=goal,
+                    )
+                )
     return jobs
 
 
-def scale_jobs(planners: Sequence[str], factors: Sequence[int], llm: dict, advisor: str = "llm",
-               maps: Sequence[str] = ("aisle-24", "canyon-24", "double-door-24"),
-               large: Sequence[Path] = ()) -> list[Job]:
+def scale_jobs(
+    planners: Sequence[str],
+    factors: Sequence[int],
+    llm: LlmSettings,
+    advisor: str = "llm",
+    maps: Sequence[str] = ("aisle-24", "canyon-24", "double-door-24"),
+    large: Sequence[Path] = (),
+) -> list[Job]:
     """The paper maps enlarged by each factor, plus each large MovingAI map with the longest query of
     its scen file (the last line: the scen buckets grow with the optimal length)."""
-    jobs = [Job(suite="scale", map=f"scale:{name}:{factor}", row=planner, planner=planner, advisor=advisor, llm=llm)
-            for name in maps if name in PAPER_MAPS for factor in factors for planner in planners]
+    jobs = [
+        Job(suite="scale", map=f"scale:{name}:{factor}", row=planner, spec=fit_spec(planner, advisor=advisor, llm=llm))
+        for name in maps
+        if name in PAPER_MAPS
+        for factor in factors
+        for planner in planners
+    ]
     for map_path in large:
         scenarios = load_scen(map_path.with_name(map_path.name + ".scen"))
         longest = scenarios[-1]
-        jobs.extend(Job(suite="scale", map=f"file:{map_path}", row=planner, planner=planner, advisor=advisor,
-                        start=longest.start, goal=longest.goal, optimum=longest.optimal_length,
-                        query=len(scenarios) - 1, llm=llm) for planner in planners)
+        jobs.extend(
+            Job(
+                suite="scale",
+                map=f"file:{map_path}",
+                row=planner,
+                spec=fit_spec(planner, advisor=advisor, llm=llm),
+                start=longest.start,
+                goal=longest.goal,
+                optimum=longest.optimal_length,
+                query=len(scenarios) - 1,
+            )
+            for planner in planners
+        )
     return jobs
 
 
@@ -58,8 +89,10 @@ def scale_table(rows: list[dict]) -> str:
         parts.append("")
     large = sorted({r["map"] for r in rows if r["map"].startswith("file:")})
     if large:
-        parts.append(f"### 512x512 MovingAI maps, longest scen query: "
-                     f"{' / '.join(Path(m.removeprefix('file:')).name for m in large)}\n")
+        parts.append(
+            f"### 512x512 MovingAI maps, longest scen query: "
+            f"{' / '.join(Path(m.removeprefix('file:')).name for m in large)}\n"
+        )
         parts.append(size_table(rows, large))
         parts.append("")
     return "\n".join(parts + jump_point_note(rows))

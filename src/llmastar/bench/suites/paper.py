@@ -2,24 +2,24 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 from llmastar.bench.jobs import Job
 from llmastar.bench.paper_numbers import TABLE_I
 from llmastar.bench.tables import size_table
 from llmastar.grid.builtin import PAPER_MAPS
-from llmastar.planners.env_value import DEFAULT_ENV_VALUE
+from llmastar.llm.spec import LlmSettings
+from llmastar.plan_spec import PlanSpec
+from llmastar.registry import fit_spec
 
 
 @dataclass(frozen=True)
-class RowSpec:
+class PaperRow:
     label: str
-    planner: str
-    advisor: str = "llm"
-    ranking: str = "textbook"
-    corner_cutting: bool = False
-    env_value: str = DEFAULT_ENV_VALUE
+    spec: PlanSpec
     #: Rows that vary with the seed run --runs times; deterministic ones run once.
     repeats: bool = False
     #: Rows too slow for --quick (hundreds of LLM questions a map), run only in the full suite.
@@ -29,54 +29,69 @@ class RowSpec:
     def group(self) -> str:
         from llmastar.registry import planner_entry
 
-        if self.planner == "ppo":
+        entry = planner_entry(self.spec.planner)
+        if entry.learned:
             return "ppo"
-        if planner_entry(self.planner).needs_advisor:
-            return "oracle" if self.advisor == "oracle" else "llm"
+        if entry.needs_advisor:
+            return "oracle" if self.spec.advisor == "oracle" else "llm"
         return "classical"
 
 
+def row(label: str, planner: str, repeats: bool = False, slow: bool = False, **fields: Any) -> PaperRow:
+    return PaperRow(label, PlanSpec(planner=planner, **fields), repeats, slow)
+
+
 CLASSICAL = [
-    RowSpec("A* (textbook)", "astar"),
-    RowSpec("A* (authors' ranking)", "astar", ranking="seed", corner_cutting=True),
-    RowSpec("weighted A* (w = 2)", "wastar"),
-    RowSpec("greedy best-first", "gbfs"),
+    row("A* (textbook)", "astar"),
+    row("A* (authors' ranking)", "astar", ranking="seed"),
+    row("weighted A* (w = 2)", "wastar"),
+    row("greedy best-first", "gbfs"),
 ]
 LLM_ROWS = [
-    RowSpec("llm-astar-step", "llm-astar-step", repeats=True),
-    RowSpec("llm-astar-step (authors' ranking)", "llm-astar-step", ranking="seed", corner_cutting=True, repeats=True,
-            slow=True),
-    RowSpec("llm-astar", "llm-astar", repeats=True),
-    RowSpec("llm-astar (environment value: bonus)", "llm-astar", env_value="bonus", repeats=True),
-    RowSpec("llm-greedy", "llm-greedy", repeats=True),
-    RowSpec("llm-waypoints (Meng et al.)", "llm-waypoints", repeats=True),
-    RowSpec("llm-direct (Fig. 1)", "llm-direct", repeats=True),
+    row("llm-astar-step", "llm-astar-step", repeats=True),
+    row("llm-astar-step (authors' ranking)", "llm-astar-step", ranking="seed", repeats=True, slow=True),
+    row("llm-astar", "llm-astar", repeats=True),
+    row("llm-astar (environment value: bonus)", "llm-astar", env_value="bonus", repeats=True),
+    row("llm-greedy", "llm-greedy", repeats=True),
+    row("llm-waypoints (Meng et al.)", "llm-waypoints", repeats=True),
+    row("llm-direct (Fig. 1)", "llm-direct", repeats=True),
 ]
-ORACLE_ROWS = [RowSpec(f"{r.label} [oracle bound]", r.planner, advisor="oracle", ranking=r.ranking,
-                       corner_cutting=r.corner_cutting, env_value=r.env_value) for r in LLM_ROWS]
-PPO_ROW = RowSpec("PPO", "ppo", repeats=True)
+ORACLE_ROWS = [PaperRow(f"{r.label} [oracle bound]", r.spec.replace(advisor="oracle")) for r in LLM_ROWS]
+PPO_ROW = row("PPO", "ppo", repeats=True)
 ROWS = [*CLASSICAL, *LLM_ROWS, PPO_ROW, *ORACLE_ROWS]
 SIZES = (24, 16, 32)
 GROUPS = ("classical", "llm", "oracle", "ppo")
 
 
-def paper_jobs(runs: int, llm: dict, ppo_episodes: int, llm_maps: Sequence[str] | None = None,
-               ppo_maps: Sequence[str] | None = None, groups: Sequence[str] = GROUPS,
-               skip_slow: bool = False) -> list[Job]:
+def paper_jobs(
+    runs: int,
+    llm: LlmSettings,
+    ppo_episodes: int,
+    llm_maps: Sequence[str] | None = None,
+    ppo_maps: Sequence[str] | None = None,
+    groups: Sequence[str] = GROUPS,
+    skip_slow: bool = False,
+) -> list[Job]:
     jobs = []
     for name in PAPER_MAPS:
-        for spec in ROWS:
-            if spec.group not in groups or (skip_slow and spec.slow):
+        for paper_row in ROWS:
+            spec = paper_row.spec
+            if paper_row.group not in groups or (skip_slow and paper_row.slow):
                 continue
-            if spec.group == "llm" and llm_maps is not None and name not in llm_maps:
+            if paper_row.group == "llm" and llm_maps is not None and name not in llm_maps:
                 continue
             if spec.planner == "ppo" and ppo_maps is not None and name not in ppo_maps:
                 continue
-            for seed in range(runs if spec.repeats else 1):
-                jobs.append(Job(suite="paper", map=name, row=spec.label, planner=spec.planner, seed=seed,
-                                advisor=spec.advisor, ranking=spec.ranking, corner_cutting=spec.corner_cutting,
-                                env_value=spec.env_value, ppo_episodes=ppo_episodes, llm=llm))
+            for seed in range(runs if paper_row.repeats else 1):
+                fitted = fit_spec(
+                    spec.planner, **{**_fields(spec), "seed": seed, "llm": llm, "ppo_episodes": ppo_episodes}
+                )
+                jobs.append(Job(suite="paper", map=name, row=paper_row.label, spec=fitted))
     return jobs
+
+
+def _fields(spec: PlanSpec) -> dict[str, object]:
+    return {f.name: getattr(spec, f.name) for f in dataclasses.fields(spec) if f.name != "planner"}
 
 
 PAPER_DIFFERENCES = [
@@ -102,9 +117,13 @@ PAPER_DIFFERENCES = [
 
 
 #: (extras key, what it counts) for the numbers shown beside a row's search complexity.
-COMPARABLE = {"ppo": ("training_cells_visited", "cells visited in training (what the paper's PPO column counts)"),
-              "llm-astar": ("search_summed_over_stages", "open + closed summed over the stages (cells searched "
-                                                         "again in a later stage count again)")}
+COMPARABLE = {
+    "ppo": ("training_cells_visited", "cells visited in training (what the paper's PPO column counts)"),
+    "llm-astar": (
+        "search_summed_over_stages",
+        "open + closed summed over the stages (cells searched again in a later stage count again)",
+    ),
+}
 
 
 def comparable_table(rows: Sequence[dict], maps: Sequence[str]) -> list[str]:
@@ -115,20 +134,19 @@ def comparable_table(rows: Sequence[dict], maps: Sequence[str]) -> list[str]:
     from llmastar.bench.tables import group, number
 
     groups = group(rows)
-    lines = ["| row | counted | " + " | ".join(maps) + " |",
-             "|---|---|" + "---|" * len(maps)]
-    for spec in ROWS:
-        if spec.planner not in COMPARABLE:
+    lines = ["| row | counted | " + " | ".join(maps) + " |", "|---|---|" + "---|" * len(maps)]
+    for paper_row in ROWS:
+        if paper_row.spec.planner not in COMPARABLE:
             continue
-        key, meaning = COMPARABLE[spec.planner]
+        key, meaning = COMPARABLE[paper_row.spec.planner]
         cells = []
         for name in maps:
-            members = groups.get((spec.label, name), [])
+            members = groups.get((paper_row.label, name), [])
             values = [number(json.loads(r.get("extras") or "{}").get(key)) for r in members]
             found = [v for v in values if v is not None]
             cells.append(f"{statistics.fmean(found):g}" if found else "-")
         if any(c != "-" for c in cells):
-            lines.append(f"| {spec.label} | {meaning} | " + " | ".join(cells) + " |")
+            lines.append(f"| {paper_row.label} | {meaning} | " + " | ".join(cells) + " |")
     return lines if len(lines) > 2 else []
 
 
@@ -154,5 +172,4 @@ def paper_tables(rows: list[dict]) -> str:
     return "\n".join(parts)
 
 
-TABLE_I_COLUMNS = {column: {metric: TABLE_I[metric][column] for metric in TABLE_I}
-                   for column in TABLE_I["path_length"]}
+TABLE_I_COLUMNS = {column: {metric: TABLE_I[metric][column] for metric in TABLE_I} for column in TABLE_I["path_length"]}

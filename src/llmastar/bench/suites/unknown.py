@@ -8,34 +8,18 @@ import statistics
 from collections.abc import Sequence
 from pathlib import Path
 
-import numpy as np
-
 from llmastar.bench.jobs import Job
 from llmastar.bench.tables import is_found, number
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.core import Grid
 from llmastar.grid.movingai import load_movingai, load_scen
+from llmastar.llm.spec import LlmSettings
+from llmastar.plan_spec import Sensing, SensingKind
+from llmastar.registry import fit_spec
 from llmastar.search.problem import Problem
 
-#: A stale prior differs from the true map in this many square patches, each an eighth of the map's side.
-STALE_PATCHES = 6
 #: The MovingAI queries walked: the first of these scen buckets (optimal lengths about 20 and 40).
 MOVINGAI_BUCKETS = (5, 10)
-
-
-def stale_prior(grid: Grid, seed: int) -> np.ndarray:
-    """What a map drawn some time ago would say (seeded): the true map but for STALE_PATCHES square patches,
-    each either cleared (obstacles since built are missing) or filled (space since opened is shown blocked)."""
-    rng = np.random.default_rng(seed)
-    prior = grid.free.copy()
-    side = max(2, min(grid.shape) // 8)
-    for _ in range(STALE_PATCHES):
-        top = int(rng.integers(0, max(grid.height - side, 0) + 1))
-        left = int(rng.integers(0, max(grid.width - side, 0) + 1))
-        prior[top:top + side, left:left + side] = bool(rng.random() < 0.5)
-    return prior
-
-
 #: The pseudo-planner for textbook A* repeated from the robot (astar with --replan-search forward).
 FORWARD_ASTAR = "astar-forward"
 
@@ -56,8 +40,16 @@ def _optimum(grid: Grid, start, goal) -> float:
     return get_planner("astar").plan(Problem(grid, start, goal)).cost
 
 
-def unknown_jobs(planners: Sequence[str], radii: Sequence[int], priors: Sequence[bool], llm: dict, advisor: str,
-                 maps: Sequence[str], movingai: Path | None, sensing_model: str = "square") -> list[Job]:
+def unknown_jobs(
+    planners: Sequence[str],
+    radii: Sequence[int],
+    priors: Sequence[bool],
+    llm: LlmSettings,
+    advisor: str,
+    maps: Sequence[str],
+    movingai: Path | None,
+    sensing_model: SensingKind = "square",
+) -> list[Job]:
     queries: list[tuple[str, tuple[int, int], tuple[int, int], float, int]] = []
     for name in maps:
         m = PAPER_MAPS[name]
@@ -79,12 +71,21 @@ def unknown_jobs(planners: Sequence[str], radii: Sequence[int], priors: Sequence
             for prior in priors:
                 for planner in planners:
                     forward = planner == FORWARD_ASTAR
-                    jobs.append(Job(suite="unknown", map=spec, row=_label(planner, advisor, radius, prior),
-                                    planner="astar" if forward else planner, query=query,
-                                    replan_search="forward" if forward else "backward", start=start, goal=goal,
-                                    optimum=optimum,
-                                    advisor=advisor, llm=llm, sensing=radius, sensing_model=sensing_model,
-                                    prior="stale:0" if prior else ""))
+                    sensing = Sensing(
+                        radius, sensing_model, "stale:0" if prior else None, "forward" if forward else "backward"
+                    )
+                    jobs.append(
+                        Job(
+                            suite="unknown",
+                            map=spec,
+                            row=_label(planner, advisor, radius, prior),
+                            spec=fit_spec("astar" if forward else planner, advisor=advisor, llm=llm, sensing=sensing),
+                            query=query,
+                            start=start,
+                            goal=goal,
+                            optimum=optimum,
+                        )
+                    )
     return jobs
 
 
@@ -106,8 +107,11 @@ def unknown_table(rows: list[dict]) -> str:
     groups: dict[str, list[dict]] = {}
     for row in rows:
         groups.setdefault(row["row"], []).append(row)
-    lines = ["| planner | R | prior | found | travelled / optimal | search effort | / repeated A* | expanded "
-             "| / repeated A* | replans | LLM calls |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = [
+        "| planner | R | prior | found | travelled / optimal | search effort | / repeated A* | expanded "
+        "| / repeated A* | replans | LLM calls |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
     for label in sorted(groups):
         members = groups[label]
         planner, radius, prior = label.split(" | ")
@@ -130,8 +134,16 @@ def unknown_table(rows: list[dict]) -> str:
         replans = [e for r in members if (e := _extra(r, "replans")) is not None]
         calls = [c for r in members if (c := number(r["llm_calls"])) is not None]
         llm = _mean(calls, 1) if any(calls) else "-"
-        lines.append(f"| {planner} | {radius.removeprefix('R=')} | {prior} | {len(found)}/{len(members)} | "
-                     f"{_mean(travelled, 3)} | {_mean(effort, 0)} | {_mean(effort_ratio, 3)} | {_mean(expanded, 0)} | "
-                     f"{_mean(expanded_ratio, 3)} | {_mean(replans, 1)} | {llm} |")
-    return "\n".join(lines + ["", "Means over the walks of each row (maps and queries pooled); the ratios are to "
-                                  "repeated A* on the same map, query, radius and prior."])
+        lines.append(
+            f"| {planner} | {radius.removeprefix('R=')} | {prior} | {len(found)}/{len(members)} | "
+            f"{_mean(travelled, 3)} | {_mean(effort, 0)} | {_mean(effort_ratio, 3)} | {_mean(expanded, 0)} | "
+            f"{_mean(expanded_ratio, 3)} | {_mean(replans, 1)} | {llm} |"
+        )
+    return "\n".join(
+        [
+            *lines,
+            "",
+            "Means over the walks of each row (maps and queries pooled); the ratios are to "
+            "repeated A* on the same map, query, radius and prior.",
+        ]
+    )

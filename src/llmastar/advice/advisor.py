@@ -1,0 +1,197 @@
+"""The Advisor contract: the questions an advised planner may ask, each carrying its whole context
+(what the person said included), and what it is told back.
+
+Answers are suggestions. Planners validate every one against the grid and fall back when an answer
+is unusable, so an advisor can be wrong, hostile or silent without breaking a path.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
+from typing import Protocol, TypeVar
+
+from llmastar.grid.core import Cell, Grid
+from llmastar.search.problem import Problem
+from llmastar.usage import Usage
+
+
+@dataclass(frozen=True)
+class Region:
+    """Inclusive rectangle of cells the advisor wants preferred (+1) or avoided (-1)."""
+
+    top: int
+    left: int
+    bottom: int
+    right: int
+    value: float
+
+
+@dataclass(frozen=True)
+class Steering:
+    """What a person said so far: it travels with every question, so every kind of advisor can use it."""
+
+    guidance: tuple[str, ...] = ()
+    #: Proposals the person declined, each written with its reason ("(3, 4): too close to the wall").
+    declined: tuple[str, ...] = ()
+    #: Proposals the person replaced, each as "proposed -> chosen".
+    edits: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """A valid move's neighbour with the search's numbers for it (the paper's prompt gives them, IV-C)."""
+
+    cell: Cell
+    #: Cost from the start through the expanded cell.
+    g: float
+    #: The heuristic's distance to the goal.
+    h: float
+
+    @property
+    def f(self) -> float:
+        return self.g + self.h
+
+
+@dataclass(frozen=True)
+class MoveQuestion:
+    """Which moves from `cell` are worth taking? `valid` are the moves the map allows; `candidates`
+    (the same cells, with g and h) when the planner knows its cost so far."""
+
+    cell: Cell
+    parent: Cell | None
+    goal: Cell
+    valid: tuple[Cell, ...]
+    steering: Steering = Steering()
+    candidates: tuple[Candidate, ...] = ()
+
+
+def move_question(problem: Problem, cell: Cell, parent: Cell | None, g: float) -> MoveQuestion:
+    """The move question at `cell`, reached at cost `g`, with every valid neighbour's g, h and f."""
+    motion = problem.motion
+    valid = tuple(motion.neighbours(problem.grid, cell))
+    candidates = tuple(
+        Candidate(n, g + motion.step_cost((n[0] - cell[0], n[1] - cell[1])), motion.heuristic(n, problem.goal))
+        for n in valid
+    )
+    return MoveQuestion(cell, parent, problem.goal, valid, candidates=candidates)
+
+
+@dataclass(frozen=True)
+class SubgoalQuestion:
+    """The next sub-goal, chosen from the exploration history (the paper's hierarchical planner)."""
+
+    current: Cell
+    goal: Cell
+    subgoals: tuple[Cell, ...] = ()
+    explored: str = "nothing yet"
+    key_points: tuple[Cell, ...] = ()
+    steering: Steering = Steering()
+
+
+@dataclass(frozen=True)
+class WaypointQuestion:
+    """Waypoints for the whole path, in order, start and goal excluded (Meng et al.)."""
+
+    start: Cell
+    goal: Cell
+    steering: Steering = Steering()
+
+
+@dataclass(frozen=True)
+class PathQuestion:
+    """The whole path, every cell from start to goal, in one reply (the pure-LLM baseline)."""
+
+    start: Cell
+    goal: Cell
+    #: The most cells the reply may write (twice the map's longer side: room for detours, a bounded reply).
+    max_cells: int = 64
+    steering: Steering = Steering()
+
+
+@dataclass(frozen=True)
+class RewardQuestion:
+    """Rectangles to prefer or avoid on the way from `current` to `subgoal` (the environment value)."""
+
+    current: Cell
+    subgoal: Cell
+    goal: Cell
+    explored: str = "nothing yet"
+    #: Tips of branches the search abandoned in earlier stages (the paper's key points).
+    key_points: tuple[Cell, ...] = ()
+    steering: Steering = Steering()
+
+
+Question = MoveQuestion | SubgoalQuestion | WaypointQuestion | RewardQuestion | PathQuestion
+
+
+#: Any one kind of question (a function given a MoveQuestion gives a MoveQuestion back).
+AnyQuestion = TypeVar("AnyQuestion", MoveQuestion, SubgoalQuestion, WaypointQuestion, PathQuestion, RewardQuestion)
+
+
+def with_steering(question: AnyQuestion, steering: Steering) -> AnyQuestion:
+    return replace(question, steering=steering)
+
+
+@dataclass(frozen=True)
+class Expanded:
+    """Progress: the search expanded (or the walk stepped onto) `cell`."""
+
+    cell: Cell
+
+
+@dataclass(frozen=True)
+class StageDone:
+    """Progress: a stage of the hierarchical planner reached its sub-goal."""
+
+    stage: int
+    path: tuple[Cell, ...]
+    searched: frozenset[Cell]
+    subgoals: tuple[Cell, ...]
+
+
+Progress = Expanded | StageDone
+
+
+class Advisor(Protocol):
+    #: How the advisor is named in every output (an LLM's model, or "oracle (upper bound, not an LLM)").
+    label: str
+
+    def moves(self, question: MoveQuestion) -> Sequence[Cell] | None:
+        """Neighbour cells worth entering; None when no usable answer came back."""
+        ...
+
+    def subgoal(self, question: SubgoalQuestion) -> Cell | None: ...
+
+    def waypoints(self, question: WaypointQuestion) -> Sequence[Cell] | None: ...
+
+    def reward_layout(self, question: RewardQuestion) -> Sequence[Region] | None: ...
+
+    def path(self, question: PathQuestion) -> Sequence[Cell] | None:
+        """Every cell from start to goal, as written: the planner checks it, it does not trust it."""
+        ...
+
+    def observe(self, progress: Progress) -> None:
+        """Told what the planner did since the last question; most advisors ignore it."""
+        ...
+
+    def usage(self) -> Usage: ...
+
+
+class QuietAdvisor:
+    """Defaults for advisors that need no progress reports and cost nothing."""
+
+    def observe(self, progress: Progress) -> None:
+        return None
+
+    def usage(self) -> Usage:
+        return Usage()
+
+
+#: Advisors are made per problem, because an LLM's initial prompt describes the map.
+AdvisorFactory = Callable[[Problem], Advisor]
+
+
+def usable_subgoal(grid: Grid, question: SubgoalQuestion, cell: Cell | None) -> bool:
+    """A sub-goal the planner can use: a free cell, not where the robot is, not one reached before."""
+    return cell is not None and grid.is_free(cell) and cell != question.current and cell not in question.subgoals

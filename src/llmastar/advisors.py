@@ -1,0 +1,109 @@
+"""The registry's advisor half: the advisor a spec names ('llm', 'oracle', 'noisy-oracle:P', 'person', an
+LLM spec) or one a caller attached, made per problem and wrapped for the person when there is one."""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import TYPE_CHECKING, Any, cast
+
+from llmastar.errors import InputError
+from llmastar.plan_spec import PlanSpec
+from llmastar.search.problem import Problem
+
+if TYPE_CHECKING:
+    from llmastar.advice.advisor import Advisor, AdvisorFactory
+    from llmastar.advice.steering import Person
+
+#: Advisor names; any other string must be an LLM spec (embedded, gguf:PATH, openai:MODEL) or noisy-oracle:P.
+ADVISOR_NAMES = ("llm", "oracle", "person")
+LLM_SPEC_PREFIXES = ("embedded", "gguf:", "openai:")
+NOISY_PREFIX = "noisy-oracle:"
+TRUE_MAP_ORACLE_LABEL = "oracle (knows the true map; upper bound, not an LLM)"
+
+
+def is_llm_advisor(advisor: str) -> bool:
+    return advisor == "llm" or advisor.startswith(LLM_SPEC_PREFIXES)
+
+
+def seeded_advice(advisor: str) -> bool:
+    """Whether the seed changes this advisor's answers (an LLM's sampling, the noisy oracle's draws)."""
+    return is_llm_advisor(advisor) or advisor.startswith(NOISY_PREFIX)
+
+
+def advisor_factory(spec: PlanSpec, given: Any = None, person: Person | None = None) -> AdvisorFactory:
+    """The advisor the spec names (or `given`, an Advisor or a factory), made per problem."""
+    inner = _inner_factory(spec, given)
+    if person is None:
+        if inner is None:
+            raise InputError("the advisor 'person' needs a person in the loop: add --interactive.")
+        return inner
+    from llmastar.advice.steering import Reviewed
+
+    return lambda problem: Reviewed(problem, inner(problem) if inner is not None else None, person)
+
+
+def _inner_factory(spec: PlanSpec, given: Any) -> AdvisorFactory | None:
+    if given is not None:
+        if isinstance(given, type) or (callable(given) and not hasattr(given, "moves")):
+            return cast("AdvisorFactory", given)  # a factory: an Advisor class or a function of the problem
+        if hasattr(given, "moves") and hasattr(given, "label"):
+            return lambda problem: given  # an Advisor the caller made, used for every problem
+        raise InputError("advisor must be 'llm', 'oracle', 'person', an LLM spec, an Advisor or a factory.")
+    chosen = spec.advisor
+    if chosen == "person":
+        return None
+    if chosen == "oracle":
+        from llmastar.planners.oracle import OracleAdvisor
+
+        return OracleAdvisor
+    from llmastar.planners.noisy_oracle import NoisyOracleAdvisor, is_noisy_oracle, parse_accuracy
+
+    if is_noisy_oracle(chosen):
+        accuracy = parse_accuracy(chosen)
+        return lambda problem: NoisyOracleAdvisor(problem, accuracy, spec.seed)
+    if not is_llm_advisor(chosen):
+        raise InputError(
+            f"unknown advisor '{chosen}'; use {', '.join(ADVISOR_NAMES)}, noisy-oracle:P or an LLM "
+            "spec (embedded, gguf:PATH, openai:MODEL)."
+        )
+    settings = spec.llm if chosen == "llm" else dataclasses.replace(spec.llm, spec=chosen)
+    from llmastar.llm.spec import build_backend, build_client
+    from llmastar.llm_advice.advisor import LlmAdvisor
+    from llmastar.llm_advice.obstacles import choose_style
+
+    build_backend(settings)  # load or reach the model now, so a bad spec fails before any planning
+
+    def make(problem: Problem) -> Advisor:
+        choose_style(problem.grid, settings.obstacles)
+        return LlmAdvisor(
+            build_client(settings), problem, settings.obstacles, settings.history_window, settings.move_advice
+        )
+
+    return make
+
+
+def true_map_advisor(spec: PlanSpec, truth: Problem) -> AdvisorFactory | None:
+    """In a walk the oracle (and the noisy oracle) answer from the true map, not the belief: an upper bound.
+    None for every other advisor, which is asked about the belief."""
+    from llmastar.planners.noisy_oracle import NoisyOracleAdvisor, is_noisy_oracle, noisy_label, parse_accuracy
+    from llmastar.planners.oracle import OracleAdvisor
+
+    chosen = spec.advisor
+    if chosen == "oracle":
+
+        def oracle(belief: Problem) -> Advisor:
+            advisor = OracleAdvisor(dataclasses.replace(truth, start=belief.start))
+            advisor.label = TRUE_MAP_ORACLE_LABEL
+            return advisor
+
+        return oracle
+    if is_noisy_oracle(chosen):
+        accuracy = parse_accuracy(chosen)
+
+        def noisy(belief: Problem) -> Advisor:
+            advisor = NoisyOracleAdvisor(dataclasses.replace(truth, start=belief.start), accuracy, spec.seed)
+            advisor.label = f"{noisy_label(accuracy)}, knows the true map"
+            return advisor
+
+        return noisy
+    return None

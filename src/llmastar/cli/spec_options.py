@@ -1,0 +1,74 @@
+"""The plan spec's options as command-line flags, derived from its fields: `@spec_options()` adds a flag for
+every leaf of `plan_spec.OPTIONS` outside the LLM's (those come from `llm_options`), with the spec's
+default and help, and hands the command the leaves given as one dict. Adding an option to the spec adds
+its flag here without another list."""
+
+from __future__ import annotations
+
+import functools
+import inspect
+from collections.abc import Callable
+from pathlib import Path
+from typing import Annotated, Any, Optional
+
+import typer
+
+from llmastar.plan_spec import OPTIONS, PlanSpec, leaf_type, leaves
+
+#: Leaves that other options carry: the LLM's (llm_options) and the seed (with them, as --seed).
+_ELSEWHERE = ("llm.", "seed")
+
+
+def spec_leaves() -> list[str]:
+    return [leaf for leaf in OPTIONS if leaf in _DEFAULTS and not leaf.startswith(_ELSEWHERE)]
+
+
+def _cli_type(leaf: str) -> Any:
+    """The flag's Python type: a Literal's values' type, None allowed where the leaf may be unset."""
+    kind = leaf_type(leaf)
+    base = str if kind.base is Path and leaf.startswith("sensing.") else kind.base
+    return Optional[base] if kind.optional else base
+
+
+def _help(leaf: str) -> str:
+    choices = leaf_type(leaf).choices
+    text = OPTIONS[leaf].help
+    return text if all(str(c) in text for c in choices) else f"{text} One of {', '.join(map(str, choices))}."
+
+
+def _declaration(leaf: str) -> str:
+    """The flag as typer declares it: a switch pair for a yes/no leaf (`--corner-cutting/--no-corner-cutting`)."""
+    name = OPTIONS[leaf].flag
+    return f"{name}/--no-{name[2:]}" if leaf_type(leaf).base is bool else name
+
+
+_DEFAULTS = leaves(PlanSpec())
+
+
+def spec_options() -> Callable[[Callable[..., Any]], Callable[..., Any]]:
+    """Add a flag per spec leaf; the command receives `spec_values: dict[leaf, value]`."""
+    names = {leaf: leaf.replace(".", "__") for leaf in spec_leaves()}
+
+    def decorate(command: Callable[..., Any]) -> Callable[..., Any]:
+        own = [p for p in inspect.signature(command, eval_str=True).parameters.values() if p.name != "spec_values"]
+        added = [
+            inspect.Parameter(
+                name,
+                inspect.Parameter.KEYWORD_ONLY,
+                default=_DEFAULTS[leaf],
+                annotation=Annotated[_cli_type(leaf), typer.Option(_declaration(leaf), help=_help(leaf))],
+            )
+            for leaf, name in names.items()
+        ]
+
+        @functools.wraps(command)
+        def wrapper(*args: Any, **kwargs: Any) -> Any:
+            values = {leaf: kwargs.pop(name) for leaf, name in names.items()}
+            return command(*args, spec_values=values, **kwargs)
+
+        parameters = [p.replace(kind=inspect.Parameter.KEYWORD_ONLY) for p in own] + added
+        wrapper.__signature__ = inspect.Signature(parameters)  # type: ignore[attr-defined]
+        wrapper.__annotations__ = {p.name: p.annotation for p in parameters}
+        return wrapper
+
+    return decorate

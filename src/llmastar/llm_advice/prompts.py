@@ -1,0 +1,173 @@
+"""The prompts: the initial content of the paper's Section IV-C (in our own words) and the questions.
+
+Coordinates in every prompt are (row, column), as everywhere in the code.
+"""
+
+from __future__ import annotations
+
+from llmastar.advice.advisor import (
+    MoveQuestion,
+    PathQuestion,
+    RewardQuestion,
+    Steering,
+    SubgoalQuestion,
+    WaypointQuestion,
+)
+from llmastar.grid.core import Cell, cell_text
+from llmastar.llm_advice.obstacles import describe_obstacles
+from llmastar.llm_advice.schemas import DIRECTION_DELTAS
+from llmastar.search.problem import Problem
+
+Message = dict[str, str]
+
+
+def _moves_text() -> str:
+    return ", ".join(f"{name} ({di:+d},{dj:+d})" for name, (di, dj) in DIRECTION_DELTAS.items())
+
+
+def system_prompt(problem: Problem, obstacle_style: str = "auto") -> str:
+    grid, motion = problem.grid, problem.motion
+    diagonal = "sqrt(2)" if motion.cost == "octile" else "2"
+    heuristic = (
+        "the Manhattan distance" if motion.heuristic_code == 1 else "the octile distance (diagonal steps cost sqrt(2))"
+    )
+    corner = (
+        "A diagonal move may pass a blocked corner."
+        if motion.corner_cutting
+        else "A diagonal move is allowed only if it does not pass between two obstacles at a corner."
+    )
+    return "\n".join(
+        [
+            "You help a robot plan a path on a grid map.",
+            f"The map has {grid.height} rows and {grid.width} columns. A cell is written (row, column); "
+            f"row 0 is the top row, column 0 the left column; rows grow downward, columns to the right.",
+            f"The robot starts at {cell_text(problem.start)} and must reach the goal at {cell_text(problem.goal)}.",
+            describe_obstacles(grid, obstacle_style),
+            f"Moves, as (row change, column change): {_moves_text()}.",
+            f"A straight move costs 1 and a diagonal move costs {diagonal}. {corner}",
+            f"The search is A*: g is the cost of the path from the start, h is {heuristic} to the goal, and the "
+            "cell with the lowest f = g + h is expanded next.",
+            "Objective: a short collision-free path from start to goal.",
+            "Rules: never move into an obstacle or off the map; move toward the goal, or where the person "
+            "guiding you says; prefer choices that let the search finish quickly.",
+            "Answer with JSON only.",
+        ]
+    )
+
+
+def _steering(steering: Steering) -> str:
+    """What the person said, in the words of every question (nothing when they said nothing)."""
+    parts = ""
+    if steering.declined:
+        parts += "\nProposals the person declined: " + "; ".join(d[:200] for d in steering.declined[-8:])
+    if steering.edits:
+        parts += "\nProposals the person changed: " + "; ".join(e[:200] for e in steering.edits[-8:])
+    if steering.guidance:
+        parts += "\nThe person guiding you said: " + " / ".join(g.strip()[:300] for g in steering.guidance)
+    return parts
+
+
+def _number(value: float) -> str:
+    return f"{value:.1f}"
+
+
+def _candidates(question: MoveQuestion) -> str:
+    """Each valid move with its g, h and f, as the paper's prompt gives them (IV-C), written "N 8.1 + 18.2 =
+    26.3": one decimal and the move's name only (its cell follows from the move table), so the list costs
+    about 13 tokens a move."""
+    if not question.candidates:
+        return ""
+    cell = question.cell
+    names = {(di, dj): name for name, (di, dj) in DIRECTION_DELTAS.items()}
+    listed = ", ".join(
+        f"{names[(c.cell[0] - cell[0], c.cell[1] - cell[1])]} {_number(c.g)} + {_number(c.h)} = {_number(c.f)}"
+        for c in question.candidates
+    )
+    return f" Valid moves as g + h = f: {listed}."
+
+
+def move_question(question: MoveQuestion) -> str:
+    came = f", arrived from {cell_text(question.parent)}" if question.parent is not None else ""
+    return (
+        f"The robot is at {cell_text(question.cell)}{came}. The goal is {cell_text(question.goal)}."
+        f'{_candidates(question)} Which moves are worth taking from here? Reply as {{"moves": [...]}} with '
+        f"names from N, S, W, E, NW, NE, SW, SE.{_steering(question.steering)}"
+    )
+
+
+#: The letter of each move in scores mode: fixed, so the question's start is the same at every cell.
+OPTION_LETTERS: dict[str, str] = dict(zip(DIRECTION_DELTAS, "ABCDEFGH"))
+
+
+def move_options(question: MoveQuestion) -> list[tuple[str, str, Cell]]:
+    """(letter, direction, cell) of each valid move; invalid moves keep their letter but are not options."""
+    cell = question.cell
+    valid = set(question.valid)
+    found = []
+    for name, (di, dj) in DIRECTION_DELTAS.items():
+        target = (cell[0] + di, cell[1] + dj)
+        if target in valid:
+            found.append((OPTION_LETTERS[name], name, target))
+    return found
+
+
+#: Where the cell goes in the content-free question that measures the model's bias among the letters.
+NO_CELL = "an unknown cell"
+
+
+def move_options_question(question: MoveQuestion, content_free: bool = False) -> str:
+    """The move question for scores mode, built so that consecutive questions share all but their last
+    few tokens: the letters and the goal first, then what the person said, then the robot's cell last.
+    Only the cell (not the parent) is stated: each extra token is evaluated at every expansion. The
+    letter's probability is read off the model's next-token distribution; invalid moves' letters are
+    ignored."""
+    letters = ", ".join(f"{letter}: {name}" for name, letter in OPTION_LETTERS.items())
+    return (
+        f"Moves: {letters}. The goal is {cell_text(question.goal)}.{_steering(question.steering)}\n"
+        "Answer with one letter: the best move for the robot at "
+        f"{NO_CELL if content_free else cell_text(question.cell)}."
+    )
+
+
+def subgoal_question(question: SubgoalQuestion) -> str:
+    history = ", ".join(cell_text(c) for c in question.subgoals) or "none yet"
+    keys = ", ".join(cell_text(c) for c in question.key_points[-12:]) or "none yet"
+    return (
+        f"The robot is at {cell_text(question.current)}; the goal is {cell_text(question.goal)}.\n"
+        f"Sub-goals reached so far: {history}.\nExplored so far: {question.explored}.\n"
+        f"Key points where the search changed branch: {keys}.{_steering(question.steering)}\n"
+        "Pick the next sub-goal: a free cell between here and the goal that the robot can reach, "
+        'or the goal itself when it is near. Reply as {"row": R, "col": C, "reason": "..."}.'
+    )
+
+
+def waypoints_question(question: WaypointQuestion) -> str:
+    return (
+        f"List waypoints (free cells) for a path from {cell_text(question.start)} to {cell_text(question.goal)} that "
+        "goes around the obstacles, in order, without the start and goal. Reply as "
+        '{"waypoints": [{"row": R, "col": C}, ...]}.' + _steering(question.steering)
+    )
+
+
+def path_question(question: PathQuestion) -> str:
+    return (
+        f"Write the whole path from {cell_text(question.start)} to {cell_text(question.goal)}: every cell in order, "
+        "each one move from the one before, starting with the start and ending with the goal, never on an "
+        f'obstacle, at most {question.max_cells} cells. Reply as {{"path": [{{"row": R, "col": C}}, ...]}}.'
+        + _steering(question.steering)
+    )
+
+
+def reward_question(question: RewardQuestion) -> str:
+    keys = ", ".join(cell_text(c) for c in question.key_points[-12:]) or "none yet"
+    return (
+        f"The robot at {cell_text(question.current)} is heading for the sub-goal {cell_text(question.subgoal)} on the "
+        f"way to {cell_text(question.goal)}.\nExplored so far: {question.explored}.\nKey points where the search "
+        f"changed branch: {keys}.\nMark up to 6 rectangles of cells to prefer or to avoid. Reply as "
+        '{"regions": [{"top": R, "left": C, "bottom": R, "right": C, '
+        '"kind": "prefer" or "avoid"}, ...]}.' + _steering(question.steering)
+    )
+
+
+def initial_messages(problem: Problem, obstacle_style: str = "auto") -> list[Message]:
+    return [{"role": "system", "content": system_prompt(problem, obstacle_style)}]

@@ -1,0 +1,349 @@
+"""`PlanSpec`: the one description of a plan (planner, its options, the motion model, sensing, the LLM
+settings and the advisor), typed, frozen and JSON round-trippable, with a version.
+
+The command line, sessions and their transcripts, the page's form and bench jobs all build one and hand it
+to the registry, which checks it against the planner's declared capabilities and builds the planner. So
+what a user set is never lost between a front end, a transcript and a replay. Two rules live here and
+nowhere else: the authors' ranking turns corner cutting on (their code let diagonals cut corners), and the
+plan's seed is the LLM's seed.
+
+An option is a *leaf*: a dotted path into the spec (`weight`, `motion.connectivity`, `llm.budget.max_calls`).
+`OPTIONS` gives each leaf the command line exposes its flag and help; the page's form is `form_schema()`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import types
+import typing
+from pathlib import Path
+from typing import Annotated, Any, Literal, get_args
+
+from pydantic import ConfigDict, Field, TypeAdapter, ValidationError
+from pydantic.dataclasses import dataclass
+
+from llmastar.errors import InputError
+from llmastar.grid.core import Cell, Grid
+from llmastar.llm.spec import SPEC_HELP, LlmSettings
+from llmastar.planners.env_value import DEFAULT_ENV_VALUE, EnvValueChoice
+from llmastar.planners.hierarchical import DEFAULT_MAX_STAGES
+from llmastar.rl.train import DEFAULT_EPISODES
+from llmastar.search.motion import MotionModel
+from llmastar.search.problem import Problem
+
+SPEC_VERSION = 1
+Ranking = Literal["textbook", "seed"]
+SensingKind = Literal["square", "sight"]
+ReplanSearch = Literal["backward", "forward"]
+STRICT = ConfigDict(extra="forbid")
+
+
+@dataclass(frozen=True, config=STRICT)
+class Sensing:
+    """Terrain the robot has not seen: it senses within `radius` cells as it moves, and replans."""
+
+    radius: Annotated[int, Field(ge=1)]
+    model: SensingKind = "square"
+    #: What the robot believed before it started: a map file, or 'stale:SEED' (the true map with seeded
+    #: patches cleared or filled, as the `unknown` benchmark uses). None: unseen cells are believed free.
+    prior: str | None = None
+    #: astar only: 'backward' (from the goal, the walk D* Lite makes) or 'forward' (textbook A* from the robot).
+    replan_search: ReplanSearch = "backward"
+
+
+@dataclass(frozen=True, config=STRICT)
+class PlanSpec:
+    planner: str = "astar"
+    #: 'llm' (the model in `llm`), 'oracle', 'noisy-oracle:P', 'person', or an LLM spec (embedded, openai:M).
+    advisor: str = "llm"
+    ranking: Ranking = "textbook"
+    weight: Annotated[float, Field(ge=1.0)] = 2.0
+    max_stages: Annotated[int, Field(ge=1)] = DEFAULT_MAX_STAGES
+    env_value: EnvValueChoice = DEFAULT_ENV_VALUE
+    max_steps: Annotated[int, Field(ge=1)] | None = None
+    seed: int = 0
+    model: Path | None = None
+    ppo_episodes: Annotated[int, Field(ge=1)] = DEFAULT_EPISODES
+    motion: MotionModel = MotionModel()
+    sensing: Sensing | None = None
+    llm: LlmSettings = LlmSettings()
+
+    def __post_init__(self) -> None:
+        if self.ranking == "seed" and not self.motion.corner_cutting:
+            object.__setattr__(self, "motion", dataclasses.replace(self.motion, corner_cutting=True))
+        if self.llm.seed != self.seed:
+            object.__setattr__(self, "llm", dataclasses.replace(self.llm, seed=self.seed))
+
+    def problem(self, grid: Grid, start: Cell, goal: Cell) -> Problem:
+        """The query under this spec's motion model: the one way a front end makes a Problem to plan."""
+        return Problem(grid, start, goal, self.motion)
+
+    def replace(self, **changes: Any) -> PlanSpec:
+        """A copy with some fields changed, validated again."""
+        return dataclasses.replace(self, **changes)
+
+    def to_json(self) -> dict[str, Any]:
+        data = _ADAPTER.dump_python(self, mode="json")
+        del data["llm"]["seed"]  # the plan's seed, written once
+        return {"version": SPEC_VERSION, **data}
+
+    @staticmethod
+    def from_json(data: object) -> PlanSpec:
+        """A spec from its JSON form; a wrong version or a bad value is one sentence (InputError)."""
+        if not isinstance(data, dict):
+            raise InputError("a plan spec must be a JSON object.")
+        version = data.get("version")
+        if version != SPEC_VERSION:
+            raise InputError(f"this plan spec has version {version!r}; this llmastar reads version {SPEC_VERSION}.")
+        fields = {k: v for k, v in data.items() if k != "version"}
+        return validated(lambda: _ADAPTER.validate_python(fields))
+
+
+_ADAPTER: TypeAdapter[PlanSpec] = TypeAdapter(PlanSpec)
+
+
+@dataclasses.dataclass(frozen=True)
+class Option:
+    flag: str
+    help: str
+
+
+#: Every leaf the command line exposes, with its flag and help. `planner` and the LLM's leaves are shown
+#: by their own commands' options; a leaf not named here has the flag `--name-with-dashes`.
+OPTIONS: dict[str, Option] = {
+    "advisor": Option(
+        "--advisor",
+        "For llm-* planners: 'llm', 'oracle' (answers from the true optimal path: an "
+        "upper bound, not an LLM), 'noisy-oracle:P' (the oracle's answer with probability P, else a "
+        "random one; seeded by --seed), or 'person' (with --interactive: you answer every question).",
+    ),
+    "ranking": Option(
+        "--ranking",
+        "For astar and the A*-based advised planners (llm-astar-step, llm-astar, "
+        "llm-waypoints): 'textbook' or 'seed' (the authors' ranking; turns --corner-cutting on, as "
+        "their code had).",
+    ),
+    "weight": Option("--weight", "For wastar: the heuristic weight, at least 1."),
+    "max_stages": Option("--max-stages", "For llm-astar: stages at most; the last one targets the goal."),
+    "env_value": Option(
+        "--env-value",
+        "For llm-astar: the environment value learned while searching: off, "
+        "bonus (pixel change rewarded) or cost (penalised).",
+    ),
+    "max_steps": Option("--max-steps", "For llm-greedy: steps before it stops as stalled (default 4x the perimeter)."),
+    "model": Option("--model", "For ppo: a model from `llmastar train-ppo`."),
+    "ppo_episodes": Option("--ppo-episodes", "For ppo without --model: train on the fly for this many episodes first."),
+    "motion.connectivity": Option("--connectivity", "8 or 4 neighbours."),
+    "motion.corner_cutting": Option("--corner-cutting", "Let a diagonal pass a blocked corner."),
+    "motion.cost": Option("--cost", "'octile' (diagonal sqrt 2) or 'manhattan' (diagonal 2)."),
+    "sensing.radius": Option(
+        "--sensing",
+        "Terrain not seen yet: the robot knows only the cells within this radius "
+        "of where it has been, moves and replans.",
+    ),
+    "sensing.model": Option(
+        "--sensing-model",
+        "With --sensing: 'square' (every cell within the radius) or 'sight' (within it and in line of sight).",
+    ),
+    "sensing.prior": Option(
+        "--prior",
+        "With --sensing: a map of what the robot believed before it started (may "
+        "be wrong); without it unseen cells are believed free.",
+    ),
+    "sensing.replan_search": Option(
+        "--replan-search",
+        "For astar with --sensing: 'backward' (from the goal, the "
+        "walk D* Lite makes) or 'forward' (textbook A* from the robot).",
+    ),
+    "seed": Option("--seed", "Seed for the LLM's sampling and any other randomness."),
+    "llm.spec": Option("--llm", SPEC_HELP),
+    "llm.base_url": Option(
+        "--llm-base-url", "Server URL for openai:MODEL, e.g. http://127.0.0.1:11434/v1 (else OPENAI_BASE_URL)."
+    ),
+    "llm.temperature": Option("--llm-temperature", "Sampling temperature, 0 to 2."),
+    "llm.timeout_s": Option("--llm-timeout", "Seconds to wait for one reply."),
+    "llm.max_tokens": Option("--llm-max-tokens", "Most tokens one reply may generate."),
+    "llm.cache": Option(
+        "--llm-cache", "Record every request and reply in this JSON-lines file, and answer repeats from it."
+    ),
+    "llm.replay": Option("--llm-replay", "Answer only from --llm-cache; a miss is an error."),
+    "llm.budget.max_calls": Option("--max-llm-calls", "LLM calls allowed per plan."),
+    "llm.budget.max_tokens": Option("--max-llm-tokens", "LLM tokens allowed per plan."),
+    "llm.budget.max_seconds": Option("--max-llm-seconds", "Seconds of LLM replies allowed per plan."),
+    "llm.obstacles": Option("--obstacles", "How the prompt describes obstacles: auto, rectangles, grid or coarse."),
+    "llm.history": Option(
+        "--llm-history",
+        "'reset' (initial messages only, each step: the paper's choice) or 'window:N' (also the last N exchanges).",
+    ),
+    "llm.move_advice": Option(
+        "--move-advice",
+        "How move questions are asked: 'list' (the model writes a JSON list "
+        "of moves) or 'scores' (the moves as lettered options, their probabilities read in "
+        "one forward pass; 'list' where the backend gives no log-probabilities).",
+    ),
+}
+#: Leaves a user never sets: derived from others (the LLM's seed is the plan's).
+DERIVED = frozenset({"llm.seed"})
+#: The sensing leaves when there is no sensing, so "changed" means the same for every leaf.
+NO_SENSING = {
+    "sensing.radius": None,
+    "sensing.model": "square",
+    "sensing.prior": None,
+    "sensing.replan_search": "backward",
+}
+
+
+def flag(leaf: str) -> str:
+    option = OPTIONS.get(leaf)
+    return option.flag if option else "--" + leaf.rsplit(".", 1)[-1].replace("_", "-")
+
+
+def leaves(spec: PlanSpec) -> dict[str, Any]:
+    """Every option as a dotted leaf, values as Python objects (a Path stays a Path)."""
+    flat: dict[str, Any] = {}
+
+    def walk(prefix: str, value: Any) -> None:
+        if dataclasses.is_dataclass(value) and not isinstance(value, type):
+            for f in dataclasses.fields(value):
+                walk(f"{prefix}{f.name}.", getattr(value, f.name))
+        else:
+            flat[prefix[:-1]] = value
+
+    walk("", spec)
+    if spec.sensing is None:
+        del flat["sensing"]
+        flat.update(NO_SENSING)
+    for leaf in DERIVED:
+        flat.pop(leaf, None)
+    return flat
+
+
+def spec_from_leaves(flat: dict[str, Any]) -> PlanSpec:
+    """The spec whose leaves these are (missing ones at their defaults), validated in one sentence."""
+    nested: dict[str, Any] = {}
+    for leaf, value in flat.items():
+        *parents, last = leaf.split(".")
+        node = nested
+        for part in parents:
+            node = node.setdefault(part, {})
+        node[last] = value
+    sensing = nested.pop("sensing", None)
+    if sensing is not None and sensing.get("radius") is not None:
+        nested["sensing"] = sensing
+    elif sensing is not None:
+        given = [flag(f"sensing.{k}") for k, v in sensing.items() if k != "radius" and v != NO_SENSING[f"sensing.{k}"]]
+        if given:
+            raise InputError(
+                f"{', '.join(given)} {'is' if len(given) == 1 else 'are'} for a robot that senses as it "
+                "moves: add --sensing R."
+            )
+    return validated(lambda: _ADAPTER.validate_python(nested))
+
+
+def changed(spec: PlanSpec) -> list[str]:
+    """The leaves set to something other than their default."""
+    default = leaves(PlanSpec(planner=spec.planner))
+    return [leaf for leaf, value in leaves(spec).items() if value != default.get(leaf)]
+
+
+def validated(make: Any, prefix: str = "") -> Any:
+    """Run a pydantic validation; its first error becomes one sentence naming the option's flag (`prefix`
+    places the validated object's fields among the spec's leaves, as 'llm.' does for LlmSettings)."""
+    try:
+        return make()
+    except ValidationError as error:
+        first = error.errors()[0]
+        where = prefix + ".".join(str(part) for part in first["loc"] if not isinstance(part, int))
+        value = first.get("input")
+        shown = f", not {value!r}" if not isinstance(value, dict | list) else ""
+        raise InputError(f"{flag(where) if where else 'the plan spec'}: {first['msg'].lower()}{shown}.") from None
+
+
+def literal_choices(annotation: Any) -> tuple[Any, ...]:
+    """The allowed values of a Literal type (empty for any other type)."""
+    return get_args(annotation) if getattr(annotation, "__origin__", None) is Literal else ()
+
+
+@dataclasses.dataclass(frozen=True)
+class LeafType:
+    """What values a leaf takes: its base type, the allowed values of a Literal, and whether None is allowed."""
+
+    base: type
+    choices: tuple[Any, ...] = ()
+    optional: bool = False
+
+
+def leaf_type(leaf: str) -> LeafType:
+    owner: Any = {"motion": MotionModel, "sensing": Sensing, "llm": LlmSettings}.get(leaf.split(".")[0], PlanSpec)
+    for part in leaf.split(".")[1:-1]:  # llm.budget.max_calls
+        owner = typing.get_type_hints(owner)[part]
+    annotation = (
+        typing.get_type_hints(owner)[leaf.rsplit(".", 1)[-1]] if "." in leaf else typing.get_type_hints(PlanSpec)[leaf]
+    )
+    optional = NO_SENSING.get(leaf, "") is None
+    if typing.get_origin(annotation) in (typing.Union, types.UnionType):
+        args = [a for a in typing.get_args(annotation) if a is not type(None)]
+        annotation, optional = args[0], True
+    choices = literal_choices(annotation)
+    return LeafType(type(choices[0]) if choices else annotation, choices, optional)
+
+
+#: Leaves a page may not set: paths on the server's disk, and what the server decides about its LLMs
+#: (which ones, how they are reached, what a plan may spend).
+SERVER_ONLY = frozenset(
+    {
+        "planner",
+        "model",
+        "ppo_episodes",
+        "sensing.prior",
+        "llm.spec",
+        "llm.base_url",
+        "llm.cache",
+        "llm.replay",
+        "llm.timeout_s",
+        "llm.max_tokens",
+        "llm.temperature",
+        "llm.budget.max_calls",
+        "llm.budget.max_tokens",
+        "llm.budget.max_seconds",
+    }
+)
+#: Choices a page offers for leaves that take free text.
+PAGE_CHOICES: dict[str, tuple[str, ...]] = {
+    "advisor": ("llm", "oracle", "person", "noisy-oracle:0.5"),
+    "llm.history": ("reset", "window:4", "window:16"),
+}
+
+
+def page_leaves() -> list[str]:
+    return [leaf for leaf in leaves(PlanSpec()) if leaf not in SERVER_ONLY]
+
+
+def form_schema() -> dict[str, Any]:
+    """What the page's form is made from: the spec's JSON schema, and each leaf a page may set with its
+    flag, help, kind of control, choices and default."""
+    defaults = leaves(PlanSpec())
+    fields = {}
+    for leaf in page_leaves():
+        kind = leaf_type(leaf)
+        choices = kind.choices or PAGE_CHOICES.get(leaf, ())
+        control = (
+            "choice"
+            if choices
+            else "bool"
+            if kind.base is bool
+            else "int"
+            if kind.base is int
+            else "float"
+            if kind.base is float
+            else "text"
+        )
+        fields[leaf] = {
+            "flag": flag(leaf),
+            "help": OPTIONS[leaf].help if leaf in OPTIONS else "",
+            "control": control,
+            "choices": list(choices),
+            "optional": kind.optional,
+            "default": defaults[leaf],
+        }
+    return {"version": SPEC_VERSION, "schema": _ADAPTER.json_schema(mode="validation"), "fields": fields}
