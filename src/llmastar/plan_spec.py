@@ -254,9 +254,27 @@ def validated(make: Any, prefix: str = "") -> Any:
     except ValidationError as error:
         first = error.errors()[0]
         where = prefix + ".".join(str(part) for part in first["loc"] if not isinstance(part, int))
-        value = first.get("input")
-        shown = f", not {value!r}" if not isinstance(value, dict | list) else ""
-        raise InputError(f"{flag(where) if where else 'the plan spec'}: {first['msg'].lower()}{shown}.") from None
+        raise InputError(_sentence(flag(where) if where else "the plan spec", first)) from None
+
+
+def _sentence(name: str, error: Any) -> str:
+    """One sentence for a pydantic error: what the option must be, and what it was given."""
+    value, ctx = error.get("input"), error.get("ctx") or {}
+    given = f", not {value!r}" if not isinstance(value, dict | list) else ""
+    wants = {
+        "literal_error": f"must be {ctx.get('expected')}",
+        "greater_than_equal": f"must be at least {ctx.get('ge')}",
+        "greater_than": f"must be more than {ctx.get('gt')}",
+        "int_parsing": "must be a whole number",
+        "int_from_float": "must be a whole number",
+        "float_parsing": "must be a number",
+        "bool_parsing": "must be true or false",
+        "extra_forbidden": "is not an option",
+        "missing": "is needed",
+    }.get(error["type"])
+    if error["type"] in ("extra_forbidden", "missing"):
+        return f"{name} {wants}."
+    return f"{name} {wants}{given}." if wants else f"{name}: {str(error['msg']).lower()}{given}."
 
 
 def literal_choices(annotation: Any) -> tuple[Any, ...]:

@@ -265,8 +265,6 @@ def check_spec(spec: PlanSpec, attached: Attached = Attached(), steered: bool = 
         )
     uses_llm = entry.needs_advisor and attached.advisor is None and is_llm_advisor(spec.advisor)
     for leaf in changed(spec):
-        if leaf == "sensing.radius" and not entry.reads(leaf):
-            raise InputError(f"{entry.name} cannot plan with --sensing; it needs the whole map before it starts.")
         if leaf == "seed":
             if not (entry.seeded or (entry.needs_advisor and attached.advisor is None and seeded_advice(spec.advisor))):
                 raise InputError(

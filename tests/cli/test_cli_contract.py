@@ -67,7 +67,7 @@ def test_an_llm_failure_part_way_prints_the_partial_result_then_the_sentence(tmp
 
 @pytest.mark.parametrize("args,says", [
     (("--advisor", "oracle"), "--advisor has no effect on astar"),
-    (("--llm-replay",), "--llm-replay has no effect here: astar asks no LLM"),
+    (("--llm-timeout", "5"), "--llm-timeout has no effect here: astar asks no LLM"),
     (("--planner", "llm-greedy", "--ranking", "seed"), "--ranking has no effect on llm-greedy"),
     (("--planner", "llm-astar", "--advisor", "oracle", "--llm-cache", "x.jsonl"),
      "--llm-cache has no effect here: the advisor is 'oracle'"),

@@ -121,7 +121,7 @@ def test_other_motion_models_are_refused_naming_the_planners_that_take_them(moti
 def test_the_command_line_refuses_them_in_one_sentence(flag):
     result = run("plan", "--map", "aisle-16", "--planner", "jps", *flag)
     assert result.exit_code == 2
-    assert result.stderr.count("\n") == 1 and "jps supports only" in result.stderr
+    assert result.stderr.count("\n") == 1 and "jps plans only with 8-connected moves" in result.stderr
     assert "Traceback" not in result.stderr
 
 

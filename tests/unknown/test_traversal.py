@@ -63,8 +63,8 @@ def test_an_oracle_that_knows_the_true_map_says_so(planner):
 
 
 def test_the_llm_budget_counts_over_the_whole_walk():
-    from llmastar.llm.client import LlmBudget
     from llmastar.llm.spec import LlmSettings
+    from llmastar.usage import LlmBudget
 
     # One call for the first plan's waypoints; the replan the hidden wall forces finds the budget spent
     # (a budget per plan would let every replan ask again and reach the goal).

@@ -12,6 +12,7 @@ from llmastar.cli.errors import user_errors
 from llmastar.cli.llm_options import changed_flags, llm_options
 from llmastar.errors import InputError
 from llmastar.llm.spec import LlmSettings
+from llmastar.rl.train import DEFAULT_EPISODES
 
 if TYPE_CHECKING:
     from llmastar.bench.live import MapTable
@@ -90,7 +91,7 @@ def paper_command(
     quick: Annotated[
         bool, typer.Option(help=f"One run; LLM and PPO rows on the 24x24 maps only; PPO {QUICK_PPO_EPISODES} episodes.")
     ] = False,
-    ppo_episodes: Annotated[int, typer.Option(min=1, help="PPO training episodes per map and run.")] = 2000,
+    ppo_episodes: Annotated[int, typer.Option(min=1, help="PPO training episodes per map and run.")] = DEFAULT_EPISODES,
     figures: Annotated[bool, typer.Option(help="A path figure per map and row, like the paper's Fig. 2.")] = True,
     only: Annotated[
         str, typer.Option(help="Row groups to run, comma-separated: classical, llm, oracle, ppo.")

@@ -9,10 +9,13 @@ from typing import Annotated, Any, Optional
 import typer
 
 from llmastar.cli.errors import EXIT_LLM, STATUS_SENTENCES, error_exit_code, fail, user_errors
+from llmastar.cli.spec_options import spec_options
 from llmastar.errors import InputError, LlmastarError
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.core import parse_cell
 from llmastar.grid.load import load_map
+from llmastar.plan_spec import spec_from_leaves
+from llmastar.rl.train import DEFAULT_EPISODES
 from llmastar.search.problem import Problem
 from llmastar.search.result import Status
 
@@ -91,7 +94,10 @@ def train_ppo_command(
     ],
     start: Annotated[Optional[str], typer.Option(help="Start cell 'I,J'; built-in maps have one.")] = None,
     goal: Annotated[Optional[str], typer.Option(help="Goal cell 'I,J'; built-in maps have one.")] = None,
-    episodes: Annotated[int, typer.Option(min=1, help="Training episodes (at most 200 steps each).")] = 2000,
+    spec_values: dict[str, Any] | None = None,
+    episodes: Annotated[int, typer.Option(min=1, help="Training episodes (at most 200 steps each).")] = (
+        DEFAULT_EPISODES
+    ),
     seed: Annotated[int, typer.Option(help="Seed: the same seed repeats a run on this machine.")] = 0,
     progress: Annotated[bool, typer.Option(help="Show a progress bar.")] = True,
 ) -> None:
@@ -106,7 +112,8 @@ def train_ppo_command(
         goal_cell = parse_cell(goal, "--goal") if goal else spec.goal
         if start_cell is None or goal_cell is None:
             raise InputError(f"{map_spec} has no built-in start and goal; give --start I,J and --goal I,J.")
-        problem = Problem(spec.grid, start_cell, goal_cell)
+        motion = spec_from_leaves({**(spec_values or {}), "planner": "ppo"}).motion  # the moves the policy will take
+        problem = Problem(spec.grid, start_cell, goal_cell, motion)
         invalid = problem.invalid_status()
         if invalid is not None:
             raise InputError(STATUS_SENTENCES[invalid](problem))
@@ -118,3 +125,6 @@ def train_ppo_command(
         f"{min(50, log.episodes)} reached the goal; {log.distinct_cells_visited} distinct cells visited."
     )
     typer.echo("wrote " + ", ".join(str(p) for p in written))
+
+
+train_ppo_command = spec_options(prefixes=("motion.",))(train_ppo_command)

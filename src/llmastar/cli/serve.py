@@ -10,8 +10,8 @@ import typer
 
 from llmastar.cli.errors import fail, user_errors
 from llmastar.errors import InputError
-from llmastar.llm.client import LlmBudget
 from llmastar.llm.spec import SPEC_HELP, LlmSettings, check_settings
+from llmastar.usage import LlmBudget
 
 
 def serve_command(

@@ -45,9 +45,10 @@ def _declaration(leaf: str) -> str:
 _DEFAULTS = leaves(PlanSpec())
 
 
-def spec_options() -> Callable[[Callable[..., Any]], Callable[..., Any]]:
-    """Add a flag per spec leaf; the command receives `spec_values: dict[leaf, value]`."""
-    names = {leaf: leaf.replace(".", "__") for leaf in spec_leaves()}
+def spec_options(prefixes: tuple[str, ...] = ("",)) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
+    """Add a flag per spec leaf (those starting with one of `prefixes`); the command receives
+    `spec_values: dict[leaf, value]`."""
+    names = {leaf: leaf.replace(".", "__") for leaf in spec_leaves() if leaf.startswith(prefixes)}
 
     def decorate(command: Callable[..., Any]) -> Callable[..., Any]:
         own = [p for p in inspect.signature(command, eval_str=True).parameters.values() if p.name != "spec_values"]

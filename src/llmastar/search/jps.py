@@ -27,7 +27,6 @@ from llmastar.search.result import Result, SearchStats, Status
 #: The only motion model the pruning rules hold for.
 JPS_MOTION = MotionModel()
 #: Planners that take any motion model, named when jps refuses one.
-ANY_MOTION = "astar, dijkstra, wastar or gbfs"
 
 
 def _bit_grid(grid: Grid) -> jps_kernel.BitGrid:
@@ -42,8 +41,8 @@ def refuse_motion(motion: MotionModel) -> None:
     """One sentence for a motion model the pruning rules do not cover."""
     if motion != JPS_MOTION:
         raise InputError(
-            "jps supports only 8-connected moves with octile costs and no corner cutting "
-            f"(MovingAI's rules); for this motion model use {ANY_MOTION}."
+            "jps plans only with 8-connected moves, octile costs and no corner cutting "
+            "(MovingAI's rules); for this motion model choose a planner that takes any (llmastar plan --help)."
         )
 
 
