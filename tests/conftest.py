@@ -36,3 +36,42 @@ def embedded_client():
     from llmastar.llm.spec import LlmSettings, build_client
 
     return build_client(LlmSettings())
+
+
+#: Fixtures that start something heavy: the embedded model, llama.cpp's server, `llmastar serve`, Chromium.
+SLOW_FIXTURES = frozenset({"embedded_client", "llama_server", "llama_server_without_logprobs", "server", "served",
+                           "browser"})
+
+
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """A test that uses a heavy fixture is slow, whether or not it says so."""
+    for item in items:
+        if SLOW_FIXTURES & set(getattr(item, "fixturenames", ())):
+            item.add_marker(pytest.mark.slow)
+
+
+@pytest.fixture(autouse=True)
+def _heavy_parts_only_in_slow_tests(request: pytest.FixtureRequest, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The `slow` marker is exactly on the tests that load the embedded model, train PPO, or start a server,
+    Ray or a browser: a test without it that tries fails at once, naming what it tried."""
+    if request.node.get_closest_marker("slow") is not None:
+        return
+
+    def refused(what: str):
+        def fail(*_: object, **__: object) -> None:
+            pytest.fail(f"this test {what}; mark it @pytest.mark.slow")
+
+        return fail
+
+    import llmastar.llm.embedded
+    import llmastar.rl.planner
+    import llmastar.rl.train
+
+    monkeypatch.setattr(llmastar.llm.embedded, "load_gguf", refused("loads the embedded model"))
+    monkeypatch.setattr(llmastar.rl.train, "train_ppo", refused("trains PPO"))
+    monkeypatch.setattr(llmastar.rl.planner, "train_ppo", refused("trains PPO"))
+    try:
+        import ray
+    except ImportError:
+        return
+    monkeypatch.setattr(ray, "init", refused("starts Ray"))

@@ -83,6 +83,7 @@ def test_the_noisy_oracle_at_p1_gives_the_oracle_rows_numbers(tmp_path):
         int(oracle["search_complexity"]) / int(astar["search_complexity"]))
 
 
+@pytest.mark.slow  # starts a local Ray
 def test_bench_advice_on_ray_gives_the_same_rows_as_local(tmp_path):
     base = ["bench", "advice", "--maps", "aisle-16", "--planners", "llm-astar-step", "--accuracies", "0.5",
             "--seeds", "2", "--no-progress"]

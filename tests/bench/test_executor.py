@@ -11,6 +11,8 @@ import sys
 import time
 from pathlib import Path
 
+import pytest
+
 from llmastar.bench.executor import read_rows, run_jobs
 from llmastar.bench.jobs import Job
 from llmastar.bench.suites.generated import meng_jobs, scale_jobs
@@ -63,6 +65,7 @@ def test_a_killed_run_resumes_without_losing_or_duplicating_jobs(tmp_path):
     assert {r["key"] for r in rows} == expected
 
 
+@pytest.mark.slow  # starts a local Ray
 def test_the_ray_executor_gives_the_same_results_as_local_processes(tmp_path):
     jobs = meng_jobs(seed=1, maps=1, planners=["astar", "gbfs", "llm-astar"], llm=LlmSettings(), advisor="oracle")
     local = run_jobs(jobs, tmp_path / "local.csv", executor="local", workers=2, progress=False)
@@ -103,7 +106,7 @@ def test_the_table_builder_on_a_small_known_results_file(tmp_path):
 
 
 def test_a_results_file_with_other_columns_is_refused_not_mixed(tmp_path):
-    import pytest
+
 
     from llmastar.errors import InputError
 

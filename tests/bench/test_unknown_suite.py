@@ -46,6 +46,7 @@ def test_movingai_maps_add_two_queries_each_at_the_scen_optimum(tmp_path):
     assert all(r["found"] == "True" and float(r["cost"]) >= float(r["optimum"]) - 1e-6 for r in walked)
 
 
+@pytest.mark.slow  # starts a local Ray
 def test_on_ray_the_rows_equal_the_local_ones(tmp_path):
     base = ["bench", "unknown", "--maps", "canyon-16", "--radii", "2", "--planners", "astar,dstar-lite",
             "--no-progress"]

@@ -10,6 +10,9 @@ import pytest
 
 from tests.hitl.serve_process import serving
 
+#: It starts `llmastar serve` and Chromium.
+pytestmark = pytest.mark.slow
+
 ROOT = Path(__file__).resolve().parents[2]
 ARTIFACTS = ROOT / "test-artifacts"
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"

@@ -17,6 +17,9 @@ from llmastar.search.problem import Problem
 from llmastar.search.validate import path_violation
 from tests.hitl.serve_process import Served, serving
 
+#: It starts `llmastar serve`.
+pytestmark = pytest.mark.slow
+
 #: The page's plan options (the spec's leaves, as JSON): the oracle advises.
 ORACLE = json.dumps({"advisor": "oracle"})
 

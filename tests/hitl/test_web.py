@@ -117,6 +117,7 @@ def test_bad_requests_get_a_sentence_and_the_server_keeps_serving(client, files,
     assert client.get("/api/maps").status_code == 200
 
 
+@pytest.mark.slow  # loads the embedded model
 def test_the_llm_history_chosen_on_the_page_reaches_the_session(client):
     sid = start(client, {"advisor": "llm", "llm.history": "window:4"})["id"]
     assert client.get(f"/api/sessions/{sid}/transcript").json()["spec"]["llm"]["history"] == "window:4"

@@ -113,8 +113,13 @@ def test_jps_solves_every_scen_query_at_the_optimum(movingai_dir, map_name):
 @pytest.mark.parametrize("motion", [MotionModel(connectivity=4), MotionModel(cost="manhattan"),
                                     MotionModel(corner_cutting=True)])
 def test_other_motion_models_are_refused_naming_the_planners_that_take_them(motion):
-    with pytest.raises(InputError, match="astar, dijkstra, wastar or gbfs"):
-        JPS.plan(Problem(Grid(np.ones((4, 4), dtype=bool)), (0, 0), (3, 3), motion))
+    from llmastar.plan_spec import PlanSpec
+    from llmastar.registry import build_planner
+
+    with pytest.raises(InputError, match="jps plans only with 8-connected moves, octile costs and no corner cutting"):
+        JPS.plan(Problem(Grid(np.ones((4, 4), dtype=bool)), (0, 0), (3, 3), motion))  # the search itself refuses
+    with pytest.raises(InputError, match="for this motion model use one of astar, dijkstra, wastar, gbfs, dstar-lite"):
+        build_planner(PlanSpec(planner="jps", motion=motion))  # and the registry names those that take it
 
 
 @pytest.mark.parametrize("flag", [["--connectivity", "4"], ["--corner-cutting"], ["--cost", "manhattan"]])

@@ -36,6 +36,9 @@ WALL_PROBLEM = Problem(grid_of(HIDDEN_WALL, "hidden-wall"), (3, 0), (3, 14))
 REPLANNERS = [("astar", {}), ("astar", {"replan_search": "forward"}), ("dstar-lite", {}), ("dijkstra", {}), ("wastar", {}), ("gbfs", {}), ("jps", {}),
               ("llm-astar", {"advisor": "llm"}), ("llm-waypoints", {"advisor": "llm"}),
               ("llm-astar-step", {"advisor": "noisy-oracle:0"})]
+#: The embedded model's rows are slow tests (they load it).
+CASES = [pytest.param(p, o, marks=[pytest.mark.slow] if o.get("advisor") == "llm" else [],
+                      id=f"{p}-{'-'.join(map(str, o.values()))}") for p, o in REPLANNERS]
 
 
 def test_the_hidden_wall_map_is_what_the_tests_say():
@@ -43,7 +46,7 @@ def test_the_hidden_wall_map_is_what_the_tests_say():
     assert WALL_PROBLEM.grid.free.sum() == 7 * 15 - 6
 
 
-@pytest.mark.parametrize("planner,options", REPLANNERS, ids=[f"{p}-{'-'.join(map(str, o.values()))}" for p, o in REPLANNERS])
+@pytest.mark.parametrize("planner,options", CASES)
 def test_every_planner_walks_round_the_hidden_wall_with_a_replan(planner, options):
     result = get_planner(planner, sensing=2, **options).plan(WALL_PROBLEM, trace=True)
     assert result.found, result.status
@@ -62,6 +65,7 @@ def test_an_oracle_that_knows_the_true_map_says_so(planner):
     assert result.extras["replans"] == 0 if planner != "llm-astar" else result.extras["replans"] <= 1
 
 
+@pytest.mark.slow  # loads the embedded model
 def test_the_llm_budget_counts_over_the_whole_walk():
     from llmastar.llm.spec import LlmSettings
     from llmastar.usage import LlmBudget
@@ -173,7 +177,7 @@ def test_the_command_line_walks_animates_and_refuses_what_has_no_effect(tmp_path
                           (("--planner", "dijkstra", "--sensing", "2", "--replan-search", "forward"),
                            "--replan-search has no effect on dijkstra"),
                           (("--animation", str(gif)), "add --sensing R"),
-                          (("--sensing", "2", "--sensing-model", "radar"), "--sensing-model must be one of"),
+                          (("--sensing", "2", "--sensing-model", "radar"), "--sensing-model must be 'square' or 'sight'"),
                           (("--sensing", "2", "--animation", str(tmp_path / "a.mp4")), "must end in .gif")]:
         refused = llmastar("plan", "--map", "double-door-16", *args)
         assert refused.returncode == 2 and message in one_sentence(refused.stderr), (args, refused.stderr)
