@@ -67,6 +67,8 @@ class PlannerEntry:
     #: Learns a policy before it plans (PPO): tables keep it in a group of its own.
     learned: bool = False
     motions: Callable[[MotionModel], bool] = any_motion
+    #: The motion models `motions` accepts, in words (for the refusal).
+    motion_note: str = "any motion model"
     #: With --sensing, how the robot replans (None: the planner itself, from scratch on the belief).
     replanner: Callable[[PlanSpec, Problem], Replanner] | None = None
 
@@ -165,7 +167,12 @@ REGISTRY: dict[str, PlannerEntry] = {
         _classical("dijkstra", frozenset()),
         _classical("wastar", frozenset({"weight"})),
         _classical("gbfs", frozenset()),
-        _classical("jps", frozenset(), motions=lambda motion: motion == JPS_MOTION),
+        _classical(
+            "jps",
+            frozenset(),
+            motions=lambda motion: motion == JPS_MOTION,
+            motion_note="8-connected moves, octile costs and no corner cutting (MovingAI's rules)",
+        ),
         PlannerEntry(
             "dstar-lite",
             "D* Lite (Koenig and Likhachev 2002): with --sensing it repairs its last search "
@@ -267,9 +274,10 @@ def check_spec(spec: PlanSpec, attached: Attached = Attached(), steered: bool = 
     for leaf in changed(spec):
         if leaf == "seed":
             if not (entry.seeded or (entry.needs_advisor and attached.advisor is None and seeded_advice(spec.advisor))):
+                seeded = ", ".join(e.name for e in REGISTRY.values() if e.seeded)
                 raise InputError(
                     f"--seed has no effect on {entry.name} with this advisor; it seeds the LLM's "
-                    "sampling, the noisy oracle and the seeded planners (llm-astar, ppo)."
+                    f"sampling, the noisy oracle and the seeded planners ({seeded})."
                 )
         elif leaf.startswith("llm."):
             if not uses_llm:
@@ -289,8 +297,7 @@ def check_spec(spec: PlanSpec, attached: Attached = Attached(), steered: bool = 
     if not entry.motions(spec.motion):
         others = ", ".join(e.name for e in REGISTRY.values() if e.motions is any_motion)
         raise InputError(
-            f"{entry.name} plans only with 8-connected moves, octile costs and no corner cutting "
-            f"(MovingAI's rules); for this motion model use one of {others}."
+            f"{entry.name} plans only with {entry.motion_note}; for this motion model use one of {others}."
         )
     if attached.advisor is not None and not entry.needs_advisor:
         raise InputError(f"{entry.name} does not use the option 'advisor'; it consults no advisor.")

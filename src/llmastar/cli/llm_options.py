@@ -5,14 +5,13 @@ set, with the same defaults; the flags and their help come from the plan spec's 
 from __future__ import annotations
 
 import dataclasses
-import functools
-import inspect
 from collections.abc import Callable
 from pathlib import Path
 from typing import Annotated, Any, Optional
 
 import typer
 
+from llmastar.cli.grouped_options import grouped
 from llmastar.llm.spec import LlmSettings
 from llmastar.plan_spec import OPTIONS, validated
 from llmastar.usage import LlmBudget
@@ -97,27 +96,14 @@ def llm_options(
         if (with_seed or name != "seed") and (planning or name not in PLANNING_ONLY or name in keep)
     ]
 
+    def collect(values: dict[str, Any]) -> LlmSettings:
+        from llmastar.cli.errors import user_errors
+
+        with user_errors():
+            return settings_from(values)
+
     def decorate(command: Callable[..., Any]) -> Callable[..., Any]:
-        own = [p for p in inspect.signature(command, eval_str=True).parameters.values() if p.name != "llm"]
-        added = [
-            inspect.Parameter(
-                name, inspect.Parameter.KEYWORD_ONLY, default=_default(_PARAMETERS[name][0]), annotation=_option(name)
-            )
-            for name in names
-        ]
-
-        @functools.wraps(command)
-        def wrapper(*args: Any, **kwargs: Any) -> Any:
-            from llmastar.cli.errors import user_errors
-
-            values = {name: kwargs.pop(name) for name in names}
-            with user_errors():
-                chosen = settings_from(values)
-            return command(*args, llm=chosen, **kwargs)
-
-        parameters = [p.replace(kind=inspect.Parameter.KEYWORD_ONLY) for p in own] + added
-        wrapper.__signature__ = inspect.Signature(parameters)  # type: ignore[attr-defined]
-        wrapper.__annotations__ = {p.name: p.annotation for p in parameters}
-        return wrapper
+        flags = {name: (_default(_PARAMETERS[name][0]), _option(name)) for name in names}
+        return grouped(command, "llm", flags, collect)
 
     return decorate

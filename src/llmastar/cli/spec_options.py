@@ -5,14 +5,13 @@ its flag here without another list."""
 
 from __future__ import annotations
 
-import functools
-import inspect
 from collections.abc import Callable
 from pathlib import Path
 from typing import Annotated, Any, Optional
 
 import typer
 
+from llmastar.cli.grouped_options import grouped
 from llmastar.plan_spec import OPTIONS, PlanSpec, leaf_type, leaves
 
 #: Leaves that other options carry: the LLM's (llm_options) and the seed (with them, as --seed).
@@ -50,26 +49,12 @@ def spec_options(prefixes: tuple[str, ...] = ("",)) -> Callable[[Callable[..., A
     `spec_values: dict[leaf, value]`."""
     names = {leaf: leaf.replace(".", "__") for leaf in spec_leaves() if leaf.startswith(prefixes)}
 
+    flags = {
+        name: (_DEFAULTS[leaf], Annotated[_cli_type(leaf), typer.Option(_declaration(leaf), help=_help(leaf))])
+        for leaf, name in names.items()
+    }
+
     def decorate(command: Callable[..., Any]) -> Callable[..., Any]:
-        own = [p for p in inspect.signature(command, eval_str=True).parameters.values() if p.name != "spec_values"]
-        added = [
-            inspect.Parameter(
-                name,
-                inspect.Parameter.KEYWORD_ONLY,
-                default=_DEFAULTS[leaf],
-                annotation=Annotated[_cli_type(leaf), typer.Option(_declaration(leaf), help=_help(leaf))],
-            )
-            for leaf, name in names.items()
-        ]
-
-        @functools.wraps(command)
-        def wrapper(*args: Any, **kwargs: Any) -> Any:
-            values = {leaf: kwargs.pop(name) for leaf, name in names.items()}
-            return command(*args, spec_values=values, **kwargs)
-
-        parameters = [p.replace(kind=inspect.Parameter.KEYWORD_ONLY) for p in own] + added
-        wrapper.__signature__ = inspect.Signature(parameters)  # type: ignore[attr-defined]
-        wrapper.__annotations__ = {p.name: p.annotation for p in parameters}
-        return wrapper
+        return grouped(command, "spec_values", flags, lambda values: {leaf: values[n] for leaf, n in names.items()})
 
     return decorate
