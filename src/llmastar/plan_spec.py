@@ -57,7 +57,8 @@ class PlanSpec:
     #: 'llm' (the model in `llm`), 'oracle', 'noisy-oracle:P', 'person', or an LLM spec (embedded, openai:M).
     advisor: str = "llm"
     ranking: Ranking = "textbook"
-    weight: Annotated[float, Field(ge=1.0)] = 2.0
+    #: The heuristic's weight w in f = g + w*h; None: the planner's own (wastar 2, llm-astar-step 1).
+    weight: Annotated[float, Field(ge=1.0)] | None = None
     max_stages: Annotated[int, Field(ge=1)] = DEFAULT_MAX_STAGES
     env_value: EnvValueChoice = DEFAULT_ENV_VALUE
     max_steps: Annotated[int, Field(ge=1)] | None = None
@@ -73,6 +74,10 @@ class PlanSpec:
             object.__setattr__(self, "motion", dataclasses.replace(self.motion, corner_cutting=True))
         if self.llm.seed != self.seed:
             object.__setattr__(self, "llm", dataclasses.replace(self.llm, seed=self.seed))
+
+    def weight_or(self, default: float) -> float:
+        """The weight the user set, or the planner's own default."""
+        return default if self.weight is None else self.weight
 
     def problem(self, grid: Grid, start: Cell, goal: Cell) -> Problem:
         """The query under this spec's motion model: the one way a front end makes a Problem to plan."""
@@ -123,7 +128,11 @@ OPTIONS: dict[str, Option] = {
         "llm-waypoints): 'textbook' or 'seed' (the authors' ranking; turns --corner-cutting on, as "
         "their code had).",
     ),
-    "weight": Option("--weight", "For wastar: the heuristic weight, at least 1."),
+    "weight": Option(
+        "--weight",
+        "For wastar (default 2) and llm-astar-step (default 1, plain A*): the heuristic "
+        "weight w in f = g + w*h, at least 1.",
+    ),
     "max_stages": Option("--max-stages", "For llm-astar: stages at most; the last one targets the goal."),
     "env_value": Option(
         "--env-value",

@@ -87,7 +87,9 @@ SENSING_OPTIONS = frozenset({"sensing.radius", "sensing.model", "sensing.prior"}
 def _llm_step(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.llm_step import LlmStepAStar
 
-    return LlmStepAStar(advisor_factory(spec, attached.advisor, attached.person), ranking=spec.ranking)
+    return LlmStepAStar(
+        advisor_factory(spec, attached.advisor, attached.person), ranking=spec.ranking, weight=spec.weight_or(1.0)
+    )
 
 
 def _llm_greedy(spec: PlanSpec, attached: Attached) -> Planner:
@@ -154,7 +156,9 @@ def _classical(name: str, reads: frozenset[str], **capabilities: Any) -> Planner
     return PlannerEntry(
         name,
         PLANNER_HELP[name],
-        lambda spec, _: classical_planner(name, **{k: getattr(spec, k) for k in kernel}),
+        lambda spec, _: classical_planner(
+            name, **{k: getattr(spec, k) for k in kernel if getattr(spec, k) is not None}
+        ),
         reads | SENSING_OPTIONS,
         **capabilities,
     )
@@ -185,7 +189,7 @@ REGISTRY: dict[str, PlannerEntry] = {
             "llm-astar-step",
             "the paper's LLM A*: the advisor names the moves worth taking at each expanded cell",
             _llm_step,
-            ADVISOR_OPTIONS | SENSING_OPTIONS | {"ranking"},
+            ADVISOR_OPTIONS | SENSING_OPTIONS | {"ranking", "weight"},
             needs_advisor=True,
             steerable=True,
             asks_moves=True,

@@ -89,3 +89,29 @@ def test_plan_and_steer_on_double_door_in_a_real_browser(server, browser):
     page.evaluate("window.scrollTo(0, 0)")
     page.screenshot(path=str(ARTIFACTS / "web-session.png"), full_page=True)
     page.close()
+
+
+def test_the_form_is_the_plan_spec_and_shows_what_the_planner_reads(server, browser):
+    page = browser.new_page(viewport={"width": 1280, "height": 800})
+    page.goto(server)
+    page.wait_for_function("() => document.getElementById('map').options.length === 9")
+    page.select_option("#planner", "llm-greedy")
+    page.select_option("#advisor", "oracle")
+    assert page.locator("#max_steps").is_visible() and not page.locator("#max_stages").is_visible()
+    assert not page.locator("#llm_history").is_visible()  # no LLM is asked with the oracle
+    page.select_option("#motion_connectivity", "4")
+    page.select_option("#mode", "auto")
+    page.click("#run")
+    page.wait_for_function("() => document.getElementById('message').textContent.startsWith('finished')",
+                           timeout=60_000)
+    ARTIFACTS.mkdir(exist_ok=True)
+    page.screenshot(path=str(ARTIFACTS / "web-form-4-connected.png"))
+    with page.expect_download() as download:
+        page.click("#transcript")
+    import json
+
+    transcript = json.loads(Path(download.value.path()).read_text())
+    assert transcript["spec"]["planner"] == "llm-greedy" and transcript["spec"]["motion"]["connectivity"] == 4
+    path = transcript["result"]["path"]
+    assert transcript["result"]["found"] and all(abs(a[0] - b[0]) + abs(a[1] - b[1]) == 1 for a, b in zip(path, path[1:]))
+    page.close()

@@ -192,9 +192,13 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
     @app.get("/api/spec-schema")
     def spec_schema() -> dict[str, Any]:
         """The plan spec's options the page may set, from the spec itself: the page builds its form from it."""
+        schema = form_schema()
         return {
-            **form_schema(),
-            "planners": [{"name": n, "help": REGISTRY[n].help} for n in STEERABLE],
+            **schema,
+            "planners": [
+                {"name": n, "help": REGISTRY[n].help, "reads": [f for f in schema["fields"] if REGISTRY[n].reads(f)]}
+                for n in STEERABLE
+            ],
             "llms": list(config.llms),
             "modes": list(MODES),
         }

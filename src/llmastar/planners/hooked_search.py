@@ -72,6 +72,7 @@ def hooked_astar(
     record: SearchRecord | None = None,
     reserve: Reserve | None = None,
     seed_ranking: bool = False,
+    h_weight: float = 1.0,
 ) -> SearchRecord:
     """A* from `start` through `targets` in turn (the last is the goal of this search).
 
@@ -86,7 +87,8 @@ def hooked_astar(
     first out on ties, and a cell keeps the g it was first reached with. With `shaping` a move into a cell
     costs its distance plus `shaping.cost(cell)` (so g sums the paper's zeta = d + l; under the seed
     ranking, which ignores g, l is added to the key instead), `shaping.learn` is told every expansion, and
-    the record's cost is the path's distance.
+    the record's cost is the path's distance. With `h_weight` w open cells are ranked by g + w*h, ties by h,
+    as the kernel's weighted A* ranks them (so with nothing pruned it is the same search as `wastar`).
     """
     grid, motion = problem.grid, problem.motion
     record = record if record is not None else SearchRecord()
@@ -111,8 +113,8 @@ def hooked_astar(
             heapq.heappush(heap, ((abs(manhattan(start) - h_seed) + h_seed + extra, 0.0, next(counter)), g[cell], cell))
             return
         h = motion.heuristic(cell, targets[target_index])
-        f = g[cell] + h
-        if f <= f_now + TIE_EPSILON:
+        f = g[cell] + h_weight * h
+        if h_weight == 1.0 and f <= f_now + TIE_EPSILON:
             stack.append((g[cell], cell))
         else:
             heapq.heappush(heap, ((f, h, next(counter)), g[cell], cell))

@@ -48,6 +48,8 @@ class PruningHook:
 class LlmStepAStar(AdvisedPlanner):
     #: "textbook" (f = g + h) or "seed" (the authors' ranking, as the paper's LLM rows were searched).
     ranking: str = "textbook"
+    #: The heuristic's weight w (f = g + w*h): the LLM's pruning over weighted A*, the baseline to beat.
+    weight: float = 1.0
     name: str = "llm-astar-step"
 
     def search(self, problem: Problem, advisor: Advisor, budget: Budget, run: Run, started: float) -> None:
@@ -64,6 +66,7 @@ class LlmStepAStar(AdvisedPlanner):
                 record=record,
                 reserve=hook.reserve,
                 seed_ranking=self.ranking == "seed",
+                h_weight=self.weight,
             )
         finally:
             run.take(record)
