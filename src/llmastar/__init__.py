@@ -1,10 +1,11 @@
 """llmastar: LLM-advised A* path planning on occupancy grids, with a person in the loop."""
 
+from llmastar.api import get_planner
 from llmastar.errors import LlmastarError, MapFormatError
 from llmastar.grid import Grid, MapSpec, load_map
 from llmastar.llm.spec import LlmSettings
 from llmastar.plan_spec import PlanSpec, Sensing
-from llmastar.registry import Attached, build_planner, get_planner
+from llmastar.registry import Attached, build_planner
 from llmastar.search import Budget, MotionModel, Problem, Result, Status
 from llmastar.usage import LlmBudget, Usage
 

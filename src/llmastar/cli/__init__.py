@@ -12,7 +12,7 @@ try:  # Typer 0.20+ carries its own copy of click; older ones use the click pack
 except ImportError:  # pragma: no cover
     from click import exceptions as click_errors  # type: ignore[no-redef]
 
-from llmastar.cli import commands
+from llmastar.cli import bench_advice, bench_unknown, commands  # noqa: F401 - their commands join bench_app
 from llmastar.cli.bench import bench_app
 from llmastar.cli.errors import EXIT_BAD_INPUT
 from llmastar.cli.llm import llm_app

@@ -41,12 +41,7 @@ QUICK_PPO_EPISODES = 300
 QUICK_MAPS = ("aisle-24", "canyon-24", "double-door-24")
 
 
-def _llm(llm: LlmSettings) -> LlmSettings:
-    """The LLM settings every job that asks an LLM carries (summary.json records them as JSON)."""
-    return llm
-
-
-def _run(
+def run_into_folder(
     name: str,
     jobs: list,
     out: Path | None,
@@ -108,7 +103,7 @@ def paper_command(
     with user_errors():
         if "llm" not in _groups(only) and changed_flags(llm):
             raise InputError(f"{changed_flags(llm)[0]} has no effect: --only {only} runs no LLM row.")
-        settings = _llm(llm)
+        settings = llm
         if quick:
             runs, ppo_episodes = 1, QUICK_PPO_EPISODES
         jobs = paper_jobs(
@@ -120,7 +115,7 @@ def paper_command(
             groups=_groups(only),
             skip_slow=quick,
         )
-    _run(
+    run_into_folder(
         "paper",
         jobs,
         out,
@@ -154,10 +149,10 @@ def movingai_command(
     from llmastar.bench.suites.movingai import movingai_jobs, movingai_table
 
     with user_errors():
-        settings = _llm(llm)
-        names = _planners(planners, advisor, llm)
+        settings = llm
+        names = chosen_planners(planners, advisor, llm)
         jobs = movingai_jobs(folder, names, every, settings, advisor)
-    _run(
+    run_into_folder(
         "movingai",
         jobs,
         out,
@@ -188,10 +183,10 @@ def meng_command(
     from llmastar.bench.suites.generated import meng_jobs, pooled_table
 
     with user_errors():
-        settings = _llm(llm)
-        names = _planners(planners, advisor, llm)
+        settings = llm
+        names = chosen_planners(planners, advisor, llm)
         jobs = meng_jobs(seed, maps, names, settings, advisor)
-    _run(
+    run_into_folder(
         "meng",
         jobs,
         out,
@@ -225,8 +220,8 @@ def scale_command(
     from llmastar.bench.suites.generated import scale_jobs, scale_table
 
     with user_errors():
-        settings = _llm(llm)
-        names = _planners(planners, advisor, llm)
+        settings = llm
+        names = chosen_planners(planners, advisor, llm)
         try:
             chosen = [int(f) for f in factors.split(",")]
         except ValueError:
@@ -237,7 +232,7 @@ def scale_command(
             if not path.is_file() or not path.with_name(path.name + ".scen").is_file():
                 raise InputError(f"--large needs a .map file with its .scen beside it; {path} is not one.")
         jobs = scale_jobs(names, chosen, settings, advisor, large=[p.resolve() for p in large or []])
-    _run(
+    run_into_folder(
         "scale",
         jobs,
         out,
@@ -248,167 +243,6 @@ def scale_command(
         workers,
         progress,
     )
-
-
-@bench_app.command("unknown")
-@bench_llm_options
-def unknown_command(
-    llm: LlmSettings,
-    out: Out = None,
-    planners: Annotated[
-        str, typer.Option(help="Comma-separated planner names; 'astar-forward' is textbook A* repeated from the robot.")
-    ] = "astar,astar-forward,dstar-lite,llm-astar,llm-astar-step,llm-greedy",
-    radii: Annotated[str, typer.Option(help="Comma-separated sensing radii (cells).")] = "1,3,5",
-    priors: Annotated[
-        str,
-        typer.Option(
-            help="'none', 'stale' (the true map but for six square patches cleared or filled, seeded) or 'none,stale'."
-        ),
-    ] = "none,stale",
-    sensing_model: Annotated[str, typer.Option(help="'square' or 'sight' (line of sight).")] = "square",
-    maps: Annotated[str, typer.Option(help="Comma-separated paper map names (default: all nine).")] = "",
-    movingai: Annotated[
-        Optional[Path],
-        typer.Option(
-            help="A folder of MovingAI .map files with their .scen "
-            "beside them: two queries a map (scen buckets 5 and "
-            "10)."
-        ),
-    ] = None,
-    advisor: Annotated[
-        Optional[str],
-        typer.Option(
-            help="For llm-* planners: 'oracle' (default here: it knows the "
-            "true map, an upper bound), 'llm' or 'noisy-oracle:P'."
-        ),
-    ] = None,
-    executor: Executor = "local",
-    address: Address = None,
-    workers: Workers = None,
-    progress: Progress = True,
-) -> None:
-    """Terrain the robot has not seen: it senses within a radius, moves and replans. Travelled cost against
-    the optimal cost with full knowledge, search effort summed over the plans, replans and LLM calls, for
-    repeated A*, D* Lite and the advised planners (an oracle advisor knows the true map)."""
-    from llmastar.bench.suites.unknown import unknown_jobs, unknown_table
-    from llmastar.grid.builtin import PAPER_MAPS
-    from llmastar.registry import planner_entry
-    from llmastar.unknown.sensing import SensingModel, sensing_kind
-
-    with user_errors():
-        settings = _llm(llm)
-        forward = "astar-forward" in [p.strip() for p in planners.split(",")]
-        names = _planners(
-            ",".join(p for p in planners.split(",") if p.strip() != "astar-forward") or "astar", advisor or "llm", llm
-        )  # the default is refused nowhere, a given one where unused
-        names += ["astar-forward"] if forward else []
-        advisor = advisor or "oracle"
-        blind = [name for name in names if name != "astar-forward" and not planner_entry(name).reads("sensing.radius")]
-        if blind:
-            raise InputError(f"{blind[0]} cannot walk unseen terrain; it needs the whole map before it starts.")
-        try:
-            chosen = sorted({int(r) for r in radii.split(",") if r.strip()})
-        except ValueError:
-            raise InputError(f"--radii must be whole numbers separated by commas, not '{radii}'.") from None
-        kind = sensing_kind(sensing_model)
-        for radius in chosen:
-            SensingModel(radius, kind)
-        kinds = [p.strip() for p in priors.split(",") if p.strip()]
-        if not kinds or set(kinds) - {"none", "stale"}:
-            raise InputError(f"--priors takes 'none', 'stale' or both, not '{priors}'.")
-        names_of_maps = [m.strip() for m in maps.split(",") if m.strip()] or list(PAPER_MAPS)
-        unknown = [m for m in names_of_maps if m not in PAPER_MAPS]
-        if unknown:
-            raise InputError(f"--maps takes paper map names ({', '.join(PAPER_MAPS)}), not '{unknown[0]}'.")
-        if movingai is not None and not movingai.is_dir():
-            raise InputError(f"--movingai must be a folder of .map files, not {movingai}.")
-        jobs = unknown_jobs(
-            names, chosen, [k == "stale" for k in kinds], settings, advisor, names_of_maps, movingai, kind
-        )
-    _run(
-        "unknown",
-        jobs,
-        out,
-        unknown_table,
-        {
-            "planners": names,
-            "radii": chosen,
-            "priors": kinds,
-            "sensing_model": sensing_model,
-            "maps": names_of_maps,
-            "movingai": str(movingai) if movingai else None,
-            "advisor": advisor,
-            "llm": settings,
-        },
-        executor,
-        address,
-        workers,
-        progress,
-    )
-
-
-@bench_app.command("advice")
-def advice_command(
-    out: Out = None,
-    planners: Planners = "llm-astar-step,llm-astar,llm-greedy,llm-waypoints",
-    accuracies: Annotated[
-        str, typer.Option(help="Comma-separated noisy-oracle accuracies P, each 0 to 1.")
-    ] = "0,0.25,0.5,0.75,0.9,1",
-    maps: Annotated[
-        str,
-        typer.Option(
-            help="Comma-separated built-in map names, or map files that mark a start "
-            "and a goal (default: the nine paper maps)."
-        ),
-    ] = "",
-    seeds: Annotated[int, typer.Option(min=1, help="Seeds per accuracy (each one draws the noisy oracle anew).")] = 3,
-    executor: Executor = "local",
-    address: Address = None,
-    workers: Workers = None,
-    progress: Progress = True,
-) -> None:
-    """How accurate must an adviser be to pay? Every advised planner under the noisy oracle at each P,
-    beside A*, weighted A* and greedy best-first; the break-even accuracies; a plot per planner."""
-    from llmastar.bench.suites.advice import advice_jobs, advice_table, write_outputs
-
-    with user_errors():
-        names = _advised_planners(planners)
-        chosen = _accuracies(accuracies)
-        specs = map_specs(maps)
-        jobs = advice_jobs(specs, names, chosen, seeds)
-    _run(
-        "advice",
-        jobs,
-        out,
-        advice_table,
-        {"planners": names, "accuracies": chosen, "maps": specs, "seeds": seeds},
-        executor,
-        address,
-        workers,
-        progress,
-        after=write_outputs,
-    )
-
-
-def _advised_planners(text: str) -> list[str]:
-    from llmastar.registry import planner_entry
-
-    names = [n.strip() for n in text.split(",") if n.strip()]
-    plain = [name for name in names if not planner_entry(name).needs_advisor]
-    if plain or not names:
-        raise InputError(
-            f"--planners takes advised planners only (the baselines always run), not '{plain[0] if plain else text}'."
-        )
-    return names
-
-
-def _accuracies(text: str) -> list[float]:
-    from llmastar.planners.noisy_oracle import parse_accuracy
-
-    parts = [p.strip() for p in text.split(",") if p.strip()]
-    if not parts:
-        raise InputError("--accuracies needs at least one number from 0 to 1.")
-    return sorted({parse_accuracy(p) for p in parts})
 
 
 def map_specs(text: str) -> list[str]:
@@ -428,7 +262,7 @@ def map_specs(text: str) -> list[str]:
     return specs
 
 
-def _planners(text: str, advisor: str, llm: LlmSettings) -> list[str]:
+def chosen_planners(text: str, advisor: str, llm: LlmSettings) -> list[str]:
     """The planners named, refusing the advisor and LLM options when nothing would use them."""
     from llmastar.planners.noisy_oracle import is_noisy_oracle, parse_accuracy
     from llmastar.registry import planner_entry

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
-import dataclasses
 import io
 import json
 import logging
@@ -28,7 +27,6 @@ from fastapi import FastAPI, File, Form, HTTPException, Request, UploadFile
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import HTMLResponse, JSONResponse, RedirectResponse, Response, StreamingResponse
 
-from llmastar.advisors import ADVISOR_NAMES, is_llm_advisor
 from llmastar.errors import LlmastarError
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.core import parse_cell
@@ -36,20 +34,17 @@ from llmastar.grid.load import MapSpec, load_map
 from llmastar.grid.text import format_text
 from llmastar.hitl.decisions import parse_decision
 from llmastar.hitl.guard import COOKIE, guard, presented_token, token_matches
+from llmastar.hitl.page_spec import page_spec
 from llmastar.hitl.server_config import ServerConfig
 from llmastar.hitl.session import MODES, Session
 from llmastar.hitl.session_store import SessionStore, StoreFull
-from llmastar.llm.spec import LlmSettings
-from llmastar.plan_spec import PlanSpec, form_schema, page_leaves, spec_from_leaves, validated
-from llmastar.planners.noisy_oracle import is_noisy_oracle
-from llmastar.registry import REGISTRY, check_spec, steerable_planners
+from llmastar.plan_spec import form_schema
+from llmastar.registry import REGISTRY, steerable_planners
 
 MAX_SIDE = 256
 UPLOAD_SUFFIXES = (".txt", ".map", ".yaml", ".yml", ".pgm", ".png", ".bmp")
 MAP_SUFFIXES = (".txt", ".map", ".yaml", ".yml", ".png", ".pgm", ".bmp")
 STEERABLE = tuple(steerable_planners())
-#: The longest plan-options JSON a page may send.
-MAX_SPEC_CHARS = 4000
 REAP_EVERY_S = 5.0
 log = logging.getLogger("llmastar.web")
 
@@ -222,7 +217,7 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
         chosen_llm = llm or next(iter(config.llms))
         if chosen_llm not in config.llms:
             raise BadRequest(f"this server offers the LLMs {', '.join(config.llms)}; '{chosen_llm[:60]}' is not one.")
-        plan = _page_spec(spec, planner, config.llms[chosen_llm])
+        plan = page_spec(spec, planner, config.llms[chosen_llm])
         store.reserve()
         session_id = secrets.token_urlsafe(12)
         folder: Path | None = None
@@ -340,34 +335,6 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
         )
 
     return app
-
-
-def _page_spec(text: str, planner: str, served: LlmSettings) -> PlanSpec:
-    """The plan spec from the page's form: the leaves a page may set (JSON, by dotted name) and the server's
-    LLM, whose own settings (how it is reached, what a plan may spend) the page cannot change."""
-    if len(text) > MAX_SPEC_CHARS:
-        raise BadRequest("the plan options are too long.")
-    try:
-        given = json.loads(text or "{}")
-    except ValueError:
-        raise BadRequest("the plan options must be a JSON object.") from None
-    if not isinstance(given, dict):
-        raise BadRequest("the plan options must be a JSON object.")
-    allowed = page_leaves()
-    for leaf in given:
-        if leaf not in allowed:
-            raise BadRequest(f"the page cannot set '{str(leaf)[:40]}'; it sets {', '.join(allowed)}.")
-    advisor = given.get("advisor", "llm")
-    if not isinstance(advisor, str) or not (advisor in ADVISOR_NAMES or is_noisy_oracle(advisor)):
-        raise BadRequest(f"advisor must be one of {', '.join(ADVISOR_NAMES)} or noisy-oracle:P.")
-    chosen = {leaf.removeprefix("llm."): value for leaf, value in given.items() if leaf.startswith("llm.")}
-    # The server's LLM only where one is asked; otherwise any LLM option given is refused by the registry.
-    base = served if is_llm_advisor(advisor) else LlmSettings()
-    llm = validated(lambda: dataclasses.replace(base, **chosen), "llm.")
-    plain = {leaf: value for leaf, value in given.items() if not leaf.startswith("llm.")}
-    spec = spec_from_leaves({**plain, "planner": planner, "llm": llm})
-    check_spec(spec, steered=True)
-    return spec
 
 
 def _state(session: Session, since: int) -> dict[str, Any]:

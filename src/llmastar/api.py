@@ -1,0 +1,70 @@
+"""`get_planner(name, **options)`: the registry for Python callers who would rather pass keywords than a
+PlanSpec. It turns the keywords into a spec (and live objects into `Attached`) and builds the planner."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from llmastar.errors import InputError
+from llmastar.llm.spec import LlmSettings
+from llmastar.plan_spec import PlanSpec, Sensing
+from llmastar.registry import Attached, build_planner, planner_entry
+from llmastar.search.planners import Planner
+
+#: get_planner's keywords beyond the spec's own fields: live objects and the sensing leaves by name.
+_EXTRA_OPTIONS = ("person", "sensing_model", "prior", "replan_search")
+_SPEC_FIELDS = tuple(f.name for f in dataclasses.fields(PlanSpec) if f.name != "planner")
+
+
+def get_planner(name: str, **options: Any) -> Planner:
+    """Build any registered planner by name. Options are the PlanSpec's fields (`llm` may be a spec string,
+    `sensing` a radius, `advisor` an Advisor or a factory), `person`, and the sensing leaves `sensing_model`,
+    `prior` (a path or free cells) and `replan_search`. An option the planner does not read is refused."""
+    entry = planner_entry(name)
+    allowed = (*_SPEC_FIELDS, *_EXTRA_OPTIONS)
+    unknown = sorted(set(options) - set(allowed))
+    if unknown:
+        raise InputError(f"get_planner takes no option '{unknown[0]}'; the options are {', '.join(sorted(allowed))}.")
+    for option in options:
+        leaf = {
+            "sensing": "sensing.radius",
+            "sensing_model": "sensing.model",
+            "prior": "sensing.prior",
+            "replan_search": "sensing.replan_search",
+            "person": "advisor",
+        }.get(option, option)
+        if leaf == "advisor" and option == "person" and not entry.steerable:
+            raise InputError(f"{name} does not use the option 'person'; it cannot be steered by a person.")
+        if not entry.reads(leaf):
+            raise InputError(
+                f"{name} does not use the option '{option}'"
+                + (f"; it reads {', '.join(sorted(entry.options))}." if entry.options else ".")
+            )
+    advisor = options.pop("advisor", "llm")
+    attached = Attached(advisor=None if isinstance(advisor, str) else advisor, person=options.pop("person", None))
+    if isinstance(options.get("llm"), str):
+        options["llm"] = LlmSettings(spec=options["llm"])
+    sensing = {k: options.pop(k) for k in ("sensing_model", "prior", "replan_search") if k in options}
+    prior = sensing.get("prior")
+    if isinstance(prior, np.ndarray):
+        attached = dataclasses.replace(attached, prior=prior)
+        del sensing["prior"]
+    elif isinstance(prior, Path):
+        sensing["prior"] = str(prior)
+    radius = options.pop("sensing", None)
+    if isinstance(radius, Sensing):
+        options["sensing"] = radius
+    elif radius is not None:
+        options["sensing"] = Sensing(
+            radius, **{("model" if k == "sensing_model" else k): v for k, v in sensing.items()}
+        )
+    elif sensing:
+        raise InputError(
+            "--prior, --sensing-model and --replan-search are for a robot that senses as it moves: add --sensing R."
+        )
+    spec = PlanSpec(planner=name, advisor=advisor if isinstance(advisor, str) else "llm", **options)
+    return build_planner(spec, attached)
