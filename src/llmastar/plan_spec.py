@@ -171,7 +171,6 @@ OPTIONS: dict[str, Option] = {
     ),
     "llm.temperature": Option("--llm-temperature", "Sampling temperature, 0 to 2."),
     "llm.timeout_s": Option("--llm-timeout", "Seconds to wait for one reply."),
-    "llm.max_tokens": Option("--llm-max-tokens", "Most tokens one reply may generate."),
     "llm.cache": Option(
         "--llm-cache", "Record every request and reply in this JSON-lines file, and answer repeats from it."
     ),

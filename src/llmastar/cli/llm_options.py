@@ -13,7 +13,7 @@ import typer
 
 from llmastar.cli.grouped_options import grouped
 from llmastar.llm.spec import LlmSettings
-from llmastar.plan_spec import OPTIONS, validated
+from llmastar.plan_spec import OPTIONS, flag, validated
 from llmastar.usage import LlmBudget
 
 #: Each option's parameter name, its LlmSettings leaf and its type (the default is the settings' own).
@@ -75,12 +75,12 @@ def changed_flags(settings: LlmSettings) -> list[str]:
             continue
         if f.name == "budget":
             changed += [
-                OPTIONS[f"llm.budget.{b.name}"].flag
+                flag(f"llm.budget.{b.name}")
                 for b in dataclasses.fields(LlmBudget)
                 if getattr(settings.budget, b.name) != getattr(default.budget, b.name)
             ]
         elif getattr(settings, f.name) != getattr(default, f.name):
-            changed.append(OPTIONS[f"llm.{f.name}"].flag)
+            changed.append(flag(f"llm.{f.name}"))
     return changed
 
 
