@@ -11,7 +11,7 @@ import numpy as np
 
 from llmastar.errors import InputError
 from llmastar.llm.spec import LlmSettings
-from llmastar.plan_spec import PlanSpec, Sensing
+from llmastar.plan_spec import PlanSpec, Sensing, validated
 from llmastar.registry import Attached, build_planner, planner_entry
 from llmastar.search.planners import Planner
 
@@ -59,12 +59,12 @@ def get_planner(name: str, **options: Any) -> Planner:
     if isinstance(radius, Sensing):
         options["sensing"] = radius
     elif radius is not None:
-        options["sensing"] = Sensing(
-            radius, **{("model" if k == "sensing_model" else k): v for k, v in sensing.items()}
-        )
+        chosen = {("model" if k == "sensing_model" else k): v for k, v in sensing.items()}
+        options["sensing"] = validated(lambda: Sensing(radius=radius, **chosen), "sensing.")
     elif sensing:
         raise InputError(
             "--prior, --sensing-model and --replan-search are for a robot that senses as it moves: add --sensing R."
         )
-    spec = PlanSpec(planner=name, advisor=advisor if isinstance(advisor, str) else "llm", **options)
+    named = advisor if isinstance(advisor, str) else "llm"
+    spec: PlanSpec = validated(lambda: PlanSpec(planner=name, advisor=named, **options))
     return build_planner(spec, attached)

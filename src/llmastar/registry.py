@@ -335,19 +335,15 @@ def build_planner(spec: PlanSpec, attached: Attached = Attached()) -> Planner:
     from llmastar.unknown.planner import SensingPlanner
     from llmastar.unknown.sensing import SensingModel
 
-    plain = spec.replace(sensing=None)
-    replanner = entry.replanner
-    if replanner is None:
-        entry.build(plain, dataclasses.replace(attached, prior=None))  # refuse a bad option before the robot moves
+    if entry.replanner is None:  # built once now, so a bad option is refused before the robot moves
+        entry.build(spec.replace(sensing=None), dataclasses.replace(attached, prior=None))
+    own = entry.replanner
 
-        def replanner(spec: PlanSpec, truth: Problem) -> Replanner:
-            return _planner_replanner(spec, truth, attached)
+    def replanner(truth: Problem) -> Replanner:
+        return own(spec, truth) if own is not None else _planner_replanner(spec, truth, attached)
 
     prior = attached.prior if attached.prior is not None else spec.sensing.prior
-    chosen = replanner
-    return SensingPlanner(
-        entry.name, lambda truth: chosen(spec, truth), SensingModel(spec.sensing.radius, spec.sensing.model), prior
-    )
+    return SensingPlanner(entry.name, replanner, SensingModel(spec.sensing.radius, spec.sensing.model), prior)
 
 
 def _planner_replanner(spec: PlanSpec, truth: Problem, attached: Attached) -> Replanner:
