@@ -30,7 +30,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Final, Literal
+from typing import Final, Literal, get_args
 
 import numpy as np
 
@@ -38,13 +38,13 @@ from llmastar.advice.advisor import Region
 from llmastar.grid.core import Cell, Grid
 
 PATCH_RADIUS = 2
-#: "off" (no value), "bonus" (pixel change rewarded, the paper's wording), "cost" (pixel change penalised).
-ENV_VALUE_CHOICES = ("off", "bonus", "cost")
+Sign = Literal["bonus", "cost"]
+#: The choice a plan makes: "off" (no value), "bonus" (pixel change rewarded, the paper's wording) or "cost"
+#: (pixel change penalised).
+EnvValueChoice = Literal["off", "bonus", "cost"]
+ENV_VALUE_CHOICES: tuple[str, ...] = get_args(EnvValueChoice)
 #: Off: neither sign beat no value in the ablation (BENCHMARKS.md, "Environment value").
 DEFAULT_ENV_VALUE: Final = "off"
-Sign = Literal["bonus", "cost"]
-#: The choice a plan makes: no environment value, or one whose pixel-change reward has this sign.
-EnvValueChoice = Literal["off", "bonus", "cost"]
 
 
 @dataclass(frozen=True)
