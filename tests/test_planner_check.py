@@ -9,7 +9,7 @@ from collections.abc import Sequence
 import pytest
 
 from llmastar import get_planner
-from llmastar.advice.advisor import Progress
+from llmastar.advice.advisor import Progress, Region
 from llmastar.advice.steering import Decision, Proposal
 from llmastar.errors import InputError
 from llmastar.grid.builtin import PAPER_MAPS
@@ -42,6 +42,9 @@ class ScriptedPerson:
 
     def guidance(self) -> Sequence[str]:
         return ["keep away from the walls"] if self.answers == 1 else []
+
+    def rewards(self) -> Sequence[Region]:
+        return [Region(0, 0, 2, 2, -1.0)] if self.answers == 1 else []
 
     def observe(self, progress: Progress) -> None:
         return None

@@ -39,7 +39,7 @@ def advisor_factory(spec: PlanSpec, given: Any = None, person: Person | None = N
         return inner
     from llmastar.advice.steering import Reviewed
 
-    return lambda problem: Reviewed(problem, inner(problem) if inner is not None else None, person)
+    return lambda problem: Reviewed(problem, inner(problem) if inner is not None else None, person, spec.veto)
 
 
 def _inner_factory(spec: PlanSpec, given: Any) -> AdvisorFactory | None:
@@ -76,7 +76,12 @@ def _inner_factory(spec: PlanSpec, given: Any) -> AdvisorFactory | None:
     def make(problem: Problem) -> Advisor:
         choose_style(problem.grid, settings.obstacles)
         return LlmAdvisor(
-            build_client(settings), problem, settings.obstacles, settings.history_window, settings.move_advice
+            build_client(settings),
+            problem,
+            settings.obstacles,
+            settings.history_window,
+            settings.move_advice,
+            settings.rules,
         )
 
     return make
@@ -107,3 +112,17 @@ def true_map_advisor(spec: PlanSpec, truth: Problem) -> AdvisorFactory | None:
 
         return noisy
     return None
+
+
+def setup_text(spec: PlanSpec, problem: Problem) -> str:
+    """What the advisor is told at the start (the paper's initialisation stage): an LLM's system prompt,
+    the person's rules included; for any other advisor, a sentence saying it is told nothing."""
+    if not is_llm_advisor(spec.advisor):
+        if spec.advisor == "person":
+            return "No LLM is asked: you answer every question yourself, so no set-up is told to anyone."
+        return f"The advisor '{spec.advisor}' is not an LLM: it is told no set-up (it answers from the map itself)."
+    from llmastar.llm_advice.obstacles import choose_style
+    from llmastar.llm_advice.prompts import system_prompt
+
+    choose_style(problem.grid, spec.llm.obstacles)
+    return system_prompt(problem, spec.llm.obstacles, spec.llm.rules)

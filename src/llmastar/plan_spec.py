@@ -22,6 +22,7 @@ from typing import Annotated, Any, Literal, get_args
 from pydantic import ConfigDict, Field, TypeAdapter, ValidationError
 from pydantic.dataclasses import dataclass
 
+from llmastar.advice.steering import VetoRule
 from llmastar.errors import InputError
 from llmastar.grid.core import Cell, Grid
 from llmastar.llm.spec import SPEC_HELP, LlmSettings
@@ -68,6 +69,9 @@ class PlanSpec:
     motion: MotionModel = MotionModel()
     sensing: Sensing | None = None
     llm: LlmSettings = LlmSettings()
+    #: With a person in the loop: 'soft' (a declined proposal is held back; the plan stays complete) or
+    #: 'binding' (never taken again; the plan may end with no path under the person's vetoes).
+    veto: VetoRule = "soft"
 
     def __post_init__(self) -> None:
         if self.ranking == "seed" and not self.motion.corner_cutting:
@@ -165,6 +169,17 @@ OPTIONS: dict[str, Option] = {
         "walk D* Lite makes) or 'forward' (textbook A* from the robot).",
     ),
     "seed": Option("--seed", "Seed for the LLM's sampling and any other randomness."),
+    "veto": Option(
+        "--veto",
+        "With a person in the loop: 'soft' (a declined move is held back and taken only when nothing "
+        "else is left; after 5 declined sub-goals the goal is taken) or 'binding' (a declined move, "
+        "sub-goal or waypoint is never taken again, so the plan may end with no path).",
+    ),
+    "llm.rules": Option(
+        "--rules",
+        "Your own rules for the LLM, added to the set-up it is told at the start (the system prompt), "
+        "e.g. 'stay two cells from the walls'.",
+    ),
     "llm.spec": Option("--llm", SPEC_HELP),
     "llm.base_url": Option(
         "--llm-base-url", "Server URL for openai:MODEL, e.g. http://127.0.0.1:11434/v1 (else OPENAI_BASE_URL)."

@@ -281,6 +281,9 @@ def check_spec(spec: PlanSpec, attached: Attached = Attached(), steered: bool = 
                     f"--seed has no effect on {entry.name} with this advisor; it seeds the LLM's "
                     f"sampling, the noisy oracle and the seeded planners ({seeded})."
                 )
+        elif leaf == "veto":
+            if not (steered or attached.person is not None):
+                raise InputError("--veto is for a person in the loop: add --interactive (or attach a person).")
         elif leaf.startswith("llm."):
             if not uses_llm:
                 reason = (

@@ -1,7 +1,8 @@
 """Figures in the paper's style, and a small text rendering for terminals.
 
 Free cells white, obstacles black, searched cells green (closed darker, still-open lighter), the path
-coloured from blue at the start to red at the goal, the start pink and the goal yellow.
+coloured from blue at the start to red at the goal, the start pink and the goal yellow;
+reward regions as dashed outlines (green prefer, red avoid).
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ import numpy as np
 from matplotlib.artist import Artist
 from matplotlib.colors import LinearSegmentedColormap
 from matplotlib.lines import Line2D
-from matplotlib.patches import Patch
+from matplotlib.patches import Patch, Rectangle
 
 from llmastar.grid.core import Cell, Grid
 from llmastar.search.result import Result, Trace
@@ -29,6 +30,9 @@ CLOSED = (0.30, 0.69, 0.31)
 OPEN = (0.70, 0.88, 0.65)
 START = (1.0, 0.41, 0.71)
 GOAL = (1.0, 0.84, 0.0)
+#: Reward regions, drawn as dashed outlines: green to prefer, red to avoid.
+PREFER = (0.0, 0.55, 0.25)
+AVOID = (0.85, 0.1, 0.1)
 PATH_CMAP = LinearSegmentedColormap.from_list("start_to_goal", [(0.1, 0.3, 1.0), (0.9, 0.1, 0.1)])
 
 
@@ -79,6 +83,21 @@ def draw(
             ax.plot(xs, ys, color=PATH_CMAP(0.5), linewidth=1.2, zorder=4)
         else:
             ax.plot(xs, ys, color=(0.15, 0.15, 0.15), linewidth=0.8, alpha=0.6)
+    regions = _reward_regions(result)
+    for region in regions:
+        colour = PREFER if region["kind"] == "prefer" else AVOID
+        ax.add_patch(
+            Rectangle(
+                (region["left"] - 0.5, region["top"] - 0.5),
+                region["right"] - region["left"] + 1,
+                region["bottom"] - region["top"] + 1,
+                fill=False,
+                edgecolor=colour,
+                linewidth=1.4,
+                linestyle="--",
+                zorder=5,
+            )
+        )
     ax.set_xlabel("column j")
     ax.set_ylabel("row i")
     if title:
@@ -98,9 +117,24 @@ def draw(
         handles += [Patch(color=CLOSED, label="searched (closed)"), Patch(color=OPEN, label="searched (open)")]
     if path:
         handles.append(Patch(color=PATH_CMAP(0.5), label="path (blue to red)"))
+    for kind, colour in (("prefer", PREFER), ("avoid", AVOID)):
+        if any(r["kind"] == kind for r in regions):
+            handles.append(Patch(fill=False, edgecolor=colour, linestyle="--", label=f"reward: {kind}"))
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False)
     fig.tight_layout()
     return fig
+
+
+def _reward_regions(result: Result | None) -> list[dict]:
+    """The reward layouts the plan searched under (the advisor's and the person's), each region once."""
+    if result is None:
+        return []
+    listed = [r for stage in result.extras.get("stage_log", []) for r in stage.get("regions", [])]
+    listed += result.extras.get("person_regions", [])
+    unique: dict[tuple, dict] = {}
+    for region in listed:
+        unique.setdefault(tuple(sorted(region.items())), region)
+    return list(unique.values())
 
 
 def _mark_jump_points(ax: plt.Axes, trace: Trace, grid: Grid) -> None:

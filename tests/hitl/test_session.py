@@ -78,7 +78,7 @@ def test_decline_asks_again_and_stop_ends_with_what_was_done():
     assert s.decide(Decision("decline", text="not that way"))[0]
     second = next_proposal(s)
     assert second["index"] == 1
-    assert second["declined_so_far"] == [f"({second['cell'][0]}, {second['cell'][1]}): not that way"]
+    assert second["declined_so_far"] == [f"the sub-goal ({second['cell'][0]}, {second['cell'][1]}): not that way"]
     assert s.decide(Decision("accept"))[0]
     next_proposal(s)
     assert s.decide(Decision("stop"))[0]
@@ -231,13 +231,19 @@ def test_move_proposals_can_be_accepted_declined_edited_and_refused():
     assert s.decide(Decision("edit", (2, 22), cells=((2, 22),)))[0]      # keep only the move south
     second = next_proposal(s)
     assert second["cell"] == [2, 22]
-    assert s.decide(Decision("decline"))[0]                               # every valid move instead
-    next_proposal(s)
+    declined = second["moves"]
+    others = [c for c in second["valid"] if c not in declined]
+    assert others and s.decide(Decision("decline"))[0]                   # not these: the other moves instead
+    third = next_proposal(s)
+    assert third["cell"] in others                                        # the search went on from another
+    snapshot = s.snapshot()
+    assert all(c in snapshot["open"] or c in snapshot["closed"] for c in others)
+    assert not any(c in snapshot["open"] for c in declined)               # held back (soft), not opened
     s.decide(Decision("stop"))
     assert stopped_in_time(s)
     assert s.result.status is Status.STOPPED
     assert [d["action"] for d in s.decisions] == ["edit", "decline", "stop"]
-    assert s.result.stats.open_size + s.result.stats.closed_size >= 8  # the decline opened all neighbours
+    assert s.result.extras["veto"] == "soft"
 
 
 def test_a_step_session_in_auto_mode_finishes_like_the_planner_alone():

@@ -8,6 +8,7 @@ is unusable, so an advisor can be wrong, hostile or silent without breaking a pa
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass, replace
 from typing import Protocol, TypeVar
 
@@ -26,6 +27,32 @@ class Region:
     right: int
     value: float
 
+    @property
+    def kind(self) -> str:
+        return "prefer" if self.value > 0 else "avoid"
+
+    def contains(self, cell: Cell) -> bool:
+        return self.top <= cell[0] <= self.bottom and self.left <= cell[1] <= self.right
+
+    def text(self) -> str:
+        """ "avoid (3, 4)-(6, 9)", or "prefer (5, 5)" for a single cell."""
+        corner = f"({self.top}, {self.left})"
+        far = f"-({self.bottom}, {self.right})" if (self.bottom, self.right) != (self.top, self.left) else ""
+        return f"{self.kind} {corner}{far}"
+
+    def to_json(self) -> dict:
+        return {"top": self.top, "left": self.left, "bottom": self.bottom, "right": self.right, "kind": self.kind}
+
+    @staticmethod
+    def from_json(data: dict) -> Region:
+        return Region(
+            int(data["top"]),
+            int(data["left"]),
+            int(data["bottom"]),
+            int(data["right"]),
+            1.0 if data.get("kind", "prefer") == "prefer" else -1.0,
+        )
+
 
 @dataclass(frozen=True)
 class Steering:
@@ -36,6 +63,10 @@ class Steering:
     declined: tuple[str, ...] = ()
     #: Proposals the person replaced, each as "proposed -> chosen".
     edits: tuple[str, ...] = ()
+    #: Proposals the person accepted ("sub-goal (5, 6)"): the advisor hears what was right too.
+    accepted: tuple[str, ...] = ()
+    #: Regions the person marked to prefer or avoid; they hold for the rest of the plan.
+    rewards: tuple[Region, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -135,9 +166,15 @@ def with_steering(question: AnyQuestion, steering: Steering) -> AnyQuestion:
 
 @dataclass(frozen=True)
 class Expanded:
-    """Progress: the search expanded (or the walk stepped onto) `cell`."""
+    """Progress: the search expanded (or the walk stepped onto) `cell`. `path` is the path to it (the
+    most promising open cell's, or the walk so far); `open_cells` and `closed_cells` are the search's
+    live sets, valid only during the call (copy what you keep): intermediate results, at no cost to a
+    search nobody watches."""
 
     cell: Cell
+    path: Sequence[Cell] = ()
+    open_cells: AbstractSet[Cell] = frozenset()
+    closed_cells: AbstractSet[Cell] = frozenset()
 
 
 @dataclass(frozen=True)
@@ -148,6 +185,10 @@ class StageDone:
     path: tuple[Cell, ...]
     searched: frozenset[Cell]
     subgoals: tuple[Cell, ...]
+    open_cells: frozenset[Cell] = frozenset()
+    key_points: tuple[Cell, ...] = ()
+    #: The reward layout the stage searched under (the advisor's and the person's regions).
+    regions: tuple[Region, ...] = ()
 
 
 Progress = Expanded | StageDone

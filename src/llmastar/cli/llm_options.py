@@ -31,9 +31,18 @@ _PARAMETERS: dict[str, tuple[str, Any]] = {
     "obstacles": ("obstacles", str),
     "llm_history": ("history", str),
     "move_advice": ("move_advice", str),
+    "rules": ("rules", str),
 }
 #: Options that only mean something while planning (budgets per plan, how the prompts are written).
-PLANNING_ONLY = ("max_llm_calls", "max_llm_tokens", "max_llm_seconds", "obstacles", "llm_history", "move_advice")
+PLANNING_ONLY = (
+    "max_llm_calls",
+    "max_llm_tokens",
+    "max_llm_seconds",
+    "obstacles",
+    "llm_history",
+    "move_advice",
+    "rules",
+)
 _NON_NEGATIVE = ("max_llm_calls", "max_llm_tokens", "max_llm_seconds")
 
 

@@ -55,7 +55,7 @@ def plan_command(
     interactive: Annotated[
         bool,
         typer.Option(
-            help="Steer an llm-* planner yourself: accept, decline, edit, guide or stop each proposal (type 'help')."
+            help="Steer an llm-* planner yourself: accept, decline, edit, guide, reward, undo or stop (type 'help')."
         ),
     ] = False,
     mode: Annotated[str, typer.Option(help="With --interactive: approve-each, on-request or auto.")] = "approve-each",
@@ -63,6 +63,13 @@ def plan_command(
         Optional[Path],
         typer.Option(help="With --interactive: where to write the session transcript (default results/transcripts/)."),
     ] = None,
+    show_setup: Annotated[
+        bool,
+        typer.Option(
+            help="Print the set-up the advisor is told at the start (the LLM's system prompt, your --rules "
+            "included) before the run; with --json it is the JSON's 'setup'."
+        ),
+    ] = False,
 ) -> None:
     """Plan one path and report the paper's metrics."""
     from llmastar.report import result_record
@@ -90,6 +97,9 @@ def plan_command(
         problem = spec.problem(loaded.grid, start_cell, goal_cell)
         budget = Budget(max_expansions, max_seconds)
         map_label = map_spec.lower() if map_spec.lower() in PAPER_MAPS else Path(map_spec).name
+        setup = _setup(spec, problem) if show_setup else None
+        if setup is not None and not as_json:
+            typer.echo(f"the set-up the advisor is told:\n{setup}\n")
         if interactive:
             result = _interactive(problem, map_label, spec, mode, transcript, budget, echo)
         else:
@@ -97,6 +107,8 @@ def plan_command(
                 problem, budget, trace=figure is not None or show or animation is not None
             )
     record = result_record(result, problem, map_label)
+    if setup is not None and as_json:
+        record["setup"] = setup
     if as_json:
         typer.echo(json.dumps(record))
     else:
@@ -122,6 +134,14 @@ def _refuse_session_flags(spec: PlanSpec, interactive: bool, mode: str, transcri
         raise InputError(f"--interactive steers one of {', '.join(steerable_planners())}, not {entry.name}.")
     if spec.advisor == "person" and not interactive:
         raise InputError("--advisor person needs --interactive: you answer the planner's questions yourself.")
+
+
+def _setup(spec: PlanSpec, problem: Problem) -> str:
+    from llmastar.advisors import setup_text
+
+    if not planner_entry(spec.planner).needs_advisor:
+        raise InputError(f"--show-setup shows what an advisor is told; {spec.planner} consults none.")
+    return setup_text(spec, problem)
 
 
 def _interactive(

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from llmastar.advice.advisor import MoveQuestion, SubgoalQuestion
+from llmastar.advice.advisor import MoveQuestion, RewardQuestion, SubgoalQuestion
 from llmastar.advice.steering import Proposal
 from llmastar.search.problem import Problem
 
@@ -34,6 +34,7 @@ def proposal_event(proposal: Proposal, index: int, problem: Problem) -> dict[str
         "cells": cells,
         "from_advisor": proposal.from_advisor,
         "declined_so_far": list(question.steering.declined),
+        "accepted_so_far": len(question.steering.accepted),
         "llm_calls": usage.calls,
         "prompt_tokens": usage.prompt_tokens,
         "completion_tokens": usage.completion_tokens,
@@ -41,8 +42,24 @@ def proposal_event(proposal: Proposal, index: int, problem: Problem) -> dict[str
     if isinstance(question, MoveQuestion):
         here = question.cell
         costs = [round(problem.motion.step_cost((c[0] - here[0], c[1] - here[1])), 4) for c in proposal.cells]
+        proposed = set(proposal.cells)
         event.update(
-            cell=list(here), current=list(here), moves=cells, costs=costs, valid=[list(c) for c in question.valid]
+            cell=list(here),
+            current=list(here),
+            moves=cells,
+            costs=costs,
+            valid=[list(c) for c in question.valid],
+            # The numbers the LLM is given for every valid move (IV-C), so the person judges on the same.
+            candidates=[
+                {
+                    "cell": list(c.cell),
+                    "g": round(c.g, 4),
+                    "h": round(c.h, 4),
+                    "f": round(c.f, 4),
+                    "proposed": c.cell in proposed,
+                }
+                for c in question.candidates
+            ],
         )
     elif isinstance(question, SubgoalQuestion):
         target = proposal.cells[0]
@@ -50,11 +67,28 @@ def proposal_event(proposal: Proposal, index: int, problem: Problem) -> dict[str
             cell=list(target),
             current=list(question.current),
             distance=round(problem.motion.heuristic(question.current, target), 4),
+            to_goal=round(problem.motion.heuristic(target, question.goal), 4),
+            key_points=[list(c) for c in question.key_points],
+            explored=question.explored,
+        )
+    elif isinstance(question, RewardQuestion):
+        event.update(
+            cell=list(question.subgoal),
+            current=list(question.current),
+            regions=[r.to_json() for r in proposal.regions],
         )
     else:
         event.update(cell=list(problem.start), current=list(problem.start))
     return event
 
 
+#: Said with the ending only when the plan had them: the vetoes in force and why no path was found.
+FINISHED_OPTIONAL = ("veto", "vetoed", "no_path_reason")
+
+
 def finished_event(record: dict[str, Any]) -> dict[str, Any]:
-    return {"type": "finished", **{k: record[k] for k in FINISHED_KEYS}}
+    return {
+        "type": "finished",
+        **{k: record[k] for k in FINISHED_KEYS},
+        **{k: record[k] for k in FINISHED_OPTIONAL if k in record},
+    }

@@ -6,6 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from llmastar.advice.advisor import Region
 from llmastar.advice.steering import Decision
 
 
@@ -14,6 +15,8 @@ class Script:
     decisions: dict[int, Decision] = field(default_factory=dict)
     #: Guidance delivered at the Nth question the planner asked (counted from 0).
     guidance: dict[int, list[str]] = field(default_factory=dict)
+    #: Regions the person marked, delivered with the guidance of the same question.
+    rewards: dict[int, list[Region]] = field(default_factory=dict)
     #: The progress report (counted from 1) at which the person stopped the run, if they did between proposals.
     stop_at_observe: int | None = None
 
@@ -22,6 +25,9 @@ class Script:
 
     def guidance_at(self, ask: int) -> list[str]:
         return list(self.guidance.get(ask, []))
+
+    def rewards_at(self, ask: int) -> list[Region]:
+        return list(self.rewards.get(ask, []))
 
     def stops_at(self, observed: int) -> bool:
         return self.stop_at_observe is not None and observed >= self.stop_at_observe
@@ -36,4 +42,6 @@ class Script:
                 script.decisions[int(entry["proposal"])] = Decision.from_json(entry)
         for entry in data.get("guidance", []):
             script.guidance[int(entry["ask"])] = [str(t) for t in entry["text"]]
+            if entry.get("rewards"):
+                script.rewards[int(entry["ask"])] = [Region.from_json(r) for r in entry["rewards"]]
         return script

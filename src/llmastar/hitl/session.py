@@ -20,12 +20,13 @@ import time
 from pathlib import Path
 from typing import Any, Literal
 
-from llmastar.advice.advisor import Expanded, Progress, StageDone
-from llmastar.advice.steering import Decision, Proposal, StopPlanning
-from llmastar.advisors import is_llm_advisor
+from llmastar.advice.advisor import Expanded, Progress, Region, StageDone, SubgoalQuestion
+from llmastar.advice.steering import Decision, Proposal, StopPlanning, Vetoes, subgoal_edit_problem
+from llmastar.advisors import is_llm_advisor, setup_text
 from llmastar.errors import InputError, LlmastarError
+from llmastar.grid.core import Cell
 from llmastar.grid.text import format_text
-from llmastar.hitl.decisions import edit_problem
+from llmastar.hitl.decisions import edit_problem, region_problem
 from llmastar.hitl.events import finished_event, proposal_event
 from llmastar.hitl.script import Script
 from llmastar.plan_spec import PlanSpec
@@ -37,14 +38,19 @@ from llmastar.usage import Usage
 
 Mode = Literal["auto", "approve-each", "on-request"]
 MODES: tuple[str, ...] = ("auto", "approve-each", "on-request")
-#: 4: the plan spec, whole (motion model included), in place of version 3's hand-picked settings.
+#: 4: the plan spec, whole (motion model included), in place of version 3's hand-picked settings. Version 4
+#: transcripts may also carry rewards in their guidance entries and automatic accepts (auto mode).
 TRANSCRIPT_VERSION = 4
+#: Seconds between copies of the search's open and closed sets into the snapshot while nobody is asked.
+SNAPSHOT_EVERY_S = 0.2
+#: Seconds an undo waits for a decision just sent to reach the planner.
+UNDO_WAIT_S = 30.0
 log = logging.getLogger("llmastar.session")
 
 
 class Session:
-    """Both sides of a run: the person's (decide, wait, snapshot) and, as a Person, the planner's. The plan
-    is the spec's, on the problem's map; the problem's motion model must be the spec's."""
+    """Both sides of a run: the person's (decide, wait, snapshot, undo) and, as a Person, the planner's. The
+    plan is the spec's, on the problem's map; the problem's motion model must be the spec's."""
 
     def __init__(
         self,
@@ -68,69 +74,151 @@ class Session:
         self.failure: BaseException | None = None
         self._lock = threading.Lock()
         self._changed = threading.Condition(self._lock)
-        self._inbox: queue.Queue[Decision] = queue.Queue()
-        self._new_guidance: list[str] = []
-        self._pending: dict[str, Any] | None = None
-        self._stop_requested = self._interrupted = self._input_closed = False
-        self._proposals = self._asks = self._observed = 0
         self._script = script
-        self._usage = Usage()
-        self._expanded: list[list[int]] = []
-        self._snapshot: dict[str, Any] = {"stages": 0, "path": [list(problem.start)], "searched": [], "expanded": 0}
         self._record_dir = tempfile.TemporaryDirectory(prefix="llmastar-session-")
         self._record = Path(self._record_dir.name) / "llm.jsonl"
         if llm_records is not None:
             self._record.write_text("".join(line + "\n" for line in llm_records))
-        planned = spec
+        self._planned = spec
         if is_llm_advisor(spec.advisor):  # the session records every reply, so its transcript replays
-            planned = spec.replace(
+            self._planned = spec.replace(
                 llm=dataclasses.replace(spec.llm, cache=self._record, replay=llm_records is not None)
             )
-        self._planner = build_planner(planned, Attached(person=self))
+        self._new_guidance: list[str] = []
+        self._new_rewards: list[Region] = []
+        self._stop_requested = self._interrupted = self._input_closed = False
         self._thread: threading.Thread | None = None
+        #: Which run is current: each planner thread carries the number it was started with.
+        self._generation = 0
         self._started = time.time()
+        self._reset_run(prefix=None)
+
+    def _reset_run(self, prefix: Script | None, prefix_proposals: int = 0, prefix_asks: int = 0) -> None:
+        """A fresh planner and a fresh view of its run; with `prefix`, its first proposals and asks are
+        answered from it without a word to the person (how undo returns to an earlier state)."""
+        self._inbox: queue.Queue[Decision] = queue.Queue()
+        #: Decisions sent that the planner has not taken yet (an undo waits for them to be logged).
+        self._unheard = 0
+        self._pending: dict[str, Any] | None = None
+        self._pending_proposal: Proposal | None = None
+        self._proposals = self._asks = self._observed = 0
+        self._proposal_asks: dict[int, int] = {}
+        self._delivered_rewards: list[Region] = []
+        #: Sub-goals the person declined under binding vetoes, so an edit to one is refused.
+        self._vetoed_subgoals: set[Cell] = set()
+        self._prefix, self._prefix_proposals, self._prefix_asks = prefix, prefix_proposals, prefix_asks
+        self._usage = Usage()
+        self._progress: Progress | None = None
+        self._copied_at = 0.0
+        self._snapshot: dict[str, Any] = {
+            "stages": 0,
+            "path": [list(self.problem.start)],
+            "open": [],
+            "closed": [],
+            "searched": [],
+            "expanded": 0,
+            "subgoals": [],
+            "key_points": [],
+            "regions": [],
+        }
+        self._planner = build_planner(self._planned, Attached(person=self))
 
     # ----- the planner's side (its own thread): the Person protocol -----
+    def _current_locked(self) -> bool:
+        """Whether the calling planner thread is this session's run (an undo replaces the run)."""
+        return getattr(threading.current_thread(), "generation", None) == self._generation
+
+    def _check_current(self) -> None:
+        """A planner thread an undo replaced stops at its next word with the person, saying nothing."""
+        if not self._current_locked():
+            raise StopPlanning()
+
+    def _quiet_locked(self) -> bool:
+        """Whether the run is replaying the decisions an undo kept (nothing is shown for those)."""
+        return self._prefix is not None and self._proposals < self._prefix_proposals
+
     def guidance(self) -> list[str]:
         with self._lock:
+            self._check_current()
             index, self._asks = self._asks, self._asks + 1
-            if self._script is not None:
-                new = self._script.guidance_at(index)
+            source = self._script if self._script is not None else None
+            if source is None and self._prefix is not None and index < self._prefix_asks:
+                source = self._prefix
+            if source is not None:
+                new, rewards = source.guidance_at(index), source.rewards_at(index)
             else:
                 new, self._new_guidance = self._new_guidance, []
-            if new:
-                self.guidance_log.append({"ask": index, "text": list(new)})
+                rewards, self._new_rewards = self._new_rewards, []
+            self._delivered_rewards = list(rewards)
+            if (new or rewards) and (source is None or source is self._script):  # an undo's prefix is logged
+                entry: dict[str, Any] = {"ask": index, "text": list(new)}
+                if rewards:
+                    entry["rewards"] = [r.to_json() for r in rewards]
+                self.guidance_log.append(entry)
+            if rewards:
+                self._snapshot = {
+                    **self._snapshot,
+                    "regions": self._snapshot["regions"] + [r.to_json() for r in rewards],
+                }
         return new
+
+    def rewards(self) -> list[Region]:
+        """The regions delivered with the last guidance (the wrapper asks for both together)."""
+        with self._lock:
+            delivered, self._delivered_rewards = self._delivered_rewards, []
+        return delivered
 
     def review(self, proposal: Proposal) -> Decision:
         with self._lock:
+            self._check_current()
             index, self._proposals = self._proposals, self._proposals + 1
-            event = proposal_event(proposal, index, self.problem)
+            self._proposal_asks[index] = self._asks
             self._usage = proposal.usage
+            self._copy_progress_locked()
+            if self._prefix is not None and index < self._prefix_proposals:
+                return self._heard_locked(proposal, self._prefix.decision_at(index))  # kept by an undo: logged
+            event = proposal_event(proposal, index, self.problem)
             self._emit_locked(event)
             if self._stop_requested:
                 return self._log_locked(index, Decision("stop"))
             if self._script is not None:
                 self._inbox.put(self._script.decision_at(index))
             elif not (self.mode == "approve-each" or (self.mode == "on-request" and self._interrupted)):
-                return self._log_locked(index, Decision("accept"))
+                return self._log_locked(index, Decision("accept", automatic=True))
             elif self._input_closed:
                 return self._log_locked(index, Decision("stop", text="end of input"))
-            self._pending = event
+            self._pending, self._pending_proposal = event, proposal
+            self._snapshot = {**self._snapshot, "proposal": event}
             self._changed.notify_all()
         decision = self._inbox.get()
         with self._lock:
-            self._pending = None
+            self._check_current()
+            self._unheard = max(self._unheard - 1, 0)
+            self._pending = self._pending_proposal = None
+            self._snapshot = {**self._snapshot, "proposal": None}
             if decision.action != "stop":
                 self._interrupted = False
-            return self._log_locked(index, decision)
+            return self._log_locked(index, self._heard_locked(proposal, decision))
+
+    def _heard_locked(self, proposal: Proposal, decision: Decision) -> Decision:
+        """Keep what the session must know of a decision: the sub-goals vetoed for good."""
+        if (
+            self.spec.veto == "binding"
+            and proposal.kind == "subgoal"
+            and decision.action == "decline"
+            and proposal.cells[0] != self.problem.goal
+        ):
+            self._vetoed_subgoals.add(proposal.cells[0])
+        return decision
 
     def observe(self, progress: Progress) -> None:
         with self._lock:
+            self._check_current()
             self._observed += 1
             if isinstance(progress, Expanded):
-                self._expanded.append(list(progress.cell))
-                self._snapshot = {**self._snapshot, "searched": list(self._expanded), "expanded": len(self._expanded)}
+                self._progress = progress
+                if time.monotonic() - self._copied_at >= SNAPSHOT_EVERY_S:
+                    self._copy_progress_locked()
             elif isinstance(progress, StageDone):
                 self._stage_done_locked(progress)
             if self._script is not None:
@@ -142,22 +230,46 @@ class Session:
         if stop:
             raise StopPlanning()
 
+    def _copy_progress_locked(self) -> None:
+        """The last expansion's path and open and closed sets, copied while the planner waits on us."""
+        progress, self._copied_at = self._progress, time.monotonic()
+        if not isinstance(progress, Expanded):
+            return
+        closed = sorted(progress.closed_cells)
+        opened = sorted(set(progress.open_cells) - set(progress.closed_cells))
+        self._snapshot = {
+            **self._snapshot,
+            "path": [list(c) for c in progress.path] or [list(progress.cell)],
+            "current": list(progress.cell),
+            "open": [list(c) for c in opened],
+            "closed": [list(c) for c in closed],
+            "searched": [list(c) for c in sorted({*closed, *opened})],
+            "expanded": len(closed),
+        }
+
     def _stage_done_locked(self, progress: StageDone) -> None:
         self._snapshot = {
             **self._snapshot,
             "stages": progress.stage,
             "path": [list(c) for c in progress.path],
+            "open": sorted(list(c) for c in progress.open_cells),
+            "closed": sorted(list(c) for c in progress.searched - progress.open_cells),
             "searched": sorted(list(c) for c in progress.searched),
             "subgoals": [list(c) for c in progress.subgoals],
+            "key_points": [list(c) for c in progress.key_points],
+            "stage_regions": [r.to_json() for r in progress.regions],
             "path_length": len(progress.path),
             "search_complexity": len(progress.searched),
         }
+        if self._quiet_locked():
+            return
         self._emit_locked(
             {
                 "type": "stage",
                 "stage": progress.stage,
                 "path": self._snapshot["path"],
                 "subgoals": self._snapshot["subgoals"],
+                "key_points": self._snapshot["key_points"],
                 "path_length": len(progress.path),
                 "search_complexity": len(progress.searched),
                 **_usage_counts(self._usage),
@@ -186,16 +298,23 @@ class Session:
                 result.extras["llm_error"] = self._private(result.extras["llm_error"])
             record = result_record(result, self.problem, self.map_name)
             with self._lock:
+                if not self._current_locked():
+                    return  # an undo replaced this run
                 self._snapshot = {
                     **self._snapshot,
                     "path": record["path"],
                     "searched": _searched(result),
+                    "open": _cells(result, "open"),
+                    "closed": _cells(result, "closed"),
                     "stages": record.get("stages", self._snapshot["stages"]),
+                    "subgoals": record.get("subgoals", self._snapshot["subgoals"]),
+                    "key_points": record.get("key_points", self._snapshot["key_points"]),
                     "path_length": record["path_length"],
                     "search_complexity": record["search_complexity"],
                     "llm_calls": record["llm_calls"],
                     "prompt_tokens": record["prompt_tokens"],
                     "completion_tokens": record["completion_tokens"],
+                    "proposal": None,
                 }
                 self.result = result
                 self._emit_locked(finished_event(record))
@@ -203,13 +322,19 @@ class Session:
             if not isinstance(error, LlmastarError):
                 log.exception("the planner failed in a session")
             with self._lock:
+                if not self._current_locked():
+                    return
                 self.failure = error
                 self._emit_locked({"type": "error", "message": self.error})
 
     # ----- the person's side -----
     def start(self) -> Session:
-        self._thread = threading.Thread(target=self._run, daemon=True, name="llmastar-session")
-        self._thread.start()
+        with self._lock:
+            self._generation += 1
+            thread = threading.Thread(target=self._run, daemon=True, name=f"llmastar-session-{self._generation}")
+            thread.generation = self._generation  # type: ignore[attr-defined]
+            self._thread = thread
+            thread.start()
         return self
 
     @property
@@ -239,18 +364,24 @@ class Session:
             return False, "the run has finished."
         if decision.action == "show":
             return True, json.dumps(self.snapshot())
+        if decision.action == "setup":
+            return True, self.setup()
+        if decision.action == "undo":
+            return self.undo()
         with self._lock:
             if decision.action == "guide":
                 self._new_guidance.append(decision.text)
                 self._emit_locked({"type": "guidance", "text": decision.text})
                 return True, "guidance noted; the next proposal will take it into account."
+            if decision.action == "reward":
+                return self._reward_locked(decision)
             if decision.action == "interrupt":
                 self._interrupted = True
                 return True, "the run will wait at the next proposal."
             if decision.action == "stop":
                 self._stop_requested = True
                 if self._pending is not None:
-                    self._pending = None
+                    self._pending = self._pending_proposal = None
                     self._inbox.put(decision)
                 return True, "stopping."
             if self._pending is None:
@@ -259,16 +390,79 @@ class Session:
                 problem = self._edit_problem(self._pending, decision)
                 if problem is not None:
                     return False, problem
-            self._pending = None  # taken: a second decision must wait for the next proposal
+            self._pending = self._pending_proposal = None  # taken: a second decision waits for the next one
+            self._unheard += 1
             self._inbox.put(decision)
         return True, f"{decision.action} sent."
+
+    def _reward_locked(self, decision: Decision) -> tuple[bool, str]:
+        """Regions to prefer or avoid: the ones given, or (given none) the waiting proposal's cells."""
+        regions = list(decision.regions)
+        if not regions:
+            if self._pending is None or not self._pending["cells"]:
+                return False, "there is no proposal waiting to reward; give a region: 'reward avoid 3,4-6,9'."
+            value = 1.0 if decision.text.lower() == "prefer" else -1.0
+            regions = [Region(c[0], c[1], c[0], c[1], value) for c in self._pending["cells"]]
+        for region in regions:
+            problem = region_problem(self.problem.grid, region)
+            if problem is not None:
+                return False, problem
+        self._new_rewards.extend(regions)
+        text = "; ".join(r.text() for r in regions)
+        self._emit_locked({"type": "reward", "regions": [r.to_json() for r in regions], "text": text})
+        shaped = self.spec.planner == "llm-astar" and self.spec.env_value != "off"
+        effect = (
+            "it enters the environment value's reward layout from the next stage on"
+            if shaped
+            else "the advisor hears it with every later question (it shapes the cost in llm-astar with --env-value)"
+        )
+        return True, f"reward noted: {text}; {effect}."
+
+    def setup(self) -> str:
+        """What the advisor was told at the start (the system prompt, the person's rules included)."""
+        return setup_text(self.spec, self.problem)
+
+    def undo(self) -> tuple[bool, str]:
+        """Take back the person's last decision: the run restarts from the transcript's decisions before it
+        (answered from the record, so no LLM call is repeated) and shows that proposal again."""
+        with self._changed:
+            self._changed.wait_for(lambda: self._unheard == 0 or self.done, timeout=UNDO_WAIT_S)
+            answered = [e for e in self.decisions if "proposal" in e and not e.get("automatic")]
+            if not answered:
+                return False, "there is no decision of yours to undo."
+            last = answered[-1]
+            undone = int(last["proposal"])
+            kept = [e for e in self.decisions if "proposal" in e and int(e["proposal"]) < undone]
+            asks = self._proposal_asks.get(undone, 0)
+            guidance = [e for e in self.guidance_log if int(e["ask"]) < asks]
+            old = self._thread
+            self._generation += 1  # the old planner thread stops at its next word with the person
+            if self._pending is not None:
+                self._inbox.put(Decision("stop", text="undo"))
+        if old is not None:
+            old.join(timeout=self.spec.llm.timeout_s + 5.0)
+        with self._lock:
+            self.decisions, self.guidance_log = kept, guidance
+            self._stop_requested = False
+            self._interrupted = True  # the undone proposal waits for the person, whatever the mode
+            self._reset_run(Script.from_transcript({"decisions": kept, "guidance": guidance}), undone, asks)
+            self._emit_locked(
+                {
+                    "type": "undo",
+                    "proposal": undone,
+                    "action": last["action"],
+                    "text": f"undid your {last['action']} of proposal {undone}; it will be shown again.",
+                }
+            )
+        self.start()
+        return True, f"undid your {last['action']} of proposal {undone}; it will be shown again."
 
     def close_input(self) -> None:
         """Nobody is left to answer: a proposal waiting now, or one that needs an answer later, stops."""
         with self._lock:
             self._input_closed = True
             if self._pending is not None:
-                self._pending = None
+                self._pending = self._pending_proposal = None
                 self._inbox.put(Decision("stop", text="end of input"))
 
     def llm_exchanges(self, last: int) -> list[dict[str, str]]:
@@ -294,7 +488,18 @@ class Session:
 
     def _edit_problem(self, pending: dict[str, Any], decision: Decision) -> str | None:
         """Why an edit cannot apply to the pending proposal, or None when it can."""
-        if pending["kind"] == "moves":
+        kind = pending["kind"]
+        if kind == "rewards":
+            if not decision.regions:
+                return "edit a reward layout with regions: 'edit avoid 3,4-6,9 prefer 1,1-2,2'."
+            for region in decision.regions:
+                problem = region_problem(self.problem.grid, region)
+                if problem is not None:
+                    return problem
+            return None
+        if decision.regions:
+            return f"regions edit a reward layout, not a {kind} proposal; the proposal is unchanged."
+        if kind == "moves":
             valid = {tuple(c) for c in pending["valid"]}
             here = tuple(pending["cell"])
             for cell in decision.cells:
@@ -304,6 +509,12 @@ class Session:
                         "the proposal is unchanged."
                     )
             return None
+        proposal = self._pending_proposal
+        if kind == "subgoal" and proposal is not None and isinstance(proposal.question, SubgoalQuestion):
+            target = decision.cell or (decision.cells[0] if decision.cells else None)
+            if target is None:
+                return "edit needs a cell: row and column."
+            return subgoal_edit_problem(self.problem, proposal.question, target, Vetoes(subgoals=self._vetoed_subgoals))
         for cell in decision.cells or ((decision.cell,) if decision.cell else ()):
             problem = edit_problem(self.problem.grid, cell)
             if problem is not None:
@@ -321,6 +532,9 @@ class Session:
             return self._changed.wait_for(lambda: len(self.events) > seen or self.done, timeout)
 
     def snapshot(self) -> dict[str, Any]:
+        """Intermediate results at any moment: the path to the most promising open cell (or the walk, or
+        the stages' path), open and closed cells apart, sub-goals, key points, regions, the waiting
+        proposal, and the LLM's calls and tokens so far."""
         with self._lock:
             return {**self._snapshot, **({} if self.result is not None else _usage_counts(self._usage))}
 
@@ -350,6 +564,16 @@ def _searched(result: Result) -> list[list[int]]:
     import numpy as np
 
     mask = result.trace.open_mask | result.trace.closed_mask
+    return [[int(i), int(j)] for i, j in np.argwhere(mask)]
+
+
+def _cells(result: Result, which: str) -> list[list[int]]:
+    """The finished search's open or closed cells."""
+    if result.trace is None:
+        return []
+    import numpy as np
+
+    mask = result.trace.open_mask if which == "open" else result.trace.closed_mask
     return [[int(i), int(j)] for i, j in np.argwhere(mask)]
 
 

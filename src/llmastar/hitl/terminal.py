@@ -15,39 +15,81 @@ from llmastar.hitl.decisions import parse_decision
 from llmastar.hitl.session import Session
 
 HELP = (
-    "commands: accept (a) | decline [reason] (d) | edit I,J [I,J ...] (e) | guide TEXT (g) | show (s) | "
-    "interrupt (i) | stop (q) | help (h)"
+    "commands: accept (a) | decline [reason] (d) | edit I,J [I,J ...] or edit avoid I,J-K,L (e) | "
+    "guide TEXT (g) | reward prefer|avoid [I,J-K,L ...] (r) | show (s) | setup | undo (u) | interrupt (i) | "
+    "stop (q) | help (h)"
+)
+LEGEND = (
+    "map: # obstacle, . free, + closed, o open, * path so far, K key point, x sub-goal reached, "
+    "~ avoid, = prefer, S start, G goal, P the proposal"
 )
 ALIASES = {
     "a": "accept",
     "d": "decline",
     "e": "edit",
     "g": "guide",
+    "r": "reward",
     "s": "show",
+    "u": "undo",
     "q": "stop",
     "i": "interrupt",
     "h": "help",
     "?": "help",
 }
-COLOURS = {"#": "\x1b[90m", "+": "\x1b[36m", "*": "\x1b[33m", "S": "\x1b[32;1m", "G": "\x1b[31;1m", "P": "\x1b[35;1m"}
+COLOURS = {
+    "#": "\x1b[90m",
+    "+": "\x1b[36m",
+    "o": "\x1b[34m",
+    "*": "\x1b[33m",
+    "K": "\x1b[35m",
+    "x": "\x1b[33;1m",
+    "~": "\x1b[31m",
+    "=": "\x1b[32m",
+    "S": "\x1b[32;1m",
+    "G": "\x1b[31;1m",
+    "P": "\x1b[35;1m",
+}
 
 
 def draw(session: Session, proposal: list[list[int]] | None, color: bool) -> str:
-    """'#' obstacle, '.' free, '+' searched, '*' path so far, 'S' start, 'G' goal, 'P' the proposal
-    (the sub-goal, or the cells the proposed moves lead to)."""
+    """The map with what the snapshot holds (LEGEND): closed and open cells apart, the path so far, key
+    points, sub-goals, the person's regions, and the proposal's cells."""
     grid, snapshot = session.problem.grid, session.snapshot()
     chars = np.where(grid.free, ".", "#").astype("<U1")
-    for i, j in snapshot.get("searched", []):
-        chars[i, j] = "+"
-    for i, j in snapshot.get("path", []):
-        chars[i, j] = "*"
+    for region in [*snapshot.get("stage_regions", []), *snapshot.get("regions", [])]:
+        mark = "=" if region["kind"] == "prefer" else "~"
+        rows = slice(region["top"], region["bottom"] + 1)
+        cols = slice(region["left"], region["right"] + 1)
+        chars[rows, cols] = np.where(grid.free[rows, cols], mark, chars[rows, cols])
+    for key, mark in (("closed", "+"), ("open", "o"), ("path", "*"), ("key_points", "K"), ("subgoals", "x")):
+        for i, j in snapshot.get(key, []):
+            chars[i, j] = mark
     chars[session.problem.start] = "S"
     chars[session.problem.goal] = "G"
     for cell in proposal or []:
         if grid.in_bounds((cell[0], cell[1])):
             chars[cell[0], cell[1]] = "P"
-    rows = ["".join(f"{COLOURS[c]}{c}\x1b[0m" if color and c in COLOURS else c for c in row) for row in chars]
-    return "\n".join(rows)
+    rows_text = ["".join(f"{COLOURS[c]}{c}\x1b[0m" if color and c in COLOURS else c for c in row) for row in chars]
+    return "\n".join(rows_text)
+
+
+def _regions(words: list[str]) -> list[dict] | None:
+    """'avoid 3,4-6,9 prefer 1,1' as regions; None when the words are not that."""
+    regions, kind = [], None
+    for word in words:
+        if word.lower() in ("prefer", "avoid"):
+            kind = word.lower()
+            continue
+        corners = word.split("-")
+        pairs = [c.split(",") for c in corners]
+        if kind is None or len(pairs) > 2 or any(len(p) != 2 for p in pairs):
+            return None
+        try:
+            (top, left), (bottom, right) = [(int(a), int(b)) for a, b in pairs * (3 - len(pairs))][:2]
+        except ValueError:
+            return None
+        regions.append({"top": top, "left": left, "bottom": bottom, "right": right, "kind": kind})
+    return regions
 
 
 def parse_line(line: str) -> Decision | str:
@@ -55,12 +97,24 @@ def parse_line(line: str) -> Decision | str:
     word, _, rest = line.strip().partition(" ")
     action = ALIASES.get(word.lower(), word.lower())
     if action == "help":
-        return HELP
+        return f"{HELP}\n{LEGEND}"
     data: dict = {"action": action, "text": rest}
-    if action == "edit":
-        pairs = [p.split(",") for p in rest.replace(", ", ",").split()]
+    words = rest.replace(", ", ",").split()
+    if action == "edit" and words and words[0].lower() in ("prefer", "avoid"):
+        data["regions"] = _regions(words)
+        if data["regions"] is None:
+            return "write regions as 'edit avoid 3,4-6,9 prefer 1,1-2,2' (rows and columns, corners inclusive)."
+        data["text"] = ""
+    elif action == "edit":
+        pairs = [p.split(",") for p in words]
         data["cells"] = pairs if pairs and all(len(p) == 2 for p in pairs) else None
         data["text"] = ""
+    elif action == "reward":
+        if len(words) > 1:
+            data["regions"] = _regions(words)
+            if data["regions"] is None:
+                return "write a reward as 'reward avoid 3,4-6,9' or 'reward prefer 5,5' (row,col[-row,col])."
+        data["text"] = words[0] if words else ""
     try:
         return parse_decision(data)
     except ValueError as error:
@@ -70,7 +124,12 @@ def parse_line(line: str) -> Decision | str:
 def run_terminal(session: Session, lines: IO[str], say: Callable[[str], None], color: bool = False) -> None:
     """Drive a session from `lines` until it finishes. Everything shown goes through the session's event
     stream, so the screen keeps the order of events; end of input means nobody is left to answer."""
-    say(f"planning on {session.map_name} in {session.mode} mode; {HELP}")
+    veto = (
+        "vetoes are binding: what you decline is never taken again"
+        if session.spec.veto == "binding"
+        else "vetoes are soft: what you decline is held back, taken only when nothing else is left"
+    )
+    say(f"planning on {session.map_name} in {session.mode} mode; {veto}; {HELP}")
 
     def read() -> None:
         for line in lines:
@@ -109,8 +168,10 @@ def _take(session: Session, line: str) -> None:
             pass
     ok, message = session.decide(parsed)
     if parsed.action == "show" and ok:
-        session.note(_show(message))
-    elif not ok or parsed.action in ("interrupt", "stop"):
+        session.note(draw(session, (session.pending or {}).get("cells"), False) + "\n" + _show(message))
+    elif parsed.action == "setup" and ok:
+        session.note(f"the set-up the advisor was told:\n{message}")
+    elif not ok or parsed.action in ("interrupt", "stop", "reward"):  # an undo's own event says it
         session.note(message)
 
 
@@ -118,9 +179,30 @@ def _show(message: str) -> str:
     snapshot = json.loads(message)
     return (
         f"so far: stage {snapshot.get('stages', 0)}, path {len(snapshot['path'])} cells, "
-        f"{len(snapshot.get('searched', []))} cells searched, {snapshot.get('llm_calls', 0)} LLM calls, "
+        f"{len(snapshot.get('closed', []))} closed and {len(snapshot.get('open', []))} open cells, "
+        f"{len(snapshot.get('subgoals', []))} sub-goals, {len(snapshot.get('key_points', []))} key points, "
+        f"{snapshot.get('llm_calls', 0)} LLM calls, "
         f"{snapshot.get('prompt_tokens', 0)} prompt + {snapshot.get('completion_tokens', 0)} completion tokens"
     )
+
+
+def _moves(event: dict) -> str:
+    """The proposed moves with the g + h = f the LLM was given (the step cost where none was)."""
+    numbers = {tuple(c["cell"]): c for c in event.get("candidates", [])}
+    parts = []
+    for move, cost in zip(event["moves"], event["costs"]):
+        c = numbers.get(tuple(move))
+        detail = f"g {c['g']} + h {c['h']} = f {c['f']}" if c else f"cost {cost}"
+        parts.append(f"({move[0]}, {move[1]}) {detail}")
+    others = [c for c in event.get("candidates", []) if not c["proposed"]]
+    rest = (
+        "; not proposed: " + ", ".join(f"({c['cell'][0]}, {c['cell'][1]}) f {c['f']}" for c in others) if others else ""
+    )
+    return ", ".join(parts) + rest
+
+
+def _region_list(regions: list[dict]) -> str:
+    return "; ".join(f"{r['kind']} ({r['top']}, {r['left']})-({r['bottom']}, {r['right']})" for r in regions) or "none"
 
 
 def _cells(cells: list[list[int]]) -> str:
@@ -139,13 +221,17 @@ def _report(session: Session, event: dict, say: Callable[[str], None], color: bo
             else " (the advisor gave nothing usable: the planner's own choice)"
         )
         if event["kind"] == "moves":
-            moves = ", ".join(f"({m[0]}, {m[1]}) cost {c}" for m, c in zip(event["moves"], event["costs"]))
-            say(f"proposal {event['index']}: from ({event['cell'][0]}, {event['cell'][1]}) take {moves}{origin}")
+            say(
+                f"proposal {event['index']}: from ({event['cell'][0]}, {event['cell'][1]}) take {_moves(event)}{origin}"
+            )
         elif event["kind"] == "subgoal":
             say(
                 f"proposal {event['index']}: sub-goal ({event['cell'][0]}, {event['cell'][1]}) from "
-                f"({event['current'][0]}, {event['current'][1]}), straight-line distance {event['distance']}{origin}"
+                f"({event['current'][0]}, {event['current'][1]}), distance {event['distance']} from here and "
+                f"{event['to_goal']} on to the goal{origin}"
             )
+        elif event["kind"] == "rewards":
+            say(f"proposal {event['index']}: the LLM's reward layout {_region_list(event['regions'])}{origin}")
         else:
             say(f"proposal {event['index']}: waypoints {_cells(event['cells'])}{origin}")
     elif kind == "decision":
@@ -157,7 +243,9 @@ def _report(session: Session, event: dict, say: Callable[[str], None], color: bo
         )
     elif kind == "guidance":
         say(f"guidance noted: {event['text']}")
-    elif kind == "note":
+    elif kind == "reward":
+        say(f"reward marked: {event['text']}")
+    elif kind == "undo" or kind == "note":
         say(event["text"])
     elif kind == "stage":
         say(
@@ -167,9 +255,10 @@ def _report(session: Session, event: dict, say: Callable[[str], None], color: bo
     elif kind == "finished":
         say(draw(session, None, color))
         length = f", path length {event['path_length']}, MDT {event['mdt']}" if event["found"] else ""
+        reason = f" - {event['no_path_reason']}" if event.get("no_path_reason") else ""
         say(
             f"finished: {event['status']}{length}, search complexity {event['search_complexity']}, "
-            f"{event['llm_calls']} LLM calls"
+            f"{event['llm_calls']} LLM calls{reason}"
         )
     elif kind == "error":
         say(f"error: {event['message']}")

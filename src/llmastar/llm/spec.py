@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
-from pydantic import ConfigDict
+from pydantic import ConfigDict, Field
 from pydantic.dataclasses import dataclass
 
 from llmastar.errors import InputError, LlmError
@@ -20,6 +20,8 @@ SPEC_HELP = (
     "OPENAI_API_KEY)."
 )
 EMBEDDED_LABEL = "embedded:SmolLM2-135M-Instruct-Q4_1"
+#: Longest rules text a person may add to the system prompt.
+MAX_RULES = 1000
 
 
 MoveAdvice = Literal["list", "scores"]
@@ -46,6 +48,8 @@ class LlmSettings:
     obstacles: ObstacleStyle = "auto"
     #: What earlier exchanges go with each question: 'reset' (none, the paper's choice) or 'window:N'.
     history: str = "reset"
+    #: The person's own rules, added to the system prompt (the paper's initialisation stage).
+    rules: Annotated[str, Field(max_length=MAX_RULES)] = ""
 
     def __post_init__(self) -> None:
         check_settings(self)

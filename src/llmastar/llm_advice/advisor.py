@@ -49,6 +49,7 @@ class LlmAdvisor:
         obstacle_style: str = "auto",
         history: int = 0,
         move_advice: str = "list",
+        rules: str = "",
     ) -> None:
         self.client = client
         self.problem = problem
@@ -56,7 +57,7 @@ class LlmAdvisor:
         if move_advice not in ("list", "scores"):
             raise InputError(f"--move-advice must be 'list' or 'scores', not '{move_advice}'.")
         self.move_advice = move_advice
-        self._conversation = Conversation(prompts.initial_messages(problem, obstacle_style), history)
+        self._conversation = Conversation(prompts.initial_messages(problem, obstacle_style, rules), history)
         self._remembered: dict[str, list[Cell] | None] = {}
         #: Set when the backend returned no log-probabilities: scores mode then asks in list mode.
         self.scores_unavailable = False

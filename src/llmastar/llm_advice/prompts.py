@@ -25,7 +25,9 @@ def _moves_text() -> str:
     return ", ".join(f"{name} ({di:+d},{dj:+d})" for name, (di, dj) in DIRECTION_DELTAS.items())
 
 
-def system_prompt(problem: Problem, obstacle_style: str = "auto") -> str:
+def system_prompt(problem: Problem, obstacle_style: str = "auto", rules: str = "") -> str:
+    """The set-up the LLM is told once, at the start (the paper's initialisation, IV-C), with the person's
+    own rules last."""
     grid, motion = problem.grid, problem.motion
     diagonal = "sqrt(2)" if motion.cost == "octile" else "2"
     heuristic = (
@@ -50,18 +52,35 @@ def system_prompt(problem: Problem, obstacle_style: str = "auto") -> str:
             "Objective: a short collision-free path from start to goal.",
             "Rules: never move into an obstacle or off the map; move toward the goal, or where the person "
             "guiding you says; prefer choices that let the search finish quickly.",
+            *([f"The person's own rules, which come first: {rules.strip()}"] if rules.strip() else []),
             "Answer with JSON only.",
         ]
     )
 
 
+#: How much of what the person said each question repeats. Guidance and the person's regions are kept
+#: whole (they are instructions in force); of the accepts, declines and edits the last `RECENT` of each are
+#: written out and the earlier ones counted ("and 12 earlier"), so a long session's questions stay short.
+RECENT = 8
+#: The longest one remark is written (a reason, an edit, a piece of guidance).
+REMARK_CHARS = 200
+
+
+def _recent(label: str, remarks: tuple[str, ...]) -> str:
+    if not remarks:
+        return ""
+    earlier = len(remarks) - RECENT
+    counted = f" (and {earlier} earlier)" if earlier > 0 else ""
+    return f"\n{label}{counted}: " + "; ".join(r[:REMARK_CHARS] for r in remarks[-RECENT:])
+
+
 def _steering(steering: Steering) -> str:
     """What the person said, in the words of every question (nothing when they said nothing)."""
-    parts = ""
-    if steering.declined:
-        parts += "\nProposals the person declined: " + "; ".join(d[:200] for d in steering.declined[-8:])
-    if steering.edits:
-        parts += "\nProposals the person changed: " + "; ".join(e[:200] for e in steering.edits[-8:])
+    parts = _recent("Proposals the person accepted", steering.accepted)
+    parts += _recent("Proposals the person declined", steering.declined)
+    parts += _recent("Proposals the person changed", steering.edits)
+    if steering.rewards:
+        parts += "\nRegions the person marked: " + "; ".join(r.text() for r in steering.rewards)
     if steering.guidance:
         parts += "\nThe person guiding you said: " + " / ".join(g.strip()[:300] for g in steering.guidance)
     return parts
@@ -169,5 +188,5 @@ def reward_question(question: RewardQuestion) -> str:
     )
 
 
-def initial_messages(problem: Problem, obstacle_style: str = "auto") -> list[Message]:
-    return [{"role": "system", "content": system_prompt(problem, obstacle_style)}]
+def initial_messages(problem: Problem, obstacle_style: str = "auto", rules: str = "") -> list[Message]:
+    return [{"role": "system", "content": system_prompt(problem, obstacle_style, rules)}]

@@ -15,7 +15,7 @@ from typing import Any, Generic, TypeVar
 import numpy as np
 
 from llmastar.advice.advisor import Advisor, AdvisorFactory
-from llmastar.advice.steering import StopPlanning
+from llmastar.advice.steering import StopPlanning, Vetoed, steering_record
 from llmastar.errors import LlmBudgetSpent, LlmError
 from llmastar.grid.core import Cell, Grid
 from llmastar.planners.hooked_search import SearchRecord
@@ -80,6 +80,9 @@ class PlannerBase(ABC, Generic[Consulted]):
             run.status = Status.BUDGET_LLM
         except StopPlanning:
             run.status = Status.STOPPED
+        except Vetoed as vetoed:
+            run.status = Status.NO_PATH
+            run.extras["no_path_reason"] = str(vetoed)
         except LlmError as error:
             run.status = Status.LLM_FAILED
             run.extras["llm_error"] = str(error)
@@ -131,6 +134,9 @@ def _result(name: str, problem: Problem, advisor: Advisor | None, run: Run, star
     )
     search_trace = make_trace(problem.grid, run.expansion_order, run.open_cells) if trace else None
     extras = {"advisor": advisor.label, **run.extras} if advisor is not None else dict(run.extras)
+    if advisor is not None:
+        for key, value in steering_record(advisor, run.status in (Status.NO_PATH, Status.STALLED)).items():
+            extras.setdefault(key, value)
     mode = getattr(getattr(advisor, "inner", advisor), "advice_mode", None)
     if mode is not None and usage.calls:
         extras["move_advice"] = mode

@@ -151,6 +151,10 @@ class EnvironmentValue:
         self.terminal = subgoal
         self._refresh_costs()
 
+    def mean(self) -> float:
+        """The mean value learned so far (0 before any): what a reward moves, in one number."""
+        return float(np.mean(list(self.table.values()))) if self.table else 0.0
+
     def cost(self, cell: Cell) -> float:
         """l_theta(cell), added to the move's distance: zeta = d + l (equation 4)."""
         return float(self.costs[cell])

@@ -8,7 +8,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from llmastar.advice.advisor import Advisor, RewardQuestion, StageDone, SubgoalQuestion, usable_subgoal
+from llmastar.advice.advisor import Advisor, Region, RewardQuestion, StageDone, SubgoalQuestion, usable_subgoal
+from llmastar.advice.steering import vetoes_of
 from llmastar.grid.core import Cell, cell_text
 from llmastar.planners.base import AdvisedPlanner, Run
 from llmastar.planners.env_value import DEFAULT_ENV_VALUE, EnvironmentValue, EnvValueChoice, ValueSettings
@@ -114,7 +115,11 @@ class HierarchicalLlmAStar(AdvisedPlanner):
             key_points=tuple(history.key_points),
         )
         proposal = advisor.subgoal(question)
-        if proposal is None or not usable_subgoal(problem.grid, question, proposal):
+        if (
+            proposal is None
+            or not usable_subgoal(problem.grid, question, proposal)
+            or proposal in vetoes_of(advisor).subgoals
+        ):
             run.fallbacks += 1
             return problem.goal
         return proposal
@@ -136,12 +141,13 @@ class HierarchicalLlmAStar(AdvisedPlanner):
             if self.env_value != "off"
             else None
         )
+        regions: list[Region] = []
         for stage in range(self.max_stages):
             if current == problem.goal:
                 return Status.FOUND
             target = self._pick(problem, advisor, run, current, subgoals, history, last=stage == self.max_stages - 1)
             if value is not None:
-                regions = (
+                regions = list(
                     advisor.reward_layout(
                         RewardQuestion(
                             current,
@@ -173,14 +179,29 @@ class HierarchicalLlmAStar(AdvisedPlanner):
                     "path_cells": len(record.path),
                     "jump_points": len(record.jump_points),
                     "key_points": len(record.key_points),
-                    **({"value_cells": len(value.table), "value_refits": value.refits} if value else {}),
+                    **(
+                        {
+                            "value_cells": len(value.table),
+                            "value_refits": value.refits,
+                            "value_mean": round(value.mean(), 6),
+                            "regions": [r.to_json() for r in regions],
+                        }
+                        if value
+                        else {}
+                    ),
                 }
             )
             current = target
             if current != problem.goal:
                 advisor.observe(
                     StageDone(
-                        len(stages), tuple(run.path), frozenset(run.closed_cells | run.open_cells), tuple(subgoals)
+                        len(stages),
+                        tuple(run.path),
+                        frozenset(run.closed_cells | run.open_cells),
+                        tuple(subgoals),
+                        frozenset(run.open_cells - run.closed_cells),
+                        tuple(history.key_points),
+                        tuple(regions),
                     )
                 )
         return Status.FOUND if current == problem.goal else Status.NO_PATH

@@ -7,6 +7,7 @@ import time
 from dataclasses import dataclass
 
 from llmastar.advice.advisor import Advisor, Expanded, move_question
+from llmastar.advice.steering import vetoes_of
 from llmastar.grid.core import Cell
 from llmastar.planners.base import AdvisedPlanner, Run
 from llmastar.search.budget import Budget
@@ -48,15 +49,16 @@ class LlmGreedy(AdvisedPlanner):
                     break
                 seen_states.add((cell, parent))
                 question = move_question(problem, cell, parent, motion.path_cost(walk))
-                valid = list(question.valid)
-                advisor.observe(Expanded(cell))
+                advisor.observe(Expanded(cell, walk, accessed, frozenset(walk)))
                 proposed = set(advisor.moves(question) or [])
-                options = [n for n in valid if n in proposed]
-                if not options:
+                vetoes = vetoes_of(advisor)
+                allowed = [n for n in question.valid if vetoes.allows(cell, n)]
+                options = [n for n in allowed if n in proposed]
+                if not options and allowed:
                     run.fallbacks += 1
-                    options = valid
+                    options = allowed
                 if not options:
-                    break  # boxed in: no move at all
+                    break  # boxed in: no move at all, or none the person allows
                 accessed.update(options)
                 parent = cell
                 walk.append(min(options, key=lambda n: motion.heuristic(n, problem.goal)))

@@ -7,6 +7,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from llmastar.advice.advisor import Advisor, Expanded, move_question
+from llmastar.advice.steering import vetoes_of
 from llmastar.grid.core import Cell
 from llmastar.planners.base import AdvisedPlanner, Run
 from llmastar.planners.hooked_search import SearchRecord, hooked_astar
@@ -18,27 +19,41 @@ from llmastar.search.problem import Problem
 class PruningHook:
     """Asks the advisor per expansion. With no valid proposal it allows every valid move; the moves it
     prunes are held back and admitted if the open list runs dry, so the search stays complete. Both
-    count as fallbacks."""
+    count as fallbacks. Moves a person vetoed for good are neither taken nor held back. The advisor is
+    told each expansion with the path to the cell and the open and closed sets (intermediate results)."""
 
     problem: Problem
     advisor: Advisor
     run: Run
+    record: SearchRecord
     held_back: list[tuple[Cell, Cell]] = field(default_factory=list)
+    parents: dict[Cell, Cell | None] = field(default_factory=dict)
 
     def __call__(self, cell: Cell, parent: Cell | None, g: float) -> Sequence[Cell]:
         question = move_question(self.problem, cell, parent, g)
-        valid = question.valid
-        self.advisor.observe(Expanded(cell))
+        self.parents[cell] = parent
+        self.advisor.observe(Expanded(cell, self._path_to(cell), self.record.open_cells, self.record.closed_cells))
         proposed = set(self.advisor.moves(question) or [])
-        chosen = [n for n in valid if n in proposed]
-        if not chosen:
+        vetoes = vetoes_of(self.advisor)  # read after the question: the answer may have vetoed moves
+        allowed = [n for n in question.valid if vetoes.allows(cell, n)]
+        chosen = [n for n in allowed if n in proposed]
+        if not chosen and allowed:
             self.run.fallbacks += 1
-            chosen = list(valid)
-        self.held_back.extend((cell, n) for n in valid if n not in chosen)
+            chosen = allowed
+        self.held_back.extend((cell, n) for n in allowed if n not in chosen)
         return chosen
 
+    def _path_to(self, cell: Cell) -> list[Cell]:
+        """The path the search holds to `cell`: every cell on it was expanded, so its parent is known."""
+        path = [cell]
+        while (step := self.parents.get(path[-1])) is not None:
+            path.append(step)
+        return path[::-1]
+
     def reserve(self) -> list[tuple[Cell, Cell]]:
-        released, self.held_back = self.held_back, []
+        vetoes = vetoes_of(self.advisor)
+        released = [(a, b) for a, b in self.held_back if vetoes.allows(a, b)]
+        self.held_back = []
         if released:
             self.run.fallbacks += 1
         return released
@@ -53,8 +68,8 @@ class LlmStepAStar(AdvisedPlanner):
     name: str = "llm-astar-step"
 
     def search(self, problem: Problem, advisor: Advisor, budget: Budget, run: Run, started: float) -> None:
-        hook = PruningHook(problem, advisor, run)
         record = SearchRecord()
+        hook = PruningHook(problem, advisor, run, record)
         try:
             hooked_astar(
                 problem,
