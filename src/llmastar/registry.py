@@ -80,6 +80,8 @@ class PlannerEntry:
 ADVISOR_OPTIONS = frozenset({"advisor", "llm", "seed"})
 #: Every planner but PPO can walk terrain it has not seen; only astar chooses how it replans.
 SENSING_OPTIONS = frozenset({"sensing.radius", "sensing.model", "sensing.prior"})
+#: What a steerable planner reads when a person steers it.
+STEERING_OPTIONS = frozenset({"veto"})
 
 
 def _llm_step(spec: PlanSpec, attached: Attached) -> Planner:
@@ -187,7 +189,7 @@ REGISTRY: dict[str, PlannerEntry] = {
             "llm-astar-step",
             "the paper's LLM A*: the advisor names the moves worth taking at each expanded cell",
             _llm_step,
-            ADVISOR_OPTIONS | SENSING_OPTIONS | {"ranking", "weight"},
+            ADVISOR_OPTIONS | SENSING_OPTIONS | STEERING_OPTIONS | {"ranking", "weight"},
             needs_advisor=True,
             steerable=True,
             asks_moves=True,
@@ -196,7 +198,7 @@ REGISTRY: dict[str, PlannerEntry] = {
             "llm-greedy",
             "the paper's LLM Greedy: step to the proposed neighbour nearest the goal, no backtracking",
             _llm_greedy,
-            ADVISOR_OPTIONS | SENSING_OPTIONS | {"max_steps"},
+            ADVISOR_OPTIONS | SENSING_OPTIONS | STEERING_OPTIONS | {"max_steps"},
             needs_advisor=True,
             steerable=True,
             walker=True,
@@ -206,7 +208,7 @@ REGISTRY: dict[str, PlannerEntry] = {
             "llm-astar",
             "the paper's hierarchical planner: advisor sub-goals, A* stages, jump points, learned value",
             _hierarchical,
-            ADVISOR_OPTIONS | SENSING_OPTIONS | {"max_stages", "env_value", "ranking"},
+            ADVISOR_OPTIONS | SENSING_OPTIONS | STEERING_OPTIONS | {"max_stages", "env_value", "ranking"},
             needs_advisor=True,
             steerable=True,
             seeded=True,
@@ -215,7 +217,7 @@ REGISTRY: dict[str, PlannerEntry] = {
             "llm-waypoints",
             "Meng et al.'s LLM-A* (EMNLP 2024): one call for waypoints, A* switching targets",
             _waypoints,
-            ADVISOR_OPTIONS | SENSING_OPTIONS | {"ranking"},
+            ADVISOR_OPTIONS | SENSING_OPTIONS | STEERING_OPTIONS | {"ranking"},
             needs_advisor=True,
             steerable=True,
         ),

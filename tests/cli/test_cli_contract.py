@@ -77,11 +77,24 @@ def test_an_llm_failure_part_way_prints_the_partial_result_then_the_sentence(tmp
     (("--planner", "astar", "--interactive"), "--interactive steers one of"),
     (("--planner", "llm-astar", "--advisor", "person"), "--advisor person needs --interactive"),
     (("--bogus",), "llmastar plan has no option --bogus"),
+    (("--planner", "llm-astar", "--advisor", "oracle", "--veto", "binding"),
+     "--veto is for a person in the loop: add --interactive"),
+    (("--planner", "llm-astar", "--advisor", "oracle", "--rules", "stay clear"),
+     "--rules has no effect here: the advisor is 'oracle'"),
+    (("--show-setup",), "--show-setup shows what an advisor is told; astar consults none."),
+    (("--planner", "llm-astar", "--interactive", "--veto", "hard"), "--veto must be 'soft' or 'binding', not 'hard'"),
 ])
 def test_an_option_the_planner_would_ignore_is_refused_in_one_sentence(args, says):
     done = llmastar("plan", "--map", "aisle-24", *args)
     assert done.returncode == 2
     assert says in one_sentence(done.stderr)
+
+
+def test_show_setup_says_what_a_non_llm_advisor_is_told_in_the_json():
+    done = llmastar("plan", "--map", "aisle-24", "--planner", "llm-astar", "--advisor", "oracle", "--show-setup",
+                    "--json")
+    assert done.returncode == 0
+    assert json.loads(done.stdout)["setup"].startswith("The advisor 'oracle' is not an LLM: it is told no set-up")
 
 
 @pytest.mark.parametrize("planner", ["astar", "llm-astar-step"])

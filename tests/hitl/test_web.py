@@ -179,3 +179,30 @@ def test_a_step_session_takes_move_edits_and_refuses_other_planners(client):
 def test_the_page_lists_every_steerable_planner_from_the_registry(client):
     names = [p["name"] for p in client.get("/api/planners").json()]
     assert names == ["llm-astar-step", "llm-greedy", "llm-astar", "llm-waypoints"]
+
+
+def test_rewards_undo_the_set_up_and_binding_vetoes_through_the_api(client):
+    session = start(client, {"veto": "binding", "env_value": "bonus"}, planner="llm-astar")
+    sid = session["id"]
+    first = wait_pending(client, sid)["pending"]
+    post = lambda body: client.post(f"/api/sessions/{sid}/decision", json=body).json()  # noqa: E731
+    region = {"top": 5, "left": 5, "bottom": 7, "right": 7, "kind": "avoid"}
+    reward = post({"action": "reward", "regions": [region]})
+    assert reward["ok"] and reward["message"].startswith("reward noted: avoid (5, 5)-(7, 7)")
+    assert post({"action": "setup"})["message"].startswith("The advisor 'oracle' is not an LLM")
+    assert post({"action": "decline"})["ok"]
+    wait_pending(client, sid)
+    assert post({"action": "undo"}) == {"ok": True, "message": "undid your decline of proposal 0; it will be shown again."}
+    again = wait_pending(client, sid)["pending"]
+    assert again["index"] == 0 and again["cells"] == first["cells"]
+    state = again
+    while True:
+        state = wait_pending(client, sid)
+        if state["done"]:
+            break
+        post({"action": "accept"})
+    transcript = client.get(f"/api/sessions/{sid}/transcript").json()
+    assert transcript["spec"]["veto"] == "binding" and transcript["result"]["veto"] == "binding"
+    assert transcript["result"]["person_regions"] == [region]
+    bad = client.post(f"/api/sessions/{sid}/decision", json={"action": "reward", "text": "maybe"})
+    assert bad.status_code == 400 and "reward needs prefer or avoid" in bad.json()["error"]

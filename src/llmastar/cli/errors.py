@@ -74,6 +74,8 @@ def status_sentence(status: Status, problem: Problem, extras: dict) -> str:
     """The sentence for a run that found no path; an LLM failure says what failed."""
     if status is Status.LLM_FAILED and extras.get("llm_error"):
         return str(extras["llm_error"])
+    if extras.get("no_path_reason"):
+        return str(extras["no_path_reason"])
     if status is Status.INVALID_PATH and extras.get("written_cells") == 0:
         return "the LLM wrote no usable path (no reply followed the schema); nothing is repaired."
     if status is Status.INVALID_PATH and "invalid_moves" in extras:

@@ -210,6 +210,10 @@ def _print_summary(record: dict) -> None:
         f"  search complexity {searched}, {record['expanded']} expanded{scanned}, "
         f"{record['search_s'] * 1e3:.3f} ms search"
     )
+    if "veto" in record:
+        vetoed = f"; vetoed {record['vetoed']}" if "vetoed" in record else ""
+        regions = f"; your regions: {len(record['person_regions'])}" if record.get("person_regions") else ""
+        typer.echo(f"  steered by a person: vetoes {record['veto']}{vetoed}{regions}")
     if "advisor" in record:
         mode = f", move advice {record['move_advice']}" if "move_advice" in record else ""
         evaluated = f" ({record['evaluated_tokens']} prompt tokens evaluated)" if record["llm_calls"] else ""

@@ -424,7 +424,8 @@ class Session:
 
     def undo(self) -> tuple[bool, str]:
         """Take back the person's last decision: the run restarts from the transcript's decisions before it
-        (answered from the record, so no LLM call is repeated) and shows that proposal again."""
+        (answered from the record, so no LLM call is repeated) and shows that proposal again. Guidance and
+        rewards given since that proposal was shown are kept, and reach the next question as before."""
         with self._changed:
             self._changed.wait_for(lambda: self._unheard == 0 or self.done, timeout=UNDO_WAIT_S)
             answered = [e for e in self.decisions if "proposal" in e and not e.get("automatic")]
@@ -435,6 +436,10 @@ class Session:
             kept = [e for e in self.decisions if "proposal" in e and int(e["proposal"]) < undone]
             asks = self._proposal_asks.get(undone, 0)
             guidance = [e for e in self.guidance_log if int(e["ask"]) < asks]
+            # What the person said after that proposal was shown is kept: it is said again, live.
+            later = [e for e in self.guidance_log if int(e["ask"]) >= asks]
+            self._new_guidance[:0] = [text for e in later for text in e["text"]]
+            self._new_rewards[:0] = [Region.from_json(r) for e in later for r in e.get("rewards", [])]
             old = self._thread
             self._generation += 1  # the old planner thread stops at its next word with the person
             if self._pending is not None:
