@@ -30,7 +30,9 @@ def seeded_advice(advisor: str) -> bool:
     return is_llm_advisor(advisor) or advisor.startswith(NOISY_PREFIX)
 
 
-def advisor_factory(spec: PlanSpec, given: Any = None, person: Person | None = None) -> AdvisorFactory:
+def advisor_factory(
+    spec: PlanSpec, given: Any = None, person: Person | None = None, legacy_steering: bool = False
+) -> AdvisorFactory:
     """The advisor the spec names (or `given`, an Advisor or a factory), made per problem."""
     inner = _inner_factory(spec, given)
     if person is None:
@@ -39,7 +41,9 @@ def advisor_factory(spec: PlanSpec, given: Any = None, person: Person | None = N
         return inner
     from llmastar.advice.steering import Reviewed
 
-    return lambda problem: Reviewed(problem, inner(problem) if inner is not None else None, person, spec.veto)
+    return lambda problem: Reviewed(
+        problem, inner(problem) if inner is not None else None, person, spec.veto, legacy_steering
+    )
 
 
 def _inner_factory(spec: PlanSpec, given: Any) -> AdvisorFactory | None:

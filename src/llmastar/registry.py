@@ -38,6 +38,8 @@ class Attached:
     advisor: Any = None
     #: A person reviewing every proposal (a session engine); the advisor is wrapped with Reviewed.
     person: Person | None = None
+    #: Steer as sessions did before transcript version 5 (replaying one): see `advice/steering.Reviewed`.
+    legacy_steering: bool = False
     #: The robot's prior belief as free cells; it replaces `spec.sensing.prior`.
     prior: np.ndarray | None = None
 
@@ -88,21 +90,21 @@ def _llm_step(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.llm_step import LlmStepAStar
 
     return LlmStepAStar(
-        advisor_factory(spec, attached.advisor, attached.person), ranking=spec.ranking, weight=spec.weight_or(1.0)
+        advisor_factory(spec, attached.advisor, attached.person, attached.legacy_steering), ranking=spec.ranking, weight=spec.weight_or(1.0)
     )
 
 
 def _llm_greedy(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.llm_greedy import LlmGreedy
 
-    return LlmGreedy(advisor_factory(spec, attached.advisor, attached.person), max_steps=spec.max_steps)
+    return LlmGreedy(advisor_factory(spec, attached.advisor, attached.person, attached.legacy_steering), max_steps=spec.max_steps)
 
 
 def _hierarchical(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.hierarchical import HierarchicalLlmAStar
 
     return HierarchicalLlmAStar(
-        advisor_factory(spec, attached.advisor, attached.person),
+        advisor_factory(spec, attached.advisor, attached.person, attached.legacy_steering),
         max_stages=spec.max_stages,
         env_value=spec.env_value,
         seed=spec.seed,
@@ -113,13 +115,13 @@ def _hierarchical(spec: PlanSpec, attached: Attached) -> Planner:
 def _waypoints(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.waypoints import LlmWaypoints
 
-    return LlmWaypoints(advisor_factory(spec, attached.advisor, attached.person), ranking=spec.ranking)
+    return LlmWaypoints(advisor_factory(spec, attached.advisor, attached.person, attached.legacy_steering), ranking=spec.ranking)
 
 
 def _direct(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.llm_direct import LlmDirect
 
-    return LlmDirect(advisor_factory(spec, attached.advisor, attached.person))
+    return LlmDirect(advisor_factory(spec, attached.advisor, attached.person, attached.legacy_steering))
 
 
 def _ppo(spec: PlanSpec, attached: Attached) -> Planner:

@@ -5,7 +5,10 @@ the real planners with a person in the Person protocol, and each replaying from 
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable, Sequence
+
+import pytest
 
 from llmastar.advice.advisor import Progress, Region
 from llmastar.advice.steering import Decision, Proposal
@@ -14,6 +17,7 @@ from llmastar.grid.core import Grid
 from llmastar.grid.text import parse_text
 from llmastar.hitl.replay import outcome, replay
 from llmastar.hitl.session import Session
+from llmastar.llm.spec import LlmSettings
 from llmastar.llm_advice import prompts
 from llmastar.plan_spec import PlanSpec
 from llmastar.registry import Attached, build_planner
@@ -307,3 +311,41 @@ def test_a_reward_on_the_waiting_proposal_marks_its_cells():
     assert s.decide(Decision("reward", regions=(Region(0, 0, 40, 40, 1.0),))) == (
         False, "the region prefer (0, 0)-(40, 40) is off the 24x24 map; nothing was marked.")
     s.decide(Decision("stop"))
+
+
+def test_each_proposal_event_carries_the_path_it_was_made_from():
+    s = session("aisle-16", planner="llm-astar-step", advisor="oracle")
+    for _ in range(3):
+        next_proposal(s)
+        s.decide(Decision("accept"))
+    pending = next_proposal(s)
+    assert pending["path_so_far"][-1] == pending["cell"] and pending["closed_count"] >= 3
+    s.decide(Decision("stop"))
+
+
+@pytest.mark.slow
+def test_with_the_embedded_llm_rules_and_accepts_reach_it_and_undo_asks_nothing_twice():
+    m = PAPER_MAPS["aisle-16"]
+    spec = PlanSpec(planner="llm-astar-step", advisor="llm", llm=LlmSettings(rules="stay two cells from the walls"))
+    s = Session(Problem(m.grid(), m.start, m.goal), "aisle-16", spec).start()
+    first = next_proposal(s)
+    s.decide(Decision("accept"))
+    next_proposal(s)
+    records = s.transcript()["llm_records"]
+    requests = [json.loads(line)["request"]["messages"] for line in records]
+    assert "The person's own rules, which come first: stay two cells from the walls" in requests[0][0]["content"]
+    here = f"({first['cell'][0]}, {first['cell'][1]})"
+    assert "Proposals the person accepted: the moves" in requests[-1][-1]["content"] and here in requests[-1][-1][
+        "content"]
+    assert s.decide(Decision("undo"))[0]
+    again = next_proposal(s)
+    assert again["index"] == 0 and again["cells"] == first["cells"]
+    assert len(s.transcript()["llm_records"]) == len(records)  # answered from the record, not asked again
+    s.decide(Decision("decline", text="not along the wall"))
+    next_proposal(s)
+    s.decide(Decision("stop"))
+    assert s.wait(timeout=WAIT_S, for_pending=False) and s.result.status is Status.STOPPED
+    transcript = json.loads(json.dumps(s.transcript()))
+    assert transcript["spec"]["llm"]["rules"] == "stay two cells from the walls"
+    replayed = replay(transcript)
+    assert outcome(replayed.transcript()["result"]) == outcome(transcript["result"])

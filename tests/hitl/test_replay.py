@@ -84,3 +84,25 @@ def test_a_version_3_transcript_replays_with_the_default_motion_model():
                                                      "seed": 0, "max_tokens": 200}}
     again = replay(transcript)
     assert again.spec == spec and outcome_of(again) == outcome_of(original)
+
+
+def test_a_version_4_transcript_replays_with_the_steering_it_was_recorded_with():
+    """Before version 5 a declined set of moves opened every valid move and accepts were not told; a version 4
+    transcript replays so (and would not replay to its result with today's steering)."""
+    from llmastar.advice.steering import Decision
+
+    paper_map = PAPER_MAPS["aisle-16"]
+    spec = PlanSpec(planner="llm-astar-step", advisor="oracle")
+    problem = spec.problem(paper_map.grid(), paper_map.start, paper_map.goal)
+    old = Session(problem, "aisle-16", spec, legacy_steering=True).start()
+    answered = 0
+    while not old.done:
+        assert old.wait(timeout=WAIT_S)
+        if old.pending is not None:
+            old.decide(Decision("decline" if answered in (1, 2, 3) else "accept"))
+            answered += 1
+    transcript = json.loads(json.dumps(old.transcript()))
+    transcript["version"] = 4
+    assert outcome_of(replay(transcript)) == outcome(transcript["result"])
+    transcript["version"] = 5
+    assert outcome_of(replay(transcript)) != outcome(transcript["result"])

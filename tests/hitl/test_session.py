@@ -78,7 +78,7 @@ def test_decline_asks_again_and_stop_ends_with_what_was_done():
     assert s.decide(Decision("decline", text="not that way"))[0]
     second = next_proposal(s)
     assert second["index"] == 1
-    assert second["declined_so_far"] == [f"the sub-goal ({second['cell'][0]}, {second['cell'][1]}): not that way"]
+    assert second["declined_so_far"] == [f"({second['cell'][0]}, {second['cell'][1]}): not that way"]
     assert s.decide(Decision("accept"))[0]
     next_proposal(s)
     assert s.decide(Decision("stop"))[0]

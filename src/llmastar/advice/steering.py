@@ -233,10 +233,15 @@ def subgoal_edit_problem(problem: Problem, question: SubgoalQuestion, cell: Cell
 class Reviewed:
     """Any advisor (or none) with a person reviewing its proposals; itself an Advisor."""
 
-    def __init__(self, problem: Problem, inner: Advisor | None, person: Person, veto: VetoRule = "soft") -> None:
+    def __init__(
+        self, problem: Problem, inner: Advisor | None, person: Person, veto: VetoRule = "soft", legacy: bool = False
+    ) -> None:
+        """`legacy`: steer as sessions did before transcript version 5, so their transcripts replay: accepts
+        are not told, declining a set of moves opens every valid move, reward layouts are not shown."""
         if veto not in VETO_RULES:
             raise InputError(f"--veto must be 'soft' or 'binding', not {veto!r}.")
         self.problem, self.inner, self.person, self.veto = problem, inner, person, veto
+        self.legacy = legacy
         self.label = f"{inner.label}, steered by a person" if inner is not None else PERSON_LABEL
         self.vetoes = Vetoes()
         self._guidance: list[str] = []
@@ -286,7 +291,7 @@ class Reviewed:
         self._declined.append(f"{what}{_because(decision)}{' (for good)' if self.binding else ''}")
 
     def _accepted_note(self, what: str, decision: Decision) -> None:
-        if not decision.automatic:
+        if decision.action == "accept" and not decision.automatic and not self.legacy:
             self._accepted.append(what)
 
     def moves(self, question: MoveQuestion) -> Sequence[Cell] | None:
@@ -306,7 +311,7 @@ class Reviewed:
             if self.binding:
                 self.vetoes.moves.update((here, n) for n in shown)
             others = [n for n in allowed if n not in shown]
-            return others if others or self.binding else allowed
+            return others if (others or self.binding) and not self.legacy else allowed
         if decision.action == "edit":
             edited = [n for n in allowed if n in decision.cells]
             if edited:
@@ -333,7 +338,7 @@ class Reviewed:
                 self._edits.append(f"sub-goal {cell_text(shown)} -> {cell_text(decision.cell)}")
                 return decision.cell
             if decision.action == "decline":
-                self._declined_note(f"the sub-goal {cell_text(shown)}", decision)
+                self._declined_note(cell_text(shown), decision)
                 if self.binding and shown != asked.goal:
                     self.vetoes.subgoals.add(shown)
                 if attempt < MAX_DECLINES:
@@ -360,7 +365,7 @@ class Reviewed:
                 self._edits.append(f"waypoints {listed} -> {' '.join(map(cell_text, kept)) or 'none'}")
                 return kept
             if decision.action == "decline" and attempt < MAX_DECLINES:
-                self._declined_note(f"the waypoints {listed}", decision)
+                self._declined_note(f"waypoints {listed}", decision)
                 if self.binding:
                     self.vetoes.waypoints.update(proposed)
                 continue
@@ -379,7 +384,7 @@ class Reviewed:
         asked = self._steer(question)
         proposed = list((self.inner.reward_layout(asked) if self.inner is not None else None) or [])
         layout = proposed
-        if proposed:
+        if proposed and not self.legacy:
             decision = self._review("rewards", asked, (), True, proposed)
             if decision.action == "decline":
                 self._declined_note(f"the reward layout {_regions_text(proposed)}", decision)

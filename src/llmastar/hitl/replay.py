@@ -22,6 +22,9 @@ REPLAY_TIMEOUT_S = 3600
 #: The version before the plan spec: its settings lacked the motion model (always the default then on the
 #: page; on the command line a non-default one was lost), the weight and the PPO options.
 SETTINGS_VERSION = 3
+#: The plan spec, before accepts were heard and reward layouts shown (it replays with that steering).
+SPEC_VERSION_4 = 4
+READABLE = (SETTINGS_VERSION, SPEC_VERSION_4, TRANSCRIPT_VERSION)
 
 
 def load_transcript(path: Path) -> dict[str, Any]:
@@ -34,10 +37,10 @@ def load_transcript(path: Path) -> dict[str, Any]:
     if (
         not isinstance(data, dict)
         or "map" not in data
-        or data.get("version") not in (SETTINGS_VERSION, TRANSCRIPT_VERSION)
+        or data.get("version") not in READABLE
     ):
         raise InputError(
-            f"{path} is not an llmastar session transcript (version {SETTINGS_VERSION} or {TRANSCRIPT_VERSION})."
+            f"{path} is not an llmastar session transcript (version {', '.join(map(str, READABLE))})."
         )
     return data
 
@@ -45,7 +48,7 @@ def load_transcript(path: Path) -> dict[str, Any]:
 def transcript_spec(data: dict[str, Any]) -> PlanSpec:
     """The plan spec a transcript records; a version 3 transcript's settings, which name no motion model,
     are read with the default one (what the page always used)."""
-    if data.get("version") == TRANSCRIPT_VERSION:
+    if data.get("version") in (SPEC_VERSION_4, TRANSCRIPT_VERSION):
         return PlanSpec.from_json(data["spec"])
     saved = dict(data["settings"])
     llm = {k: v for k, v in saved.pop("llm").items() if k != "seed"}
@@ -67,7 +70,10 @@ def replay(data: dict[str, Any]) -> Session:
         script = Script.from_transcript(data)
     except (KeyError, TypeError, ValueError) as error:
         raise InputError(f"the transcript is incomplete ({error}).") from None
-    session = Session(problem, grid.name, spec, script=script, llm_records=data.get("llm_records", []))
+    legacy = data.get("version") != TRANSCRIPT_VERSION
+    session = Session(
+        problem, grid.name, spec, script=script, llm_records=data.get("llm_records", []), legacy_steering=legacy
+    )
     session.start()
     if not session.wait(timeout=REPLAY_TIMEOUT_S, for_pending=False):
         raise LlmastarError("the replay did not finish within an hour.")

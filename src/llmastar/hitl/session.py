@@ -38,9 +38,11 @@ from llmastar.usage import Usage
 
 Mode = Literal["auto", "approve-each", "on-request"]
 MODES: tuple[str, ...] = ("auto", "approve-each", "on-request")
-#: 4: the plan spec, whole (motion model included), in place of version 3's hand-picked settings. Version 4
-#: transcripts may also carry rewards in their guidance entries and automatic accepts (auto mode).
-TRANSCRIPT_VERSION = 4
+#: 4: the plan spec, whole (motion model included), in place of version 3's hand-picked settings. 5: the
+#: person's accepts are heard, a declined set of moves opens the others, reward layouts are proposals, the
+#: guidance entries may carry rewards and auto mode's accepts are marked automatic. Older transcripts replay
+#: with the steering they had (`Reviewed(legacy=True)`).
+TRANSCRIPT_VERSION = 5
 #: Seconds between copies of the search's open and closed sets into the snapshot while nobody is asked.
 SNAPSHOT_EVERY_S = 0.2
 #: Seconds an undo waits for a decision just sent to reach the planner.
@@ -60,6 +62,7 @@ class Session:
         mode: str = "approve-each",
         script: Script | None = None,
         llm_records: list[str] | None = None,
+        legacy_steering: bool = False,
     ) -> None:
         if mode not in MODES:
             raise InputError(f"unknown mode '{mode}'; use one of {', '.join(MODES)}.")
@@ -75,6 +78,7 @@ class Session:
         self._lock = threading.Lock()
         self._changed = threading.Condition(self._lock)
         self._script = script
+        self._legacy = legacy_steering
         self._record_dir = tempfile.TemporaryDirectory(prefix="llmastar-session-")
         self._record = Path(self._record_dir.name) / "llm.jsonl"
         if llm_records is not None:
@@ -121,7 +125,7 @@ class Session:
             "key_points": [],
             "regions": [],
         }
-        self._planner = build_planner(self._planned, Attached(person=self))
+        self._planner = build_planner(self._planned, Attached(person=self, legacy_steering=self._legacy))
 
     # ----- the planner's side (its own thread): the Person protocol -----
     def _current_locked(self) -> bool:
@@ -178,6 +182,12 @@ class Session:
             if self._prefix is not None and index < self._prefix_proposals:
                 return self._heard_locked(proposal, self._prefix.decision_at(index))  # kept by an undo: logged
             event = proposal_event(proposal, index, self.problem)
+            # The intermediate result the proposal is made from, so a front end can draw it with the proposal.
+            event.update(
+                path_so_far=self._snapshot["path"],
+                open_count=len(self._snapshot["open"]),
+                closed_count=len(self._snapshot["closed"]),
+            )
             self._emit_locked(event)
             if self._stop_requested:
                 return self._log_locked(index, Decision("stop"))
