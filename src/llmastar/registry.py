@@ -25,6 +25,7 @@ from llmastar.search.planners import CLASSICAL, PLANNER_HELP, Planner, classical
 from llmastar.search.problem import Problem
 
 if TYPE_CHECKING:
+    from llmastar.advice.advisor import AdvisorFactory
     from llmastar.advice.steering import Person
     from llmastar.unknown.replanners import Replanner
     from llmastar.usage import LlmBudget
@@ -42,6 +43,11 @@ class Attached:
     legacy_steering: bool = False
     #: The robot's prior belief as free cells; it replaces `spec.sensing.prior`.
     prior: np.ndarray | None = None
+
+
+def _advisor(spec: PlanSpec, attached: Attached) -> AdvisorFactory:
+    """The advisor the spec names (or the attached one), wrapped for the attached person if there is one."""
+    return advisor_factory(spec, attached.advisor, attached.person, attached.legacy_steering)
 
 
 def any_motion(motion: MotionModel) -> bool:
@@ -89,22 +95,20 @@ STEERING_OPTIONS = frozenset({"veto"})
 def _llm_step(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.llm_step import LlmStepAStar
 
-    return LlmStepAStar(
-        advisor_factory(spec, attached.advisor, attached.person, attached.legacy_steering), ranking=spec.ranking, weight=spec.weight_or(1.0)
-    )
+    return LlmStepAStar(_advisor(spec, attached), ranking=spec.ranking, weight=spec.weight_or(1.0))
 
 
 def _llm_greedy(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.llm_greedy import LlmGreedy
 
-    return LlmGreedy(advisor_factory(spec, attached.advisor, attached.person, attached.legacy_steering), max_steps=spec.max_steps)
+    return LlmGreedy(_advisor(spec, attached), max_steps=spec.max_steps)
 
 
 def _hierarchical(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.hierarchical import HierarchicalLlmAStar
 
     return HierarchicalLlmAStar(
-        advisor_factory(spec, attached.advisor, attached.person, attached.legacy_steering),
+        _advisor(spec, attached),
         max_stages=spec.max_stages,
         env_value=spec.env_value,
         seed=spec.seed,
@@ -115,13 +119,13 @@ def _hierarchical(spec: PlanSpec, attached: Attached) -> Planner:
 def _waypoints(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.waypoints import LlmWaypoints
 
-    return LlmWaypoints(advisor_factory(spec, attached.advisor, attached.person, attached.legacy_steering), ranking=spec.ranking)
+    return LlmWaypoints(_advisor(spec, attached), ranking=spec.ranking)
 
 
 def _direct(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.llm_direct import LlmDirect
 
-    return LlmDirect(advisor_factory(spec, attached.advisor, attached.person, attached.legacy_steering))
+    return LlmDirect(_advisor(spec, attached))
 
 
 def _ppo(spec: PlanSpec, attached: Attached) -> Planner:

@@ -34,14 +34,8 @@ def load_transcript(path: Path) -> dict[str, Any]:
         raise InputError(f"cannot read the transcript {path} ({error}).") from None
     except ValueError as error:
         raise InputError(f"{path} is not a JSON transcript ({error}).") from None
-    if (
-        not isinstance(data, dict)
-        or "map" not in data
-        or data.get("version") not in READABLE
-    ):
-        raise InputError(
-            f"{path} is not an llmastar session transcript (version {', '.join(map(str, READABLE))})."
-        )
+    if not isinstance(data, dict) or "map" not in data or data.get("version") not in READABLE:
+        raise InputError(f"{path} is not an llmastar session transcript (version {', '.join(map(str, READABLE))}).")
     return data
 
 
