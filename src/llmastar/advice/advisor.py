@@ -166,15 +166,19 @@ def with_steering(question: AnyQuestion, steering: Steering) -> AnyQuestion:
 
 @dataclass(frozen=True)
 class Expanded:
-    """Progress: the search expanded (or the walk stepped onto) `cell`. `path` is the path to it (the
-    most promising open cell's, or the walk so far); `open_cells` and `closed_cells` are the search's
-    live sets, valid only during the call (copy what you keep): intermediate results, at no cost to a
-    search nobody watches."""
+    """Progress: the search expanded (or the walk stepped onto) `cell`, the most promising open cell.
+    `open_cells` and `closed_cells` are the search's live sets, valid only during the call (copy what you
+    keep), and `path` the path to the cell (or the walk so far), worked out only when asked: intermediate
+    results at no cost to a search nobody watches."""
 
     cell: Cell
-    path: Sequence[Cell] = ()
     open_cells: AbstractSet[Cell] = frozenset()
     closed_cells: AbstractSet[Cell] = frozenset()
+    path_to: Callable[[], Sequence[Cell]] | None = None
+
+    @property
+    def path(self) -> Sequence[Cell]:
+        return self.path_to() if self.path_to is not None else (self.cell,)
 
 
 @dataclass(frozen=True)

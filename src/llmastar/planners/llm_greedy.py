@@ -33,6 +33,7 @@ class LlmGreedy(AdvisedPlanner):
         walk = run.path = [problem.start]
         run.expansion_order = walk  # the walk is what a walker "expands"; every cell on it is closed
         accessed: set[Cell] = {problem.start}
+        walked: set[Cell] = {problem.start}
         seen_states: set[tuple[Cell, Cell | None]] = set()
         parent: Cell | None = None
         run.status = Status.STALLED
@@ -49,7 +50,7 @@ class LlmGreedy(AdvisedPlanner):
                     break
                 seen_states.add((cell, parent))
                 question = move_question(problem, cell, parent, motion.path_cost(walk))
-                advisor.observe(Expanded(cell, walk, accessed, frozenset(walk)))
+                advisor.observe(Expanded(cell, accessed, walked, lambda: walk))
                 proposed = set(advisor.moves(question) or [])
                 vetoes = vetoes_of(advisor)
                 allowed = [n for n in question.valid if vetoes.allows(cell, n)]
@@ -62,6 +63,7 @@ class LlmGreedy(AdvisedPlanner):
                 accessed.update(options)
                 parent = cell
                 walk.append(min(options, key=lambda n: motion.heuristic(n, problem.goal)))
+                walked.add(walk[-1])
         finally:
             run.closed_cells = set(walk)
             run.accessed = len(accessed)

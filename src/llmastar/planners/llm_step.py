@@ -32,7 +32,9 @@ class PruningHook:
     def __call__(self, cell: Cell, parent: Cell | None, g: float) -> Sequence[Cell]:
         question = move_question(self.problem, cell, parent, g)
         self.parents[cell] = parent
-        self.advisor.observe(Expanded(cell, self._path_to(cell), self.record.open_cells, self.record.closed_cells))
+        self.advisor.observe(
+            Expanded(cell, self.record.open_cells, self.record.closed_cells, lambda: self._path_to(cell))
+        )
         proposed = set(self.advisor.moves(question) or [])
         vetoes = vetoes_of(self.advisor)  # read after the question: the answer may have vetoed moves
         allowed = [n for n in question.valid if vetoes.allows(cell, n)]
