@@ -111,7 +111,8 @@ def main() -> None:
         "| advisor | person | " + " | ".join(PAPER_MAPS) + " | found | LLM calls | tokens (prompt + completion) | s |",
         "|---|---|" + "---|" * len(PAPER_MAPS) + "---|---|---|---|",
     ]
-    rows, started, used = [], time.perf_counter(), []
+    rows, started = [], time.perf_counter()
+    used: dict[str, list[str]] = {}
     for advisor in args.advisors.split(","):
         for steered in (False, True):
             alone = PlanSpec(planner="llm-astar", advisor=advisor, env_value="bonus")
@@ -124,7 +125,7 @@ def main() -> None:
                     person = ScriptedPerson(problem, optimal[name].path) if steered else None
                     result = run(spec.replace(seed=seed), problem, person)
                     if person is not None and seed == seeds[0]:
-                        used.append(f"{name}: {'+'.join(person.actions) or 'none'}")
+                        used.setdefault(advisor, []).append(f"{name} {'+'.join(person.actions) or 'none'}")
                     stats = result.stats
                     found += result.found
                     calls, prompt, completion = calls + stats.llm_calls, prompt + stats.prompt_tokens, (
@@ -144,7 +145,9 @@ def main() -> None:
         f"and seconds are sums over the nine maps (and the seeds). Measured on x86_64 (2 cores), "
         f"{time.perf_counter() - started:.0f} s in all. Command: `.venv/bin/python benchmarks/steering.py`.\n\n"
         "What the person did on each map (edit: the first sub-goal moved; veto: a later sub-goal declined for "
-        "good), in the order of the steered rows (seed 0): " + "; ".join(used) + ".\n\n"
+        "good; seed 0): "
+        + "; ".join(f"{ADVISOR_NAMES.get(a, a)}: {', '.join(done)}" for a, done in used.items())
+        + ".\n\n"
     )
     write_block("steering", text + "\n".join(header + rows))
 
