@@ -39,7 +39,21 @@ from llmastar.search.motion import DIRECTIONS as DIRECTION_DELTAS
 from llmastar.search.problem import Problem
 from llmastar.usage import Usage
 
-Action = Literal["accept", "decline", "edit", "guide", "reward", "show", "setup", "undo", "stop", "interrupt"]
+Action = Literal[
+    "accept",
+    "decline",
+    "edit",
+    "guide",
+    "reward",
+    "show",
+    "setup",
+    "undo",
+    "stop",
+    "interrupt",
+    "pause",
+    "resume",
+    "pace",
+]
 ACTIONS: tuple[str, ...] = get_args(Action)
 #: What a declined proposal means: held back (soft, the plan stays complete) or never taken (binding).
 VetoRule = Literal["soft", "binding"]

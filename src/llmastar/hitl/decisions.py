@@ -13,6 +13,15 @@ MAX_TEXT = 300
 #: Most regions one reward or one edited layout may mark (the LLM is asked for up to 6).
 MAX_REGIONS = 8
 REWARD_KINDS = ("prefer", "avoid")
+#: The slowest a person may make the search while watching it.
+MAX_PACE_S = 2.0
+
+
+def _is_pace(text: str) -> bool:
+    try:
+        return 0.0 <= float(text) <= MAX_PACE_S
+    except ValueError:
+        return False
 
 
 def edit_problem(grid: Grid, cell: Cell) -> str | None:
@@ -75,6 +84,8 @@ def parse_decision(data: dict) -> Decision:
             cells = (cell,)
     if action == "guide" and not text:
         raise ValueError("guide needs some words, for example 'go through the lower door'.")
+    if action == "pace" and not _is_pace(text):
+        raise ValueError(f"pace is seconds per search step, from 0 to {MAX_PACE_S:g}, such as 0.05.")
     if action == "reward" and not regions and text.lower() not in REWARD_KINDS:
         raise ValueError(
             "reward needs prefer or avoid and, unless a proposal is waiting, a region: 'reward avoid 3,4-6,9'."

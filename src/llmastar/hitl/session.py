@@ -26,6 +26,7 @@ from llmastar.advisors import is_llm_advisor, setup_text
 from llmastar.errors import InputError, LlmastarError
 from llmastar.grid.core import Cell
 from llmastar.grid.text import format_text
+from llmastar.hitl.conversation import conversation
 from llmastar.hitl.decisions import edit_problem, region_problem
 from llmastar.hitl.events import finished_event, proposal_event
 from llmastar.hitl.script import Script
@@ -91,6 +92,9 @@ class Session:
         self._new_guidance: list[str] = []
         self._new_rewards: list[Region] = []
         self._stop_requested = self._interrupted = self._input_closed = False
+        #: Watching the search: paused (the planner waits at its next expansion) and seconds per expansion.
+        self._paused = False
+        self._pace_s = 0.0
         self._thread: threading.Thread | None = None
         #: Which run is current: each planner thread carries the number it was started with.
         self._generation = 0
@@ -145,7 +149,7 @@ class Session:
         with self._lock:
             self._check_current()
             index, self._asks = self._asks, self._asks + 1
-            source = self._script if self._script is not None else None
+            source = self._script
             if source is None and self._prefix is not None and index < self._prefix_asks:
                 source = self._prefix
             if source is not None:
@@ -231,14 +235,20 @@ class Session:
                     self._copy_progress_locked()
             elif isinstance(progress, StageDone):
                 self._stage_done_locked(progress)
+            while self._paused and not self._stop_requested and self._script is None:
+                self._changed.wait(timeout=0.5)
+                self._check_current()
             if self._script is not None:
                 stop = self._script.stops_at(self._observed)
             else:
                 stop = self._stop_requested
                 if stop:
                     self.decisions.append({"at_observe": self._observed, **Decision("stop").to_json()})
+            pace = self._pace_s if self._script is None and not self._quiet_locked() else 0.0
         if stop:
             raise StopPlanning()
+        if pace and isinstance(progress, Expanded):
+            time.sleep(pace)
 
     def _copy_progress_locked(self) -> None:
         """The last expansion's path and open and closed sets, copied while the planner waits on us."""
@@ -294,6 +304,8 @@ class Session:
     def _emit_locked(self, event: dict[str, Any]) -> None:
         event["t"] = round(time.time() - self._started, 3)
         event["seq"] = len(self.events)
+        # How many LLM exchanges had happened by now, so the conversation puts each one where it belongs.
+        event["llm_records"] = self._record.read_bytes().count(b"\n") if self._record.exists() else 0
         self.events.append(event)
         self._changed.notify_all()
 
@@ -388,8 +400,16 @@ class Session:
             if decision.action == "interrupt":
                 self._interrupted = True
                 return True, "the run will wait at the next proposal."
+            if decision.action in ("pause", "resume"):
+                self._paused = decision.action == "pause"
+                self._changed.notify_all()
+                return True, "paused: the search waits at its next step." if self._paused else "resumed."
+            if decision.action == "pace":
+                self._pace_s = float(decision.text)
+                return True, f"the search now takes {decision.text} s a step while you watch."
             if decision.action == "stop":
                 self._stop_requested = True
+                self._changed.notify_all()
                 if self._pending is not None:
                     self._pending = self._pending_proposal = None
                     self._inbox.put(decision)
@@ -479,6 +499,13 @@ class Session:
             if self._pending is not None:
                 self._pending = self._pending_proposal = None
                 self._inbox.put(Decision("stop", text="end of input"))
+
+    def conversation(self) -> list[dict[str, Any]]:
+        """The whole exchange in order: the set-up, each question and reply, the person's side."""
+        records = self._record.read_text().splitlines() if self._record.exists() else []
+        with self._lock:
+            events = list(self.events)
+        return conversation(self.setup(), events, records)
 
     def llm_exchanges(self, last: int) -> list[dict[str, str]]:
         """The last questions the LLM was asked (the final message of each request) and its raw replies."""

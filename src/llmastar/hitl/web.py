@@ -27,21 +27,29 @@ from fastapi import FastAPI, File, Form, HTTPException, Request, UploadFile
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import HTMLResponse, JSONResponse, RedirectResponse, Response, StreamingResponse
 
+from llmastar.advisors import setup_text
 from llmastar.errors import LlmastarError
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.core import parse_cell
 from llmastar.grid.load import MapSpec, load_map
 from llmastar.grid.text import format_text
+from llmastar.hitl.baselines import baseline_rows, card_row
 from llmastar.hitl.decisions import parse_decision
 from llmastar.hitl.guard import COOKIE, guard, presented_token, token_matches
 from llmastar.hitl.page_spec import page_spec
+from llmastar.hitl.replay import READABLE, outcome, replay
 from llmastar.hitl.server_config import ServerConfig
 from llmastar.hitl.session import MODES, Session
 from llmastar.hitl.session_store import SessionStore, StoreFull
-from llmastar.plan_spec import form_schema
+from llmastar.plan_spec import PlanSpec, form_schema
 from llmastar.registry import REGISTRY, steerable_planners
+from llmastar.search.problem import Problem
 
 MAX_SIDE = 256
+MAX_TRANSCRIPT_BYTES = 20_000_000
+STATIC_TYPES = {".js": "text/javascript", ".css": "text/css"}
+#: Seconds between intermediate results pushed to a page that watches the search (no event needed).
+WATCH_EVERY_S = 0.25
 UPLOAD_SUFFIXES = (".txt", ".map", ".yaml", ".yml", ".pgm", ".png", ".bmp")
 MAP_SUFFIXES = (".txt", ".map", ".yaml", ".yml", ".png", ".pgm", ".bmp")
 STEERABLE = tuple(steerable_planners())
@@ -171,6 +179,29 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
         built_in = [{"name": name, "start": list(m.start), "goal": list(m.goal)} for name, m in PAPER_MAPS.items()]
         return built_in + [{"name": name, "start": None, "goal": None} for name in folder_maps(config)]
 
+    @app.get("/api/maps/{name}")
+    def map_rows(name: str) -> dict[str, Any]:
+        """A map's cells, so the page can show and edit it before a run."""
+        return _map_view(resolve_map_name(config, name), name)
+
+    @app.post("/api/map-preview")
+    async def map_preview(file: UploadFile = File(...), image: UploadFile | None = File(None)) -> dict[str, Any]:
+        """An uploaded map's cells (any format the server reads), so the page can edit it."""
+        with tempfile.TemporaryDirectory(prefix="llmastar-preview-") as scratch:
+            loaded, name = await _load_upload(file, image, Path(scratch), config.max_upload_bytes)
+        if loaded.grid.height > MAX_SIDE or loaded.grid.width > MAX_SIDE:
+            raise BadRequest(f"the page edits maps up to {MAX_SIDE}x{MAX_SIDE}.")
+        return _map_view(loaded, name)
+
+    @app.get("/static/{name}")
+    def static(name: str) -> Response:
+        """The page's modules and style (no secrets: served without the token, as the page's HTML is)."""
+        kind = STATIC_TYPES.get(Path(name).suffix)
+        folder = resources.files("llmastar.hitl").joinpath("static")
+        if kind is None or "/" in name or not folder.joinpath(name).is_file():
+            raise HTTPException(404, "there is no such file.")
+        return Response(folder.joinpath(name).read_text(encoding="utf-8"), media_type=kind)
+
     @app.get("/api/planners")
     def planners() -> list[dict[str, str]]:
         return [{"name": name, "help": REGISTRY[name].help} for name in STEERABLE]
@@ -198,37 +229,27 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
             "modes": list(MODES),
         }
 
-    @app.post("/api/sessions")
-    async def create(
-        map_name: str = Form(""),
-        start: str = Form(""),
-        goal: str = Form(""),
-        planner: str = Form("llm-astar"),
-        llm: str = Form(""),
-        mode: str = Form("approve-each"),
-        spec: str = Form("{}"),
-        file: UploadFile | None = File(None),
-        image: UploadFile | None = File(None),
-    ) -> dict[str, Any]:
-        if mode not in MODES:
-            raise BadRequest(f"mode must be one of {', '.join(MODES)}.")
+    async def requested(
+        map_name: str,
+        start: str,
+        goal: str,
+        planner: str,
+        llm: str,
+        spec: str,
+        file: UploadFile | None,
+        image: UploadFile | None,
+        folder: Path,
+    ) -> tuple[Problem, PlanSpec, str]:
+        """The problem and plan spec a page's form asks for, each part checked in one sentence."""
         if planner not in STEERABLE:
             raise BadRequest(f"the page steers {', '.join(STEERABLE)}, not '{planner[:40]}'.")
         chosen_llm = llm or next(iter(config.llms))
         if chosen_llm not in config.llms:
             raise BadRequest(f"this server offers the LLMs {', '.join(config.llms)}; '{chosen_llm[:60]}' is not one.")
         plan = page_spec(spec, planner, config.llms[chosen_llm])
-        store.reserve()
-        session_id = secrets.token_urlsafe(12)
-        folder: Path | None = None
         if file is not None and file.filename:
-            folder = Path(uploads.name) / session_id
-            folder.mkdir()
-            try:
-                loaded, name = await _load_upload(file, image, folder, config.max_upload_bytes)
-            except BaseException:
-                shutil.rmtree(folder, ignore_errors=True)
-                raise
+            folder.mkdir(exist_ok=True)
+            loaded, name = await _load_upload(file, image, folder, config.max_upload_bytes)
         elif map_name:
             loaded, name = resolve_map_name(config, map_name), map_name
         else:
@@ -246,17 +267,74 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
         invalid = problem.invalid_status()
         if invalid is not None:
             raise BadRequest(f"cannot plan: {invalid.value.replace('_', ' ')}.")
+        return problem, plan, name
+
+    @app.post("/api/sessions")
+    async def create(
+        map_name: str = Form(""),
+        start: str = Form(""),
+        goal: str = Form(""),
+        planner: str = Form("llm-astar"),
+        llm: str = Form(""),
+        mode: str = Form("approve-each"),
+        spec: str = Form("{}"),
+        file: UploadFile | None = File(None),
+        image: UploadFile | None = File(None),
+    ) -> dict[str, Any]:
+        if mode not in MODES:
+            raise BadRequest(f"mode must be one of {', '.join(MODES)}.")
+        store.reserve()
+        session_id = secrets.token_urlsafe(12)
+        folder = Path(uploads.name) / session_id
+        try:
+            problem, plan, name = await requested(map_name, start, goal, planner, llm, spec, file, image, folder)
+        except BaseException:
+            shutil.rmtree(folder, ignore_errors=True)
+            raise
         session = Session(problem, name, plan, mode=mode)
-        store.add(session_id, session, folder)
+        store.add(session_id, session, folder if folder.exists() else None)
         session.start()
-        return {
-            "id": session_id,
-            "map": name,
-            "rows": format_text(grid).splitlines(),
-            "start": list(start_cell),
-            "goal": list(goal_cell),
-            "spec": plan.to_json(),
-        }
+        return _created(session_id, session)
+
+    @app.post("/api/setup")
+    async def setup(
+        map_name: str = Form(""),
+        start: str = Form(""),
+        goal: str = Form(""),
+        planner: str = Form("llm-astar"),
+        llm: str = Form(""),
+        spec: str = Form("{}"),
+        file: UploadFile | None = File(None),
+        image: UploadFile | None = File(None),
+    ) -> dict[str, str]:
+        """The set-up the advisor would be told for this form, before any run (rules included)."""
+        with tempfile.TemporaryDirectory(prefix="llmastar-setup-") as scratch:
+            problem, plan, _ = await requested(
+                map_name, start, goal, planner, llm, spec, file, image, Path(scratch) / "upload"
+            )
+        return {"setup": setup_text(plan, problem)}
+
+    @app.post("/api/replays")
+    async def replayed(file: UploadFile = File(...)) -> dict[str, Any]:
+        """A transcript loaded back: it replays on the server, and the page shows it like a session."""
+        data = await file.read(MAX_TRANSCRIPT_BYTES + 1)
+        if len(data) > MAX_TRANSCRIPT_BYTES:
+            raise BadRequest(f"a transcript may be {MAX_TRANSCRIPT_BYTES // 1_000_000} MB at most.")
+        try:
+            transcript = json.loads(data.decode("utf-8"))
+        except (UnicodeDecodeError, ValueError):
+            raise BadRequest("that file is not a JSON transcript.") from None
+        if not isinstance(transcript, dict) or transcript.get("version") not in READABLE:
+            raise BadRequest("that file is not an llmastar session transcript.")
+        rows = transcript.get("map", {}).get("rows") if isinstance(transcript.get("map"), dict) else None
+        if not isinstance(rows, list) or len(rows) > MAX_SIDE or any(len(str(r)) > MAX_SIDE for r in rows):
+            raise BadRequest(f"the transcript's map must be up to {MAX_SIDE}x{MAX_SIDE}.")
+        store.reserve()
+        session = await asyncio.to_thread(replay, transcript)
+        session_id = secrets.token_urlsafe(12)
+        store.add(session_id, session, None)
+        same = outcome(session.transcript()["result"]) == outcome(transcript.get("result"))
+        return {**_created(session_id, session), "same_result": same}
 
     @app.get("/api/sessions/{session_id}")
     def state(session_id: str, since: int = 0) -> dict[str, Any]:
@@ -267,12 +345,17 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
         session = get(session_id)
 
         async def stream() -> AsyncIterator[str]:
-            seen = max(since, 0)
+            seen, shown, quiet = max(since, 0), None, 0.0
             while True:
-                await asyncio.to_thread(session.wait_for_event, seen, 15.0)
+                await asyncio.to_thread(session.wait_for_event, seen, WATCH_EVERY_S)
                 store.get(session_id)  # a page that listens counts as polling
                 payload = _state(session, seen)
+                moved = _progress_mark(payload["snapshot"])
+                quiet += WATCH_EVERY_S
+                if not payload["events"] and moved == shown and not payload["done"] and quiet < 15.0:
+                    continue  # nothing new: the search has not moved since the last push
                 seen += len(payload["events"])
+                shown, quiet = moved, 0.0
                 yield f"data: {json.dumps(payload)}\n\n"
                 if payload["done"] and seen >= len(session.events):
                     return
@@ -299,6 +382,20 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
     def exchanges(session_id: str, last: int = 3) -> list[dict[str, str]]:
         """The last questions the LLM was asked and its raw replies, for the person to judge a proposal."""
         return get(session_id).llm_exchanges(min(max(last, 1), 20))
+
+    @app.get("/api/sessions/{session_id}/conversation")
+    def talk(session_id: str) -> list[dict[str, Any]]:
+        return get(session_id).conversation()
+
+    @app.get("/api/sessions/{session_id}/baselines")
+    def baselines(session_id: str) -> dict[str, Any]:
+        """The result card: this run beside textbook A*, weighted A* and greedy best-first on the same map."""
+        session = get(session_id)
+        record = session.transcript()["result"]
+        return {
+            "run": card_row(record) if record else None,
+            "baselines": baseline_rows(session.problem, session.map_name),
+        }
 
     @app.get("/api/sessions/{session_id}/transcript")
     def transcript(session_id: str) -> JSONResponse:
@@ -335,6 +432,32 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
         )
 
     return app
+
+
+def _map_view(loaded: MapSpec, name: str) -> dict[str, Any]:
+    return {
+        "name": name,
+        "rows": format_text(loaded.grid).splitlines(),
+        "start": list(loaded.start) if loaded.start else None,
+        "goal": list(loaded.goal) if loaded.goal else None,
+    }
+
+
+def _created(session_id: str, session: Session) -> dict[str, Any]:
+    problem = session.problem
+    return {
+        "id": session_id,
+        "map": session.map_name,
+        "rows": format_text(problem.grid).splitlines(),
+        "start": list(problem.start),
+        "goal": list(problem.goal),
+        "spec": session.spec.to_json(),
+    }
+
+
+def _progress_mark(snapshot: dict[str, Any]) -> tuple[Any, ...]:
+    """What tells one intermediate result from the next: the search's size, its stage, where it is."""
+    return (snapshot.get("expanded"), snapshot.get("stages"), len(snapshot.get("path", [])), snapshot.get("current"))
 
 
 def _state(session: Session, since: int) -> dict[str, Any]:

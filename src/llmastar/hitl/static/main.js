@@ -1,0 +1,232 @@
+// The page: wires the map editor, the plan options, the session client, the drawing, the proposal card,
+// the conversation and the result card together. No build step: plain ES modules the server serves.
+import { $, say, getJson, postForm, decide, listen } from "./api.js";
+import { draw, cellAt } from "./grid_view.js";
+import { blankMap, paint, place, asText, asMovingAI, asFile, download } from "./map_editor.js";
+import { buildOptions, showReadOptions, chosenOptions } from "./options_form.js";
+import { renderProposal, shortcuts } from "./proposal_card.js";
+import { renderSetup, refreshConversation } from "./conversation.js";
+import { showResultCard } from "./result_card.js";
+
+const state = {
+  form: null, maps: [], map: null, upload: null, session: null, since: 0, snapshot: null, pending: null,
+  answered: -1, done: true, selected: [], editRegions: [], drag: null, dragRegion: null, listener: null,
+  binding: false, paused: false, replayNote: "",
+};
+const running = () => state.session && !state.done;
+const view = () => ({ rows: state.map && state.map.rows, start: state.map && state.map.start, goal: state.map && state.map.goal,
+  snapshot: state.snapshot, pending: state.pending, selected: state.selected,
+  dragRegion: state.dragRegion || null });
+const redraw = () => {
+  draw($("grid"), view());
+  $("start").value = state.map && state.map.start ? state.map.start.join(",") : "";
+  $("goal").value = state.map && state.map.goal ? state.map.goal.join(",") : "";
+};
+const tool = () => document.querySelector("input[name=tool]:checked").value;
+
+async function init() {
+  try {
+    state.maps = await getJson("/api/maps");
+    state.form = await getJson("/api/spec-schema");
+  } catch (failure) { say(failure.message); return; }
+  $("map").innerHTML = state.maps.map(m => `<option>${m.name}</option>`).join("");
+  $("map").value = "double-door-24";
+  $("planner").innerHTML = state.form.planners.map(p => `<option value="${p.name}" title="${p.help}">${p.name}</option>`).join("");
+  $("planner").value = "llm-astar";
+  $("llm").innerHTML = state.form.llms.map(name => `<option>${name}</option>`).join("");
+  $("mode").innerHTML = state.form.modes.map(name => `<option>${name}</option>`).join("");
+  $("mode").value = "approve-each";
+  buildOptions(state.form, () => showReadOptions(state.form));
+  await pickMap();
+}
+
+async function pickMap() {
+  try { state.map = { ...(await getJson(`/api/maps/${encodeURIComponent($("map").value)}`)), edited: false }; }
+  catch (failure) { say(failure.message); return; }
+  state.upload = null; $("file").value = ""; state.snapshot = null; redraw();
+}
+
+async function loadUpload() {
+  const files = [...$("file").files];
+  if (!files.length) return;
+  const body = new FormData();
+  const main = files.find(f => /\.(ya?ml|txt|map)$/i.test(f.name)) || files[0];
+  body.append("file", main);
+  const other = files.find(f => f !== main); if (other) body.append("image", other);
+  try { state.map = { ...(await postForm("/api/map-preview", body)), edited: false }; state.upload = body; say(`loaded ${state.map.name}.`, true); }
+  catch (failure) { say(failure.message); return; }
+  state.snapshot = null; redraw();
+}
+
+function newMap() {
+  try { state.map = blankMap(Number($("new_rows").value), Number($("new_cols").value)); }
+  catch (failure) { say(failure.message); return; }
+  state.upload = null; state.snapshot = null; say(`a new ${state.map.rows.length}x${state.map.rows[0].length} map: paint walls by dragging.`, true); redraw();
+}
+
+function planForm() {
+  const body = new FormData();
+  if (state.map.edited) body.append("file", asFile(state.map));
+  else if (state.upload) for (const [k, v] of state.upload.entries()) body.append(k, v);
+  else body.append("map_name", state.map.name);
+  body.append("start", state.map.start ? state.map.start.join(",") : "");
+  body.append("goal", state.map.goal ? state.map.goal.join(",") : "");
+  for (const k of ["planner", "llm"]) body.append(k, $(k).value);
+  body.append("spec", JSON.stringify(chosenOptions(state.form)));
+  return body;
+}
+
+async function showSetup() {
+  try { renderSetup((await postForm("/api/setup", planForm())).setup); say("the set-up the advisor will be told is in the conversation.", true); }
+  catch (failure) { say(failure.message); }
+}
+
+async function run() {
+  const body = planForm(); body.append("mode", $("mode").value);
+  let data;
+  try { data = await postForm("/api/sessions", body); } catch (failure) { say(failure.message); return; }
+  follow(data);
+  say("running…", true);
+}
+
+function follow(data, replayNote = "") {
+  if (state.listener) state.listener.close();
+  Object.assign(state, { session: data.id, since: 0, snapshot: null, pending: null, answered: -1, done: false,
+    selected: [], editRegions: [], binding: (data.spec || {}).veto === "binding", paused: false, replayNote });
+  state.map = { name: data.map, rows: data.rows, start: data.start, goal: data.goal, edited: false };
+  $("result_card").innerHTML = ""; $("pause").textContent = "Pause";
+  renderProposal(null, state.binding, []); redraw();
+  state.listener = listen(state.session, () => state.since, apply);
+}
+
+function apply(data) {
+  const spoken = data.events.some(e => e.type !== "note");
+  state.since += data.events.length; state.snapshot = data.snapshot;
+  // A state computed before our last answer reached the server still shows that proposal: not again.
+  const pending = data.pending && data.pending.index > state.answered ? data.pending : null;
+  if ((pending && pending.index) !== (state.pending && state.pending.index)) { state.selected = []; state.editRegions = []; }
+  state.pending = pending;
+  renderProposal(pending, state.binding, state.selected);
+  const f = data.finished, snap = state.snapshot;
+  const lines = [`stages ${snap.stages ?? 0}`, `path so far ${(snap.path || []).length} cells`,
+    `closed ${(snap.closed || []).length} · open ${(snap.open || []).length} cells`,
+    `sub-goals ${(snap.subgoals || []).length} · key points ${(snap.key_points || []).length}`,
+    `LLM calls ${snap.llm_calls ?? 0}`, `tokens ${snap.prompt_tokens ?? 0} prompt + ${snap.completion_tokens ?? 0} completion`];
+  if (f && f.type === "finished") {
+    lines.unshift(`status ${f.status}`, `path length ${f.path_length}`, `MDT ${f.mdt}`, `search complexity ${f.search_complexity}`);
+    state.snapshot = { ...snap, path: f.path };
+  }
+  $("metrics").textContent = lines.join("\n");
+  redraw();
+  if (spoken && state.session) refreshConversation(state.session).catch(failure => say(failure.message));
+  if (data.done) {
+    state.done = true;
+    if (f && f.type === "error") say(f.message);
+    else say(`finished: ${f.status}${f.no_path_reason ? ` - ${f.no_path_reason}` : ""}${state.replayNote}`, true);
+    showResultCard(state.session).catch(failure => say(failure.message));
+  }
+  return data.done;
+}
+
+async function send(body) {
+  if (!state.session) { say("press Run first."); return; }
+  const answers = ["accept", "decline", "edit"].includes(body.action), before = state.answered;
+  if (answers) { $("accept").disabled = $("decline").disabled = true; if (state.pending) state.answered = state.pending.index; }
+  if (body.action === "undo") state.answered = -1;
+  const reply = await decide(state.session, body);
+  if (!reply.ok) { if (answers) { state.answered = before; renderProposal(state.pending, state.binding, state.selected); } say(reply.message); return; }
+  if (body.action === "show") { state.snapshot = JSON.parse(reply.message); redraw(); say("results so far are drawn.", true); return; }
+  if (body.action === "setup") { renderSetup(reply.message); say("the set-up is at the top of the conversation.", true); return; }
+  if (!state.done) say(reply.message, true);
+  if (answers) { state.selected = []; state.editRegions = []; }
+  state.listener.poll();
+}
+
+function sendEdit() {
+  if (!state.pending) return;
+  if (state.pending.kind === "rewards") send({ action: "edit", regions: state.editRegions });
+  else send({ action: "edit", cells: state.selected });
+}
+
+// The canvas: while a run goes on it steers (edit by clicking, reward by painting a rectangle); otherwise it
+// edits the map (walls by dragging, erase, drag the start or the goal).
+function pointerDown(event) {
+  const cell = cellAt($("grid"), state.map && state.map.rows, event);
+  if (!cell) return;
+  const chosen = tool();
+  if (chosen.startsWith("reward")) { state.drag = { kind: chosen.slice(7), from: cell }; regionTo(cell); return; }
+  if (running()) {
+    if (!state.pending) return;
+    if (state.pending.kind === "subgoal") { send({ action: "edit", cell }); return; }
+    const k = state.selected.findIndex(c => c[0] === cell[0] && c[1] === cell[1]);
+    if (k >= 0) state.selected.splice(k, 1); else state.selected.push(cell);
+    renderProposal(state.pending, state.binding, state.selected); redraw();
+    return;
+  }
+  const grabbed = ["start", "goal"].find(w => state.map[w] && state.map[w][0] === cell[0] && state.map[w][1] === cell[1]);
+  state.drag = { kind: grabbed || chosen };
+  pointerMove(event);
+}
+
+function regionTo(cell) {
+  const a = state.drag.from;
+  state.dragRegion = { top: Math.min(a[0], cell[0]), left: Math.min(a[1], cell[1]), bottom: Math.max(a[0], cell[0]),
+    right: Math.max(a[1], cell[1]), kind: state.drag.kind };
+  redraw();
+}
+
+function pointerMove(event) {
+  if (!state.drag) return;
+  const cell = cellAt($("grid"), state.map.rows, event);
+  if (!cell) return;
+  const kind = state.drag.kind;
+  if (kind === "prefer" || kind === "avoid") { regionTo(cell); return; }
+  if (running()) return;
+  const changed = kind === "start" || kind === "goal" ? place(state.map, kind, cell) : paint(state.map, cell, kind === "wall");
+  if (changed) { state.snapshot = null; redraw(); }
+}
+
+function pointerUp() {
+  const drag = state.drag, region = state.dragRegion;
+  state.drag = null; state.dragRegion = null;
+  if (!drag || !region) return;
+  if (!running()) { say("a reward is given to a running plan: press Run first."); redraw(); return; }
+  if (state.pending && state.pending.kind === "rewards") { state.editRegions.push(region); state.snapshot = { ...state.snapshot, regions: [...(state.snapshot.regions || []), region] }; renderProposal(state.pending, state.binding, state.editRegions); redraw(); return; }
+  send({ action: "reward", regions: [region] });
+}
+
+async function loadTranscript() {
+  const file = $("load_transcript").files[0];
+  if (!file) return;
+  const body = new FormData(); body.append("file", file);
+  let data;
+  try { data = await postForm("/api/replays", body); } catch (failure) { say(failure.message); return; }
+  follow(data, data.same_result ? " (replayed: the same result as the transcript)" : " (replayed: the result differs from the transcript's)");
+}
+
+$("grid").addEventListener("mousedown", pointerDown);
+$("grid").addEventListener("mousemove", pointerMove);
+window.addEventListener("mouseup", pointerUp);
+$("map").addEventListener("change", pickMap);
+$("file").addEventListener("change", loadUpload);
+$("new_map").addEventListener("click", newMap);
+$("planner").addEventListener("change", () => showReadOptions(state.form));
+$("download_text").addEventListener("click", () => state.map && download(`${state.map.name}.txt`, asText(state.map)));
+$("download_movingai").addEventListener("click", () => state.map && download(`${state.map.name}.map`, asMovingAI(state.map)));
+$("show_setup").addEventListener("click", showSetup);
+$("run").addEventListener("click", run);
+$("load_transcript").addEventListener("change", loadTranscript);
+$("accept").addEventListener("click", () => send({ action: "accept" }));
+$("decline").addEventListener("click", () => { send({ action: "decline", text: $("reason").value }); $("reason").value = ""; });
+$("send_edit").addEventListener("click", sendEdit);
+$("guide").addEventListener("click", () => { send({ action: "guide", text: $("guidance").value }); $("guidance").value = ""; });
+$("interrupt").addEventListener("click", () => send({ action: "interrupt" }));
+$("show").addEventListener("click", () => send({ action: "show" }));
+$("asked_setup").addEventListener("click", () => send({ action: "setup" }));
+$("undo").addEventListener("click", () => send({ action: "undo" }));
+$("stop").addEventListener("click", () => send({ action: "stop" }));
+$("pause").addEventListener("click", () => { state.paused = !state.paused; $("pause").textContent = state.paused ? "Resume" : "Pause"; send({ action: state.paused ? "pause" : "resume" }); });
+$("pace").addEventListener("change", () => send({ action: "pace", text: $("pace").value }));
+shortcuts({ a: () => state.pending && send({ action: "accept" }), d: () => state.pending && send({ action: "decline", text: $("reason").value }),
+  u: () => send({ action: "undo" }) });
+init();
