@@ -115,3 +115,90 @@ def test_the_form_is_the_plan_spec_and_shows_what_the_planner_reads(server, brow
     path = transcript["result"]["path"]
     assert transcript["result"]["found"] and all(abs(a[0] - b[0]) + abs(a[1] - b[1]) == 1 for a, b in zip(path, path[1:]))
     page.close()
+
+
+def test_a_map_painted_on_the_page_steered_undone_finished_and_replayed(server, browser, tmp_path):
+    """The code-free flow end to end: a new map, a wall painted by dragging, the goal dragged, a run with
+    binding vetoes, a decline, a reward painted, an undo by key, the run finished beside the baselines, the
+    transcript downloaded, loaded back and replayed to the same result; screenshots at 1280x800."""
+    import json
+
+    ARTIFACTS.mkdir(exist_ok=True)
+    context = browser.new_context(viewport={"width": 1280, "height": 800}, accept_downloads=True)
+    page = context.new_page()
+    errors: list[str] = []
+    page.on("pageerror", lambda error: errors.append(str(error)))
+    page.goto(server)
+    page.wait_for_function("() => document.getElementById('map').options.length === 9")
+    page.fill("#new_rows", "12")
+    page.fill("#new_cols", "12")
+    page.click("#new_map")
+    box = page.locator("#grid").bounding_box()
+    side = 640 // 12
+
+    def at(row: int, col: int) -> tuple[float, float]:
+        return box["x"] + col * side + side / 2, box["y"] + row * side + side / 2
+
+    page.mouse.move(*at(0, 6))
+    page.mouse.down()
+    for row in range(1, 9):
+        page.mouse.move(*at(row, 6))                         # a wall down column 6, painted by dragging
+    page.mouse.up()
+    page.mouse.move(*at(11, 11))
+    page.mouse.down()
+    page.mouse.move(*at(0, 11))                              # the goal dragged to the top right corner
+    page.mouse.up()
+    assert page.input_value("#goal") == "0,11"
+    with page.expect_download() as download:
+        page.click("#download_text")
+    painted = Path(download.value.path()).read_text().splitlines()
+    assert [row[6] for row in painted[:9]] == ["#"] * 9 and painted[9][6] == "."
+    page.select_option("#advisor", "oracle")
+    page.select_option("#env_value", "bonus")
+    page.select_option("#veto", "binding")
+    page.click("#show_setup")
+    page.wait_for_function("() => document.getElementById('conversation').textContent.includes('not an LLM')")
+    page.click("#run")
+    page.wait_for_function("() => !document.getElementById('accept').disabled", timeout=60_000)
+    assert page.locator("#decline").inner_text() == "Decline for good"
+    first = page.locator("#proposal").inner_text()
+    page.fill("#reason", "not down there")
+    page.click("#decline")
+    page.wait_for_function(f"() => !document.getElementById('proposal').innerText.startsWith({json.dumps(first[:12])})"
+                           " && !document.getElementById('accept').disabled", timeout=60_000)
+    page.check("input[value=reward-avoid]")
+    page.mouse.move(*at(8, 0))
+    page.mouse.down()
+    page.mouse.move(*at(10, 3))                              # a region to avoid, painted
+    page.mouse.up()
+    page.wait_for_function("() => document.getElementById('message').textContent.startsWith('reward noted')")
+    page.screenshot(path=str(ARTIFACTS / "page-steering.png"))
+    page.check("input[value=wall]")
+    page.keyboard.press("u")                                 # undo the decline
+    page.wait_for_function("() => document.getElementById('message').textContent.startsWith('undid your decline')")
+    page.wait_for_function(f"() => document.getElementById('proposal').innerText.startsWith({json.dumps(first[:12])})")
+    while not page.locator("#message").inner_text().startswith("finished"):
+        page.wait_for_function("() => !document.getElementById('accept').disabled || "
+                               "document.getElementById('message').textContent.startsWith('finished')", timeout=60_000)
+        if not page.locator("#accept").is_disabled():
+            page.keyboard.press("a")
+            page.wait_for_timeout(200)
+    page.wait_for_selector("#results")
+    card = page.locator("#results").inner_text()
+    assert "this run (llm-astar)" in card and "astar" in card and "gbfs" in card
+    conversation = page.locator("#conversation").inner_text()
+    assert "decline proposal 0: not down there" in conversation and "reward: avoid (8, 0)-(10, 3)" in conversation
+    page.screenshot(path=str(ARTIFACTS / "page-result.png"))
+    with page.expect_download() as download:
+        page.click("#transcript")
+    saved = tmp_path / "transcript.json"
+    download.value.save_as(saved)
+    transcript = json.loads(saved.read_text())
+    assert transcript["spec"]["veto"] == "binding" and transcript["result"]["found"]
+    assert transcript["guidance"][0]["rewards"] == [{"top": 8, "left": 0, "bottom": 10, "right": 3, "kind": "avoid"}]
+    page.set_input_files("#load_transcript", str(saved))
+    page.wait_for_function("() => document.getElementById('message').textContent.includes('replayed: the same result')",
+                           timeout=60_000)
+    page.screenshot(path=str(ARTIFACTS / "page-replayed.png"))
+    assert errors == []
+    context.close()

@@ -206,3 +206,88 @@ def test_rewards_undo_the_set_up_and_binding_vetoes_through_the_api(client):
     assert transcript["result"]["person_regions"] == [region]
     bad = client.post(f"/api/sessions/{sid}/decision", json={"action": "reward", "text": "maybe"})
     assert bad.status_code == 400 and "reward needs prefer or avoid" in bad.json()["error"]
+
+
+def test_the_page_is_es_modules_served_without_a_secret(client):
+    page = client.get("/").text
+    assert '<script type="module" src="/static/main.js">' in page
+    for name in ("main.js", "api.js", "grid_view.js", "map_editor.js", "options_form.js", "proposal_card.js",
+                 "conversation.js", "result_card.js"):
+        reply = client.get(f"/static/{name}")
+        assert reply.status_code == 200 and reply.headers["content-type"].startswith("text/javascript"), name
+    assert client.get("/static/page.css").headers["content-type"].startswith("text/css")
+    assert client.get("/static/index.html").status_code == 404
+    assert client.get("/static/..%2Fweb.py").status_code == 404
+
+
+def test_a_map_can_be_shown_and_an_upload_previewed_before_a_run(client):
+    aisle = client.get("/api/maps/aisle-16").json()
+    assert len(aisle["rows"]) == 16 and aisle["start"] == [1, 13]
+    preview = client.post("/api/map-preview", files={"file": ("room.txt", b"....\n.##.\n....\n", "text/plain")})
+    assert preview.json() == {"name": "room.txt", "rows": ["....", ".##.", "...."], "start": None, "goal": None}
+    assert "no map named" in client.get("/api/maps/nowhere").json()["error"]
+
+
+def test_the_set_up_the_llm_will_be_told_is_shown_before_the_run_with_the_persons_rules(client):
+    form = {"map_name": "aisle-16", "planner": "llm-astar", "spec": json.dumps({"llm.rules": "stay off the walls"})}
+    setup = client.post("/api/setup", data=form).json()["setup"]
+    assert setup.startswith("You help a robot plan a path on a grid map.")
+    assert "The person's own rules, which come first: stay off the walls" in setup
+    oracle = client.post("/api/setup", data={"map_name": "aisle-16", "spec": json.dumps({"advisor": "oracle"})})
+    assert oracle.json()["setup"].startswith("The advisor 'oracle' is not an LLM")
+
+
+def finish_accepting(client, sid: str) -> dict:
+    while True:
+        state = wait_pending(client, sid)
+        if state["done"]:
+            return state
+        client.post(f"/api/sessions/{sid}/decision", json={"action": "accept"})
+
+
+def test_the_conversation_the_result_card_and_a_replay_of_the_downloaded_transcript(client):
+    sid = start(client, {"env_value": "bonus"})["id"]
+    wait_pending(client, sid)
+    client.post(f"/api/sessions/{sid}/decision", json={"action": "decline", "text": "not that one"})
+    client.post(f"/api/sessions/{sid}/decision", json={"action": "guide", "text": "hug the right side"})
+    finish_accepting(client, sid)
+    entries = client.get(f"/api/sessions/{sid}/conversation").json()
+    kinds = [e["entry"] for e in entries]
+    assert kinds[0] == "setup" and kinds[-1] == "finished"
+    assert kinds.index("proposal") < kinds.index("decision") < kinds.index("guidance")
+    declined = next(e for e in entries if e["entry"] == "decision")
+    assert declined["action"] == "decline" and declined["text"] == "not that one"
+    assert any(e["entry"] == "proposal" and e["kind"] == "rewards" for e in entries)
+    card = client.get(f"/api/sessions/{sid}/baselines").json()
+    assert card["run"]["planner"] == "llm-astar" and card["run"]["found"]
+    assert [b["planner"] for b in card["baselines"]] == ["astar", "wastar", "gbfs"]
+    astar = card["baselines"][0]
+    assert astar["found"] and astar["path_length"] <= card["run"]["path_length"]
+    transcript = client.get(f"/api/sessions/{sid}/transcript").content
+    replayed = client.post("/api/replays", files={"file": ("t.json", transcript, "application/json")}).json()
+    assert replayed["same_result"] is True
+    again = client.get(f"/api/sessions/{replayed['id']}").json()
+    assert again["done"] and again["finished"]["path"] == client.get(f"/api/sessions/{sid}").json()["finished"]["path"]
+    bad = client.post("/api/replays", files={"file": ("t.json", b"{not json", "application/json")})
+    assert bad.status_code == 400 and bad.json()["error"] == "that file is not a JSON transcript."
+
+
+def test_watching_the_search_pause_resume_and_pace(client):
+    sid = start(client, planner="llm-astar-step")["id"]
+    post = lambda body: client.post(f"/api/sessions/{sid}/decision", json=body).json()  # noqa: E731
+    first = wait_pending(client, sid)["pending"]
+    assert post({"action": "pause"})["message"].startswith("paused")
+    post({"action": "accept"})
+    time.sleep(0.5)
+    paused = client.get(f"/api/sessions/{sid}").json()
+    time.sleep(0.5)
+    later = client.get(f"/api/sessions/{sid}").json()
+    assert paused["pending"] is None and later["pending"] is None  # it waits at its next step, not at a proposal
+    assert later["snapshot"]["expanded"] == paused["snapshot"]["expanded"]
+    assert post({"action": "pace", "text": "0.01"})["ok"]
+    assert client.post(f"/api/sessions/{sid}/decision", json={"action": "pace", "text": "9"}).json()["error"] == (
+        "pace is seconds per search step, from 0 to 2, such as 0.05.")
+    assert post({"action": "resume"})["message"] == "resumed."
+    assert wait_pending(client, sid)["pending"]["index"] == first["index"] + 1
+    state = finish_accepting(client, sid)
+    assert state["finished"]["status"] == "found"
