@@ -26,6 +26,7 @@ from typing import Any
 from fastapi import FastAPI, File, Form, HTTPException, Request, UploadFile
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import HTMLResponse, JSONResponse, RedirectResponse, Response, StreamingResponse
+from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from llmastar.advisors import setup_text
 from llmastar.errors import LlmastarError
@@ -47,6 +48,10 @@ from llmastar.search.problem import Problem
 
 MAX_SIDE = 256
 MAX_TRANSCRIPT_BYTES = 20_000_000
+ROUTING_SENTENCES = {
+    404: "there is no such address on this server.",
+    405: "this address does not take that method.",
+}
 STATIC_TYPES = {".js": "text/javascript", ".css": "text/css"}
 #: Seconds between intermediate results pushed to a page that watches the search (no event needed).
 WATCH_EVERY_S = 0.25
@@ -142,9 +147,13 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
         log.info("refused: %s", failure)
         return error(str(failure).replace(uploads.name, "the upload"), 400)
 
-    @app.exception_handler(HTTPException)
-    async def http_error(_: Request, failure: HTTPException) -> JSONResponse:
-        return error(str(failure.detail), failure.status_code)
+    @app.exception_handler(StarletteHTTPException)
+    async def http_error(_: Request, failure: StarletteHTTPException) -> JSONResponse:
+        """Routing's own refusals (no such address, a wrong method) are sentences too."""
+        detail = str(failure.detail)
+        if not detail.endswith("."):
+            detail = ROUTING_SENTENCES.get(failure.status_code, f"the server refused that ({detail.lower()}).")
+        return error(detail, failure.status_code)
 
     @app.exception_handler(RequestValidationError)
     async def malformed(_: Request, failure: RequestValidationError) -> JSONResponse:

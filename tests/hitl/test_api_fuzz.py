@@ -1,0 +1,44 @@
+"""The HTTP API fuzzed from its own OpenAPI schema with schemathesis, against a real `llmastar serve`: whatever
+a client sends, no 500, every error is one sentence in {"error": ...}, and the token is still required.
+The server's LLM is an OpenAI-compatible address nobody answers, so generated sessions never load a model
+(an LLM plan ends as llm_failed, an outcome, not an error)."""
+
+from __future__ import annotations
+
+import pytest
+import schemathesis
+from hypothesis import HealthCheck, settings
+
+from llmastar.hitl.server_config import ServerConfig
+from llmastar.hitl.web import create_app
+from tests.hitl.serve_process import serving
+
+pytestmark = pytest.mark.slow
+
+SCHEMA = schemathesis.openapi.from_dict(create_app(ServerConfig(token="t" * 32)).openapi())
+
+
+@pytest.fixture(scope="module")
+def served():
+    with serving("--llm", "openai:nobody", "--llm-base-url", "http://127.0.0.1:9/v1", "--llm-timeout", "1",
+                 "--max-sessions", "256") as server:
+        yield server
+
+
+def one_sentence(text: str) -> bool:
+    return bool(text) and "\n" not in text and text.rstrip().endswith((".", "?", ")")) and "Traceback" not in text
+
+
+@SCHEMA.parametrize()
+@settings(max_examples=12, deadline=None, suppress_health_check=list(HealthCheck))
+def test_no_request_makes_a_500_and_every_error_is_one_sentence(case, served):
+    if case.path.endswith("/events"):
+        case.query = {**(case.query or {}), "since": 0}
+    response = case.call(base_url=served.base, headers={"authorization": f"Bearer {served.token}"}, timeout=30)
+    assert response.status_code < 500, response.text
+    if response.status_code >= 400:
+        body = response.json()
+        assert set(body) == {"error"} and one_sentence(body["error"]), body
+    if case.path.startswith("/api/"):
+        anonymous = case.call(base_url=served.base, timeout=30)
+        assert anonymous.status_code == 401, anonymous.text
