@@ -354,7 +354,9 @@ def build_planner(spec: PlanSpec, attached: Attached = Attached()) -> Planner:
         return own(spec, truth) if own is not None else _planner_replanner(spec, truth, attached)
 
     prior = attached.prior if attached.prior is not None else spec.sensing.prior
-    return SensingPlanner(entry.name, replanner, SensingModel(spec.sensing.radius, spec.sensing.model), prior)
+    watcher = attached.person.observe if attached.person is not None else None
+    sensing = SensingModel(spec.sensing.radius, spec.sensing.model)
+    return SensingPlanner(entry.name, replanner, sensing, prior, watcher)
 
 
 def _planner_replanner(spec: PlanSpec, truth: Problem, attached: Attached) -> Replanner:

@@ -69,6 +69,9 @@ def test_plan_and_steer_on_double_door_in_a_real_browser(server, browser):
 
     metrics = page.locator("#metrics").inner_text()
     assert "status found" in metrics and "path length" in metrics and "search complexity" in metrics
+    conversation = page.locator("#conversation").inner_text()
+    assert "LLM: asked:" in conversation and "replied:" in conversation  # the exchange, in order
+    assert "decline proposal 0: keep away from the left wall" in conversation
     orange = page.evaluate("""() => { const c = document.getElementById('grid').getContext('2d');
         const d = c.getImageData(0, 0, 640, 640).data; let n = 0;
         for (let k = 0; k < d.length; k += 4) if (d[k] === 255 && d[k+1] === 153 && d[k+2] === 0) n++; return n; }""")

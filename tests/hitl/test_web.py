@@ -291,3 +291,35 @@ def test_watching_the_search_pause_resume_and_pace(client):
     assert wait_pending(client, sid)["pending"]["index"] == first["index"] + 1
     state = finish_accepting(client, sid)
     assert state["finished"]["status"] == "found"
+
+
+def test_the_conversation_puts_each_llm_exchange_before_the_event_that_followed_it():
+    """The ordering rule alone, on a recorded exchange: an event's llm_records count says where it goes."""
+    from llmastar.hitl.conversation import conversation
+
+    record = json.dumps({"request": {"messages": [{"role": "user", "content": "which sub-goal?"}]},
+                         "reply": {"text": '{"row": 3, "col": 4}'}})
+    events = [
+        {"type": "guidance", "text": "go right", "llm_records": 0, "seq": 0},
+        {"type": "proposal", "kind": "subgoal", "index": 0, "cells": [[3, 4]], "llm_records": 1, "seq": 1},
+        {"type": "stage", "llm_records": 1, "seq": 2},
+        {"type": "decision", "action": "accept", "proposal": 0, "llm_records": 1, "seq": 3},
+    ]
+    entries = conversation("the set-up", events, [record, record.replace("3, ", "5, ")])
+    assert [e["entry"] for e in entries] == ["setup", "guidance", "question", "proposal", "decision", "question"]
+    assert entries[2]["reply"] == {"row": 3, "col": 4} and entries[2]["text"] == "which sub-goal?"
+    assert entries[5]["reply"] == {"row": 5, "col": 4} and entries[3]["kind"] == "subgoal"
+
+
+def test_the_robots_walk_is_drawn_while_it_walks_unseen_terrain(client):
+    # A person's sub-goal is the goal: the plan runs into walls it had not seen, so the robot replans on the way.
+    sid = start(client, {"sensing.radius": 2, "advisor": "person"}, planner="llm-astar")["id"]
+    walks = []
+    state = wait_pending(client, sid)
+    while not state["done"]:
+        walks.append(len(state["snapshot"].get("walk", [])))
+        client.post(f"/api/sessions/{sid}/decision", json={"action": "accept"})
+        state = wait_pending(client, sid)
+    final = client.get(f"/api/sessions/{sid}").json()
+    assert final["snapshot"]["walk"][0] == final["finished"]["path"][0]
+    assert walks[0] == 0 and max(walks) > 1  # a proposal after some steps shows the walk so far

@@ -195,7 +195,15 @@ class StageDone:
     regions: tuple[Region, ...] = ()
 
 
-Progress = Expanded | StageDone
+@dataclass(frozen=True)
+class Walked:
+    """Progress: in terrain it has not seen, the robot took a step; `walk` is every cell it stood on."""
+
+    walk: tuple[Cell, ...]
+    replans: int = 0
+
+
+Progress = Expanded | StageDone | Walked
 
 
 class Advisor(Protocol):

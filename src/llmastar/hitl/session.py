@@ -20,7 +20,7 @@ import time
 from pathlib import Path
 from typing import Any, Literal
 
-from llmastar.advice.advisor import Expanded, Progress, Region, StageDone, SubgoalQuestion
+from llmastar.advice.advisor import Expanded, Progress, Region, StageDone, SubgoalQuestion, Walked
 from llmastar.advice.steering import Decision, Proposal, StopPlanning, Vetoes, subgoal_edit_problem
 from llmastar.advisors import is_llm_advisor, setup_text
 from llmastar.errors import InputError, LlmastarError
@@ -228,6 +228,10 @@ class Session:
     def observe(self, progress: Progress) -> None:
         with self._lock:
             self._check_current()
+            if isinstance(progress, Walked):  # the robot's step: drawn, not counted (stops replay by count)
+                walk = [list(c) for c in progress.walk]
+                self._snapshot = {**self._snapshot, "walk": walk, "replans": progress.replans}
+                return
             self._observed += 1
             if isinstance(progress, Expanded):
                 self._progress = progress

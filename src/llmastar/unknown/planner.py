@@ -9,6 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from llmastar.advice.advisor import Progress
 from llmastar.search.budget import Budget
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result
@@ -37,7 +38,10 @@ class SensingPlanner:
     sensing: SensingModel
     #: What the robot believed before it started: free cells, a map file, 'stale:SEED', or None.
     prior: np.ndarray | str | None = None
+    #: Told after each step of the walk (a person watching it).
+    observe: Callable[[Progress], None] | None = None
 
     def plan(self, problem: Problem, budget: Budget = Budget(), trace: bool = False) -> Result:
         prior, prior_name = load_prior(self.prior, problem.grid)
-        return Traversal(self.replanner(problem), self.sensing, prior, prior_name).run(problem, budget, trace)
+        traversal = Traversal(self.replanner(problem), self.sensing, prior, prior_name, self.observe)
+        return traversal.run(problem, budget, trace)

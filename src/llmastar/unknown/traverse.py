@@ -7,11 +7,13 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
+from llmastar.advice.advisor import Progress, Walked
 from llmastar.grid.core import Cell
 from llmastar.planners.base import make_trace
 from llmastar.search.budget import Budget
@@ -64,6 +66,8 @@ class Traversal:
     sensing: SensingModel
     prior: np.ndarray | None = None
     prior_name: str = ""
+    #: Told after each step (a person watching the walk); None when nobody watches.
+    observe: Callable[[Progress], None] | None = None
 
     def run(self, problem: Problem, budget: Budget = Budget(), trace: bool = False) -> Result:
         started = time.perf_counter()
@@ -123,6 +127,8 @@ class Traversal:
             if at != problem.goal and not plan_still_good(motion, belief.free, plan):
                 made = replan()
                 plan, replans, replanned = made.path, replans + 1, True
+            if self.observe is not None:
+                self.observe(Walked(tuple(walk), replans))
             if trace:
                 steps.append(
                     {

@@ -4,7 +4,7 @@
 export const COLOURS = {
   obstacle: "#333", free: "#fff", closed: "#6baed6", open: "#c6dbef", path: "#f90", subgoal: "#8c564b",
   key: "#e377c2", start: "#2a2", goal: "#d22", proposal: "#a0f", selected: "#0cc", prefer: "#1a9850",
-  avoid: "#d73027",
+  avoid: "#d73027", walk: "#111",
 };
 export const SIDE = 640;
 
@@ -31,6 +31,11 @@ export function draw(canvas, view) {
   const dot = (cells, colour, r) => (cells || []).forEach(([i, j]) => {
     ctx.fillStyle = colour; ctx.beginPath(); ctx.arc(j * s + s / 2, i * s + s / 2, s * r, 0, 7); ctx.fill(); });
   dot(snap.key_points, COLOURS.key, 0.22); dot(snap.subgoals, COLOURS.subgoal, 0.3);
+  if (snap.walk && snap.walk.length > 1) {  // the robot's walk in terrain it had not seen
+    ctx.strokeStyle = COLOURS.walk; ctx.lineWidth = Math.max(2, s / 5); ctx.beginPath();
+    snap.walk.forEach(([i, j], k) => k ? ctx.lineTo(j * s + s / 2, i * s + s / 2) : ctx.moveTo(j * s + s / 2, i * s + s / 2));
+    ctx.stroke();
+  }
   fill(view.start ? [view.start] : [], COLOURS.start); fill(view.goal ? [view.goal] : [], COLOURS.goal);
   const regions = [...(snap.stage_regions || []), ...(snap.regions || []), ...(view.dragRegion ? [view.dragRegion] : [])];
   for (const r of regions) {

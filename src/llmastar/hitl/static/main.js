@@ -204,6 +204,19 @@ async function loadTranscript() {
   follow(data, data.same_result ? " (replayed: the same result as the transcript)" : " (replayed: the result differs from the transcript's)");
 }
 
+// The start and the goal typed as "row,column", for those who set the task up by keyboard.
+function typed(which) {
+  const parts = $(which).value.split(",").map(t => Number(t.trim()));
+  const cell = parts.length === 2 && parts.every(Number.isInteger) ? parts : null;
+  if (!state.map || running()) return;
+  if (!cell || cell[0] < 0 || cell[1] < 0 || cell[0] >= state.map.rows.length || cell[1] >= state.map.rows[0].length) {
+    say(`the ${which} is a cell "row,column" on the map.`); redraw(); return;
+  }
+  if (!place(state.map, which, cell)) { say(`the ${which} must be a free cell, not the other end.`); redraw(); return; }
+  state.snapshot = null; redraw();
+}
+$("start").addEventListener("change", () => typed("start"));
+$("goal").addEventListener("change", () => typed("goal"));
 $("grid").addEventListener("mousedown", pointerDown);
 $("grid").addEventListener("mousemove", pointerMove);
 window.addEventListener("mouseup", pointerUp);
