@@ -189,6 +189,7 @@ def test_rewards_undo_the_set_up_and_binding_vetoes_through_the_api(client):
     region = {"top": 5, "left": 5, "bottom": 7, "right": 7, "kind": "avoid"}
     reward = post({"action": "reward", "regions": [region]})
     assert reward["ok"] and reward["message"].startswith("reward noted: avoid (5, 5)-(7, 7)")
+    assert client.get(f"/api/sessions/{sid}").json()["snapshot"]["regions"] == [region]  # drawn at once
     assert post({"action": "setup"})["message"].startswith("The advisor 'oracle' is not an LLM")
     assert post({"action": "decline"})["ok"]
     wait_pending(client, sid)

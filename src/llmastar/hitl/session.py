@@ -582,7 +582,13 @@ class Session:
         the stages' path), open and closed cells apart, sub-goals, key points, regions, the waiting
         proposal, and the LLM's calls and tokens so far."""
         with self._lock:
-            return {**self._snapshot, **({} if self.result is not None else _usage_counts(self._usage))}
+            waiting = [r.to_json() for r in self._new_rewards]  # marked, reaching the planner at its next question
+            regions = self._snapshot["regions"] + waiting
+            return {
+                **self._snapshot,
+                "regions": regions,
+                **({} if self.result is not None else _usage_counts(self._usage)),
+            }
 
     def transcript(self) -> dict[str, Any]:
         grid = self.problem.grid
