@@ -152,10 +152,16 @@ def test_a_map_painted_on_the_page_steered_undone_finished_and_replayed(server, 
     page.mouse.move(*at(0, 11))                              # the goal dragged to the top right corner
     page.mouse.up()
     assert page.input_value("#goal") == "0,11"
+    page.focus("#grid")                                      # the map by keyboard: arrows, then Enter paints
+    for key in ("ArrowDown", "ArrowDown", "ArrowRight", "ArrowRight", "Enter"):
+        page.keyboard.press(key)
+    page.fill("#start", "1,0")                               # the start typed
+    page.press("#start", "Enter")
     with page.expect_download() as download:
         page.click("#download_text")
     painted = Path(download.value.path()).read_text().splitlines()
     assert [row[6] for row in painted[:9]] == ["#"] * 9 and painted[9][6] == "."
+    assert painted[2][2] == "#" and page.input_value("#start") == "1,0"
     page.select_option("#advisor", "oracle")
     page.select_option("#env_value", "bonus")
     page.select_option("#veto", "binding")

@@ -45,6 +45,10 @@ export function draw(canvas, view) {
   ctx.setLineDash([]);
   if (view.pending) dot(view.pending.cells, COLOURS.proposal, 0.4);
   dot(view.selected, COLOURS.selected, 0.3);
+  if (view.cursor) {  // the keyboard's cell
+    ctx.strokeStyle = "#06c"; ctx.lineWidth = 3;
+    ctx.strokeRect(view.cursor[1] * s + 1.5, view.cursor[0] * s + 1.5, s - 3, s - 3);
+  }
   if (s >= 6) {
     ctx.strokeStyle = "#ddd"; ctx.lineWidth = 0.5;
     for (let k = 0; k <= rows.length; k++) { ctx.beginPath(); ctx.moveTo(0, k * s); ctx.lineTo(rows[0].length * s, k * s); ctx.stroke(); }

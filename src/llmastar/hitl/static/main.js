@@ -11,12 +11,12 @@ import { showResultCard } from "./result_card.js";
 const state = {
   form: null, maps: [], map: null, upload: null, session: null, since: 0, snapshot: null, pending: null,
   answered: -1, done: true, selected: [], editRegions: [], drag: null, dragRegion: null, listener: null,
-  binding: false, paused: false, replayNote: "",
+  binding: false, paused: false, replayNote: "", cursor: [0, 0],
 };
 const running = () => state.session && !state.done;
 const view = () => ({ rows: state.map && state.map.rows, start: state.map && state.map.start, goal: state.map && state.map.goal,
   snapshot: state.snapshot, pending: state.pending, selected: state.selected,
-  dragRegion: state.dragRegion || null });
+  dragRegion: state.dragRegion || null, cursor: document.activeElement === $("grid") ? state.cursor : null });
 const redraw = () => {
   draw($("grid"), view());
   $("start").value = state.map && state.map.start ? state.map.start.join(",") : "";
@@ -155,17 +155,18 @@ function pointerDown(event) {
   if (!cell) return;
   const chosen = tool();
   if (chosen.startsWith("reward")) { state.drag = { kind: chosen.slice(7), from: cell }; regionTo(cell); return; }
-  if (running()) {
-    if (!state.pending) return;
-    if (state.pending.kind === "subgoal") { send({ action: "edit", cell }); return; }
-    const k = state.selected.findIndex(c => c[0] === cell[0] && c[1] === cell[1]);
-    if (k >= 0) state.selected.splice(k, 1); else state.selected.push(cell);
-    renderProposal(state.pending, state.binding, state.selected); redraw();
-    return;
-  }
+  if (running()) { clickDuringRun(cell); return; }
   const grabbed = ["start", "goal"].find(w => state.map[w] && state.map[w][0] === cell[0] && state.map[w][1] === cell[1]);
   state.drag = { kind: grabbed || chosen };
   pointerMove(event);
+}
+
+function clickDuringRun(cell) {
+  if (!state.pending) return;
+  if (state.pending.kind === "subgoal") { send({ action: "edit", cell }); return; }
+  const k = state.selected.findIndex(c => c[0] === cell[0] && c[1] === cell[1]);
+  if (k >= 0) state.selected.splice(k, 1); else state.selected.push(cell);
+  renderProposal(state.pending, state.binding, state.selected); redraw();
 }
 
 function regionTo(cell) {
@@ -217,6 +218,34 @@ function typed(which) {
 }
 $("start").addEventListener("change", () => typed("start"));
 $("goal").addEventListener("change", () => typed("goal"));
+// The map by keyboard: arrows move a cursor, Enter or Space does what a click there would (paint a wall,
+// erase, place the start or the goal; during a run, edit the proposal), Shift+Enter ends a reward rectangle
+// started with Enter while a reward tool is chosen.
+function keyOnMap(event) {
+  if (!state.map) return;
+  const moves = { ArrowUp: [-1, 0], ArrowDown: [1, 0], ArrowLeft: [0, -1], ArrowRight: [0, 1] };
+  const rows = state.map.rows.length, cols = state.map.rows[0].length;
+  if (moves[event.key]) {
+    const [di, dj] = moves[event.key];
+    state.cursor = [Math.min(Math.max(state.cursor[0] + di, 0), rows - 1), Math.min(Math.max(state.cursor[1] + dj, 0), cols - 1)];
+    if (state.drag && state.drag.from) regionTo(state.cursor);
+    event.preventDefault(); redraw(); return;
+  }
+  if (event.key !== "Enter" && event.key !== " ") return;
+  event.preventDefault();
+  const cell = state.cursor, chosen = tool();
+  if (chosen.startsWith("reward")) {
+    if (!state.drag) { state.drag = { kind: chosen.slice(7), from: cell }; regionTo(cell); }
+    else pointerUp();
+    return;
+  }
+  if (running()) { clickDuringRun(cell); return; }
+  const changed = chosen === "start" || chosen === "goal" ? place(state.map, chosen, cell) : paint(state.map, cell, chosen === "wall");
+  if (changed) { state.snapshot = null; redraw(); }
+}
+$("grid").addEventListener("keydown", keyOnMap);
+$("grid").addEventListener("focus", redraw);
+$("grid").addEventListener("blur", redraw);
 $("grid").addEventListener("mousedown", pointerDown);
 $("grid").addEventListener("mousemove", pointerMove);
 window.addEventListener("mouseup", pointerUp);
