@@ -324,3 +324,15 @@ def test_the_robots_walk_is_drawn_while_it_walks_unseen_terrain(client):
     final = client.get(f"/api/sessions/{sid}").json()
     assert final["snapshot"]["walk"][0] == final["finished"]["path"][0]
     assert walks[0] == 0 and max(walks) > 1  # a proposal after some steps shows the walk so far
+
+
+def test_a_replayed_session_tells_its_conversation_in_the_order_it_was_recorded(client):
+    sid = start(client)["id"]
+    wait_pending(client, sid)
+    client.post(f"/api/sessions/{sid}/decision", json={"action": "decline", "text": "no"})
+    finish_accepting(client, sid)
+    original = client.get(f"/api/sessions/{sid}/conversation").json()
+    transcript = client.get(f"/api/sessions/{sid}/transcript").content
+    replayed = client.post("/api/replays", files={"file": ("t.json", transcript, "application/json")}).json()
+    again = client.get(f"/api/sessions/{replayed['id']}/conversation").json()
+    assert [e["entry"] for e in again] == [e["entry"] for e in original]

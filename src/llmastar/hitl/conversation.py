@@ -12,14 +12,18 @@ SPOKEN = ("proposal", "decision", "guidance", "reward", "undo", "finished", "err
 
 
 def _exchange(line: str) -> dict[str, Any]:
-    entry = json.loads(line)
-    messages = entry.get("request", {}).get("messages") or [{}]
-    raw = str(entry.get("reply", {}).get("text", ""))
+    try:
+        entry = json.loads(line)
+        messages = entry.get("request", {}).get("messages") or [{}]
+        raw = str(entry.get("reply", {}).get("text", ""))
+        question = str(messages[-1].get("content", ""))
+    except (ValueError, AttributeError, TypeError):
+        return {"entry": "question", "text": "(an unreadable record)", "reply": None, "raw": line[:200]}
     try:
         parsed: Any = json.loads(raw)
     except ValueError:
         parsed = None  # a scores-mode reply is a letter, not JSON
-    return {"entry": "question", "text": str(messages[-1].get("content", "")), "reply": parsed, "raw": raw}
+    return {"entry": "question", "text": question, "reply": parsed, "raw": raw}
 
 
 def conversation(setup: str, events: list[dict[str, Any]], records: list[str]) -> list[dict[str, Any]]:
@@ -29,9 +33,10 @@ def conversation(setup: str, events: list[dict[str, Any]], records: list[str]) -
     entries: list[dict[str, Any]] = [{"entry": "setup", "text": setup}]
     told = 0
     for event in events:
-        if event["type"] not in SPOKEN:
+        if event.get("type") not in SPOKEN:
             continue
-        upto = min(int(event.get("llm_records", told)), len(records))
+        counted = event.get("llm_records", told)
+        upto = min(counted if isinstance(counted, int) else told, len(records))
         entries.extend(_exchange(line) for line in records[told:upto])
         told = max(told, upto)
         entries.append({"entry": event["type"], **{k: v for k, v in event.items() if k not in ("type", "seq")}})

@@ -68,6 +68,8 @@ def replay(data: dict[str, Any]) -> Session:
     session = Session(
         problem, grid.name, spec, script=script, llm_records=data.get("llm_records", []), legacy_steering=legacy
     )
+    events = data.get("events")
+    session.recorded_events = events if isinstance(events, list) and all(isinstance(e, dict) for e in events) else None
     session.start()
     if not session.wait(timeout=REPLAY_TIMEOUT_S, for_pending=False):
         raise LlmastarError("the replay did not finish within an hour.")

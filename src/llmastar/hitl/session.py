@@ -74,6 +74,8 @@ class Session:
         self.decisions: list[dict[str, Any]] = []
         self.guidance_log: list[dict[str, Any]] = []
         self.result: Result | None = None
+        #: A replay's original events: they say where each recorded LLM exchange came (a replay asks none).
+        self.recorded_events: list[dict[str, Any]] | None = None
         #: What ended the run if not a result: a domain error (its type says which) or a bug.
         self.failure: BaseException | None = None
         self._lock = threading.Lock()
@@ -84,6 +86,7 @@ class Session:
         self._record = Path(self._record_dir.name) / "llm.jsonl"
         if llm_records is not None:
             self._record.write_text("".join(line + "\n" for line in llm_records))
+        self._record_bytes = self._record_lines = 0
         self._planned = spec
         if is_llm_advisor(spec.advisor):  # the session records every reply, so its transcript replays
             self._planned = spec.replace(
@@ -309,9 +312,20 @@ class Session:
         event["t"] = round(time.time() - self._started, 3)
         event["seq"] = len(self.events)
         # How many LLM exchanges had happened by now, so the conversation puts each one where it belongs.
-        event["llm_records"] = self._record.read_bytes().count(b"\n") if self._record.exists() else 0
+        event["llm_records"] = self._records_so_far()
         self.events.append(event)
         self._changed.notify_all()
+
+    def _records_so_far(self) -> int:
+        """Lines in the record of LLM replies, read from where the last count stopped (it only grows)."""
+        if not self._record.exists():
+            return self._record_lines
+        with self._record.open("rb") as record:
+            record.seek(self._record_bytes)
+            new = record.read()
+        self._record_bytes += len(new)
+        self._record_lines += new.count(b"\n")
+        return self._record_lines
 
     def _emit(self, event: dict[str, Any]) -> None:
         with self._lock:
@@ -508,7 +522,7 @@ class Session:
         """The whole exchange in order: the set-up, each question and reply, the person's side."""
         records = self._record.read_text().splitlines() if self._record.exists() else []
         with self._lock:
-            events = list(self.events)
+            events = list(self.recorded_events if self.recorded_events is not None else self.events)
         return conversation(self.setup(), events, records)
 
     def llm_exchanges(self, last: int) -> list[dict[str, str]]:

@@ -384,7 +384,8 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
             decision = parse_decision(body)
         except ValueError as failure:
             raise BadRequest(str(failure)) from None
-        ok, message = session.decide(decision)
+        # In a worker thread: an undo waits for the planner to let go of its run (an LLM reply may be on its way).
+        ok, message = await asyncio.to_thread(session.decide, decision)
         return {"ok": ok, "message": message}
 
     @app.get("/api/sessions/{session_id}/llm")
