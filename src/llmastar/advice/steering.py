@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from collections import deque
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Literal, Protocol, get_args
 
 from llmastar.advice.advisor import (
@@ -316,6 +316,12 @@ class Reviewed:
         allowed = [n for n in question.valid if self.vetoes.allows(here, n)]
         if not allowed:
             return None  # everything from here was vetoed: nothing to show, the planner takes nothing
+        if len(allowed) < len(question.valid):  # the advisor is not offered what the person vetoed
+            question = replace(
+                question,
+                valid=tuple(allowed),
+                candidates=tuple(c for c in question.candidates if c.cell in allowed),
+            )
         proposed = set((self.inner.moves(question) if self.inner is not None else None) or [])
         chosen = [n for n in allowed if n in proposed]
         shown = chosen or allowed
