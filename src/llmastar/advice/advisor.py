@@ -71,7 +71,8 @@ class Steering:
 
 @dataclass(frozen=True)
 class Candidate:
-    """A valid move's neighbour with the search's numbers for it (the paper's prompt gives them, IV-C)."""
+    """A valid move's neighbour with the search's numbers for it: our addition to the paper's prompt, whose set-up
+    (IV-C) names the distance used for g and h but gives no per-move numbers."""
 
     cell: Cell
     #: Cost from the start through the expanded cell.

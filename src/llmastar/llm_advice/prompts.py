@@ -91,9 +91,9 @@ def _number(value: float) -> str:
 
 
 def _candidates(question: MoveQuestion) -> str:
-    """Each valid move with its g, h and f, as the paper's prompt gives them (IV-C), written "N 8.1 + 18.2 =
-    26.3": one decimal and the move's name only (its cell follows from the move table), so the list costs
-    about 13 tokens a move."""
+    """Each valid move with its g, h and f, written "N 8.1 + 18.2 = 26.3": our addition (the paper's IV-C set-up
+    names the distance used for g and h, not each move's numbers); one decimal and the move's name only (its cell
+    follows from the move table), so the list costs about 13 tokens a move."""
     if not question.candidates:
         return ""
     cell = question.cell

@@ -99,9 +99,10 @@ PAPER_DIFFERENCES = [
     "why it reproduces their A* row; textbook A* searches far fewer cells.",
     "Their LLM A* and LLM Greedy used GPT-3.5 (2024); ours use the LLM named in summary.json, so the LLM rows "
     "measure that model, not theirs.",
-    "Their PPO trained 2,000 episodes from random free cells; ours uses the curriculum and the episode budget "
-    "in summary.json. Their PPO search complexity (471 / 156 / 214) equals the free cells covered in training; "
-    "ours is the roll-out's cells, with the training coverage in its own table.",
+    "Their PPO trained 2,000 episodes with an easy-to-difficult curriculum (starts near the goal, widening; "
+    "Section IV-D); ours uses such a curriculum too, with the episode budget in summary.json. Their PPO search "
+    "complexity (471 / 156 / 214) equals the free cells covered in training; ours is the roll-out's cells, "
+    "with the training coverage in its own table.",
     "llm-astar's search complexity is the union of its stages' cells; the sum over stages is beside it.",
     "llm-astar-step (authors' ranking) is the like-for-like row to their LLM A*: their ranking (and corner "
     "cutting) in the search the adviser prunes; --quick leaves out its LLM row (it asks about 350 questions a "
