@@ -1,11 +1,14 @@
-"""README's Python examples are run as a reader would copy them: each fenced Python block runs in a fresh
-interpreter, and the output each `print(...)  # comment` states is what it prints (`...` stands for any text).
-So a README that drifts from the code fails here, not in a user's hands."""
+"""README's examples are run as a reader would copy them: each fenced Python block runs in a fresh interpreter,
+and the output each `print(...)  # comment` states is what it prints (`...` stands for any text); every command
+of the "Using it" block runs and exits 0. So a README that drifts from the code fails here, not in a user's
+hands."""
 
 from __future__ import annotations
 
 import fnmatch
 import re
+import shlex
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -17,7 +20,7 @@ BLOCK = re.compile(r"```python\n(.*?)```", re.S)
 #: A print whose line ends with the output it states.
 STATED = re.compile(r"^\s*print\(.*\)\s+#\s*(.+?)\s*$")
 
-#: The blocks load the embedded model.
+#: The examples load the embedded model and train PPO.
 pytestmark = pytest.mark.slow
 
 
@@ -43,3 +46,27 @@ def test_each_readme_python_block_prints_what_its_comments_say(index):
     assert len(printed) == len(expected), printed
     for line, says in zip(printed, expected):
         assert fnmatch.fnmatchcase(line, says.replace("...", "*")), f"printed {line!r}, README says {says!r}"
+
+
+#: README's placeholder for the reader's own map: the test gives it a real one where the example's cells are free.
+OWN_MAP = ROOT / "tests" / "data" / "shared" / "benchmarks" / "movingai" / "random512-10-0.map"
+
+
+def using_it_commands() -> list[str]:
+    """The commands of README's "Using it" block, comments removed."""
+    section = (ROOT / "README.md").read_text(encoding="utf-8").split("## Using it", 1)[1]
+    block = section.split("```bash\n", 1)[1].split("```", 1)[0]
+    return [line.split("  #", 1)[0].strip() for line in block.splitlines() if line.strip()]
+
+
+def test_every_using_it_command_runs_and_exits_zero(tmp_path):
+    """In a fresh folder, in order (a later command reads what an earlier one wrote), each exits 0."""
+    shutil.copy(OWN_MAP, tmp_path / "my.map")
+    commands = using_it_commands()
+    assert len(commands) >= 10 and all(c.startswith(".venv/bin/llmastar ") for c in commands)
+    for command in commands:
+        args = shlex.split(command.removeprefix(".venv/bin/llmastar "))
+        done = subprocess.run([sys.executable, "-m", "llmastar.cli", *args], cwd=tmp_path, capture_output=True,
+                              text=True, timeout=900)
+        assert done.returncode == 0, f"{command}: {done.stderr[-500:]}"
+    assert (tmp_path / "out.png").exists() and (tmp_path / "ppo" / "aisle-16.zip").exists()
