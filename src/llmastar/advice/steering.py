@@ -13,7 +13,7 @@ end with no path under the person's constraints.
 
 from __future__ import annotations
 
-from collections import deque
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from typing import Any, Literal, Protocol, get_args
@@ -34,7 +34,8 @@ from llmastar.advice.advisor import (
     with_steering,
 )
 from llmastar.errors import InputError
-from llmastar.grid.core import Cell, cell_text
+from llmastar.grid.core import Cell, Grid, cell_text
+from llmastar.search.distance import cost_to_goal
 from llmastar.search.motion import DIRECTIONS as DIRECTION_DELTAS
 from llmastar.search.problem import Problem
 from llmastar.usage import Usage
@@ -212,34 +213,28 @@ def _regions_text(regions: Sequence[Region]) -> str:
     return "; ".join(r.text() for r in regions) or "no regions"
 
 
-def reachable(problem: Problem, start: Cell, target: Cell) -> bool:
-    """Whether the motion model can take the robot from `start` to `target` (a breadth-first flood)."""
-    seen, frontier = {start}, deque([start])
-    while frontier:
-        cell = frontier.popleft()
-        if cell == target:
-            return True
-        for neighbour in problem.motion.neighbours(problem.grid, cell):
-            if neighbour not in seen:
-                seen.add(neighbour)
-                frontier.append(neighbour)
-    return False
+def edit_problem(grid: Grid, cell: Cell) -> str | None:
+    """Why a sub-goal or waypoint cannot be moved to `cell` on this map, or None when it can."""
+    if not grid.in_bounds(cell):
+        return f"{cell_text(cell)} is off the {grid.height}x{grid.width} map; the proposal is unchanged."
+    if not grid.is_free(cell):
+        return f"{cell_text(cell)} is an obstacle; the proposal is unchanged."
+    return None
 
 
 def subgoal_edit_problem(problem: Problem, question: SubgoalQuestion, cell: Cell, vetoes: Vetoes) -> str | None:
     """Why a person's sub-goal cannot be used, in one sentence, or None when it can."""
-    grid, where = problem.grid, cell_text(cell)
-    if not grid.in_bounds(cell):
-        return f"{where} is off the {grid.height}x{grid.width} map; the proposal is unchanged."
-    if not grid.is_free(cell):
-        return f"{where} is an obstacle; the proposal is unchanged."
+    on_map = edit_problem(problem.grid, cell)
+    if on_map is not None:
+        return on_map
+    where = cell_text(cell)
     if cell == question.current:
         return f"the robot is already at {where}; the proposal is unchanged."
     if cell in question.subgoals:
         return f"{where} is a sub-goal already reached; the proposal is unchanged."
     if cell in vetoes.subgoals:
         return f"you vetoed {where} as a sub-goal for good; the proposal is unchanged."
-    if not reachable(problem, question.current, cell):
+    if not math.isfinite(float(cost_to_goal(replace(problem, goal=cell))[question.current])):
         return f"{where} cannot be reached from {cell_text(question.current)}; the proposal is unchanged."
     return None
 

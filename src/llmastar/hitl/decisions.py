@@ -24,15 +24,6 @@ def _is_pace(text: str) -> bool:
         return False
 
 
-def edit_problem(grid: Grid, cell: Cell) -> str | None:
-    """Why a sub-goal or waypoint cannot be moved to `cell`, or None when it can."""
-    if not grid.in_bounds(cell):
-        return f"({cell[0]}, {cell[1]}) is off the {grid.height}x{grid.width} map; the proposal is unchanged."
-    if not grid.is_free(cell):
-        return f"({cell[0]}, {cell[1]}) is an obstacle; the proposal is unchanged."
-    return None
-
-
 def _as_cell(value: object) -> Cell:
     if not isinstance(value, list | tuple) or len(value) != 2:
         raise ValueError("edit needs a cell: row and column.")

@@ -21,13 +21,13 @@ from pathlib import Path
 from typing import Any, Literal
 
 from llmastar.advice.advisor import Expanded, Progress, Region, StageDone, SubgoalQuestion, Walked
-from llmastar.advice.steering import Decision, Proposal, StopPlanning, Vetoes, subgoal_edit_problem
+from llmastar.advice.steering import Decision, Proposal, StopPlanning, Vetoes, edit_problem, subgoal_edit_problem
 from llmastar.advisors import is_llm_advisor, setup_text
 from llmastar.errors import InputError, LlmastarError
 from llmastar.grid.core import Cell
 from llmastar.grid.text import format_text
 from llmastar.hitl.conversation import conversation
-from llmastar.hitl.decisions import edit_problem, region_problem
+from llmastar.hitl.decisions import region_problem
 from llmastar.hitl.events import finished_event, proposal_event
 from llmastar.hitl.script import Script
 from llmastar.plan_spec import PlanSpec
@@ -343,7 +343,7 @@ class Session:
                 self._snapshot = {
                     **self._snapshot,
                     "path": record["path"],
-                    "searched": _searched(result),
+                    "searched": _cells(result, "searched"),
                     "open": _cells(result, "open"),
                     "closed": _cells(result, "closed"),
                     "stages": record.get("stages", self._snapshot["stages"]),
@@ -624,22 +624,14 @@ class Session:
             }
 
 
-def _searched(result: Result) -> list[list[int]]:
+def _cells(result: Result, which: Literal["open", "closed", "searched"]) -> list[list[int]]:
+    """The finished search's open cells, closed cells, or both (searched)."""
     if result.trace is None:
         return []
     import numpy as np
 
-    mask = result.trace.open_mask | result.trace.closed_mask
-    return [[int(i), int(j)] for i, j in np.argwhere(mask)]
-
-
-def _cells(result: Result, which: str) -> list[list[int]]:
-    """The finished search's open or closed cells."""
-    if result.trace is None:
-        return []
-    import numpy as np
-
-    mask = result.trace.open_mask if which == "open" else result.trace.closed_mask
+    trace = result.trace
+    mask = {"open": trace.open_mask, "closed": trace.closed_mask}.get(which, trace.open_mask | trace.closed_mask)
     return [[int(i), int(j)] for i, j in np.argwhere(mask)]
 
 

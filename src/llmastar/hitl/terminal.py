@@ -10,6 +10,7 @@ from typing import IO
 
 import numpy as np
 
+from llmastar.advice.advisor import Region
 from llmastar.advice.steering import Decision
 from llmastar.hitl.decisions import parse_decision
 from llmastar.hitl.session import Session
@@ -202,7 +203,7 @@ def _moves(event: dict) -> str:
 
 
 def _region_list(regions: list[dict]) -> str:
-    return "; ".join(f"{r['kind']} ({r['top']}, {r['left']})-({r['bottom']}, {r['right']})" for r in regions) or "none"
+    return "; ".join(Region.from_json(r).text() for r in regions) or "none"
 
 
 def _cells(cells: list[list[int]]) -> str:

@@ -19,11 +19,12 @@ import shutil
 import tempfile
 import threading
 from collections.abc import AsyncIterator
+from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from fastapi import FastAPI, File, Form, HTTPException, Request, UploadFile
+from fastapi import Depends, FastAPI, File, Form, HTTPException, Request, UploadFile
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import HTMLResponse, JSONResponse, RedirectResponse, Response, StreamingResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
@@ -238,29 +239,19 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
             "modes": list(MODES),
         }
 
-    async def requested(
-        map_name: str,
-        start: str,
-        goal: str,
-        planner: str,
-        llm: str,
-        spec: str,
-        file: UploadFile | None,
-        image: UploadFile | None,
-        folder: Path,
-    ) -> tuple[Problem, PlanSpec, str]:
+    async def requested(form: PlanForm, folder: Path) -> tuple[Problem, PlanSpec, str]:
         """The problem and plan spec a page's form asks for, each part checked in one sentence."""
-        if planner not in STEERABLE:
-            raise BadRequest(f"the page steers {', '.join(STEERABLE)}, not '{planner[:40]}'.")
-        chosen_llm = llm or next(iter(config.llms))
+        if form.planner not in STEERABLE:
+            raise BadRequest(f"the page steers {', '.join(STEERABLE)}, not '{form.planner[:40]}'.")
+        chosen_llm = form.llm or next(iter(config.llms))
         if chosen_llm not in config.llms:
             raise BadRequest(f"this server offers the LLMs {', '.join(config.llms)}; '{chosen_llm[:60]}' is not one.")
-        plan = page_spec(spec, planner, config.llms[chosen_llm])
-        if file is not None and file.filename:
+        plan = page_spec(form.spec, form.planner, config.llms[chosen_llm])
+        if form.file is not None and form.file.filename:
             folder.mkdir(exist_ok=True)
-            loaded, name = await _load_upload(file, image, folder, config.max_upload_bytes)
-        elif map_name:
-            loaded, name = resolve_map_name(config, map_name), map_name
+            loaded, name = await _load_upload(form.file, form.image, folder, config.max_upload_bytes)
+        elif form.map_name:
+            loaded, name = resolve_map_name(config, form.map_name), form.map_name
         else:
             raise BadRequest("pick a map or upload a map file.")
         grid = loaded.grid
@@ -268,8 +259,8 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
             raise BadRequest(
                 f"the page plans on maps up to {MAX_SIDE}x{MAX_SIDE}; this one is {grid.height}x{grid.width}."
             )
-        start_cell = parse_cell(start, "start") if start else loaded.start
-        goal_cell = parse_cell(goal, "goal") if goal else loaded.goal
+        start_cell = parse_cell(form.start, "start") if form.start else loaded.start
+        goal_cell = parse_cell(form.goal, "goal") if form.goal else loaded.goal
         if start_cell is None or goal_cell is None:
             raise BadRequest("click the map to place the start and the goal.")
         problem = plan.problem(grid, start_cell, goal_cell)
@@ -279,24 +270,14 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
         return problem, plan, name
 
     @app.post("/api/sessions")
-    async def create(
-        map_name: str = Form(""),
-        start: str = Form(""),
-        goal: str = Form(""),
-        planner: str = Form("llm-astar"),
-        llm: str = Form(""),
-        mode: str = Form("approve-each"),
-        spec: str = Form("{}"),
-        file: UploadFile | None = File(None),
-        image: UploadFile | None = File(None),
-    ) -> dict[str, Any]:
+    async def create(form: PlanForm = Depends(plan_form), mode: str = Form("approve-each")) -> dict[str, Any]:
         if mode not in MODES:
             raise BadRequest(f"mode must be one of {', '.join(MODES)}.")
         store.reserve()
         session_id = secrets.token_urlsafe(12)
         folder = Path(uploads.name) / session_id
         try:
-            problem, plan, name = await requested(map_name, start, goal, planner, llm, spec, file, image, folder)
+            problem, plan, name = await requested(form, folder)
         except BaseException:
             shutil.rmtree(folder, ignore_errors=True)
             raise
@@ -306,21 +287,10 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
         return _created(session_id, session)
 
     @app.post("/api/setup")
-    async def setup(
-        map_name: str = Form(""),
-        start: str = Form(""),
-        goal: str = Form(""),
-        planner: str = Form("llm-astar"),
-        llm: str = Form(""),
-        spec: str = Form("{}"),
-        file: UploadFile | None = File(None),
-        image: UploadFile | None = File(None),
-    ) -> dict[str, str]:
+    async def setup(form: PlanForm = Depends(plan_form)) -> dict[str, str]:
         """The set-up the advisor would be told for this form, before any run (rules included)."""
         with tempfile.TemporaryDirectory(prefix="llmastar-setup-") as scratch:
-            problem, plan, _ = await requested(
-                map_name, start, goal, planner, llm, spec, file, image, Path(scratch) / "upload"
-            )
+            problem, plan, _ = await requested(form, Path(scratch) / "upload")
         return {"setup": setup_text(plan, problem)}
 
     @app.post("/api/replays")
@@ -442,6 +412,34 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
         )
 
     return app
+
+
+@dataclass(frozen=True)
+class PlanForm:
+    """The page's form for a plan: a map (named or uploaded), start and goal, planner, LLM, plan options."""
+
+    map_name: str
+    start: str
+    goal: str
+    planner: str
+    llm: str
+    spec: str
+    file: UploadFile | None
+    image: UploadFile | None
+
+
+def plan_form(
+    map_name: str = Form(""),
+    start: str = Form(""),
+    goal: str = Form(""),
+    planner: str = Form("llm-astar"),
+    llm: str = Form(""),
+    spec: str = Form("{}"),
+    file: UploadFile | None = File(None),
+    image: UploadFile | None = File(None),
+) -> PlanForm:
+    """Read once for every route that takes the form (a run, the set-up preview)."""
+    return PlanForm(map_name, start, goal, planner, llm, spec, file, image)
 
 
 def _map_view(loaded: MapSpec, name: str) -> dict[str, Any]:
