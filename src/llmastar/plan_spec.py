@@ -280,10 +280,16 @@ def validated(make: Any, prefix: str = "") -> Any:
         raise InputError(_sentence(flag(where) if where else "the plan spec", first)) from None
 
 
+#: The longest given value a refusal repeats.
+MAX_ECHO = 60
+
+
 def _sentence(name: str, error: Any) -> str:
     """One sentence for a pydantic error: what the option must be, and what it was given."""
     value, ctx = error.get("input"), error.get("ctx") or {}
-    given = f", not {value!r}" if not isinstance(value, dict | list) else ""
+    shown = repr(value)
+    shown = shown if len(shown) <= MAX_ECHO else shown[: MAX_ECHO - 4] + "...'"  # a sentence, not a paste
+    given = f", not {shown}" if not isinstance(value, dict | list) else ""
     wants = {
         "literal_error": f"must be {ctx.get('expected')}",
         "greater_than_equal": f"must be at least {ctx.get('ge')}",
