@@ -232,7 +232,7 @@ def _report(session: Session, event: dict, say: Callable[[str], None], color: bo
                 f"{event['to_goal']} on to the goal{origin}"
             )
         elif event["kind"] == "rewards":
-            say(f"proposal {event['index']}: the LLM's reward layout {_region_list(event['regions'])}{origin}")
+            say(f"proposal {event['index']}: the advisor's reward layout {_region_list(event['regions'])}{origin}")
         else:
             say(f"proposal {event['index']}: waypoints {_cells(event['cells'])}{origin}")
     elif kind == "decision":

@@ -24,7 +24,7 @@ export function renderProposal(pending, binding, selected) {
       <p>distance ${pending.distance} from the robot, ${pending.to_goal} on to the goal; ${pending.key_points.length} key points so far.</p>
       <p class="hint">Click a free cell to move the sub-goal there.</p>`;
   } else if (pending.kind === "rewards") {
-    card.innerHTML = `<p><strong>Proposal ${pending.index}</strong>: the LLM's reward layout for the stage to ${at(pending.cell)}:</p>
+    card.innerHTML = `<p><strong>Proposal ${pending.index}</strong>: the advisor's reward layout for the stage to ${at(pending.cell)}:</p>
       <ul>${pending.regions.map(r => `<li>${region(r)}</li>`).join("")}</ul>
       <p class="hint">Accept it, decline it, or paint your own regions (Reward tool) and Send edit.</p>`;
   } else {
