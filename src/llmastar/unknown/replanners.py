@@ -6,17 +6,15 @@
 - DStarLite (Koenig and Likhachev, 2002, the basic version of their Fig. 3) repairs its previous search:
   only the cells around what changed are updated, and the search continues while the top key is at most
   the robot's key (ties included, for the same reason).
-Both hand their costs to graph.canonical_path, so on the same belief they send the robot the same way;
-only the effort differs. PlannerReplanner runs any registry planner on the belief instead (the LLM
-planners, the other classical ones, and textbook A* from the robot, `--replan-search forward`, which stops
-at the goal as users' A* does and so searches less than the backward search's ties).
+Both run compiled (`replan_kernel.py`) and read their path off their costs the same canonical way, so on
+the same belief they send the robot the same way; only the effort differs. `reference.py` keeps the plain
+Python versions they were written from; the tests check that both walk the same cells. PlannerReplanner
+runs any registry planner on the belief instead (the LLM planners, the other classical ones, and textbook
+A* from the robot, `--replan-search forward`, which stops at the goal as users' A* does).
 """
 
 from __future__ import annotations
 
-import heapq
-import itertools
-import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Protocol
@@ -24,16 +22,17 @@ from typing import Protocol
 import numpy as np
 
 from llmastar.grid.core import Cell, Grid
+from llmastar.search.best_first import workspace
 from llmastar.search.motion import MotionModel
 from llmastar.search.planners import Planner
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result, Status
-from llmastar.unknown.graph import TIE, FreeArray, canonical_path, edges
+from llmastar.unknown import replan_kernel as rk
 from llmastar.usage import LlmBudget, Usage
 
-INF = math.inf
-#: D* Lite's keys are compared to this many decimals (far above the sums' rounding noise).
-KEY_DIGITS = 9
+_NO_CELLS = np.empty(0, dtype=np.int64)
+#: Stand-in multipliers for a plan without a costmap (the kernels read them only when weighted).
+_UNIFORM = np.ones(1)
 
 
 @dataclass
@@ -44,8 +43,9 @@ class Replan:
     expanded: int
     #: Open + closed cells of this search (for D* Lite: the cells it touched).
     searched: int
-    closed: set[Cell] = field(default_factory=set)
-    touched: set[Cell] = field(default_factory=set)
+    #: The cells it expanded and those it touched, as flat indices (row * width + column).
+    closed: np.ndarray = field(default_factory=lambda: _NO_CELLS)
+    touched: np.ndarray = field(default_factory=lambda: _NO_CELLS)
     #: The planner's own Result, when a registry planner made the plan (LLM usage, sub-goals, ...).
     result: Result | None = None
     #: Why there is no path, when the planner said so (a stalled walk, a spent budget).
@@ -60,140 +60,191 @@ class Replanner(Protocol):
         ...
 
 
+def _multipliers(costs: np.ndarray | None) -> tuple[np.ndarray, bool]:
+    """The kernels' (multipliers, weighted) for an optional costmap of per-cell multipliers."""
+    if costs is None:
+        return _UNIFORM, False
+    return np.ascontiguousarray(costs, dtype=np.float64).ravel(), True
+
+
+def _graph(free: np.ndarray, mult: np.ndarray, weighted: bool, motion: MotionModel) -> tuple:
+    """The kernels' `graph` tuple: the belief (uint8) under the motion model, with its cost multipliers."""
+    belief = np.ascontiguousarray(free, dtype=np.uint8)
+    return (
+        belief,
+        mult,
+        weighted,
+        motion.moves_array(),
+        motion.corner_cutting,
+        motion.diagonal_cost,
+        motion.heuristic_code,
+    )
+
+
+_warm = False
+
+
+def warm_up() -> None:
+    """Load the kernels' cached machine code on a 3x3 map, once per process, so that the first walk's search
+    time is the search's (loading it takes about half a second)."""
+    global _warm
+    if _warm:
+        return
+    _warm = True
+    free = np.ones((3, 3), dtype=bool)
+    RepeatedAStar(MotionModel()).plan(free, (0, 0), (2, 2), [])
+    repairing = DStarLite(MotionModel())
+    repairing.plan(free, (0, 0), (2, 2), [])
+    free[1, 1] = False
+    repairing.plan(free, (0, 1), (2, 2), [(1, 1)])
+
+
+def _cells(flat: np.ndarray, width: int) -> list[Cell]:
+    return list(zip((flat // width).tolist(), (flat % width).tolist()))
+
+
+def _path(graph: tuple, at: int, goal: int, value, state, need_closed: bool, marks: _Marks) -> list[Cell]:
+    free = graph[0]
+    buffer = np.empty(free.size, dtype=np.int64)
+    length = rk.canonical_path(graph, at, goal, value, state, need_closed, buffer, marks.cells, marks.next())
+    if length < 0:
+        raise AssertionError("the costs to goal are not exact along a shortest path")
+    return _cells(buffer[:length], free.shape[1])
+
+
+class _Marks:
+    """One stamp per use over a cell array, so marking cells never needs the array cleared."""
+
+    def __init__(self, n_cells: int) -> None:
+        self.cells = np.zeros(n_cells, dtype=np.int64)
+        self.stamp = 0
+
+    def next(self) -> int:
+        self.stamp += 1
+        return self.stamp
+
+
 @dataclass
 class RepeatedAStar:
     motion: MotionModel
     name: str = "astar (repeated)"
+    #: Per-cell cost multipliers (a costmap), or None for the moves' lengths alone.
+    costs: np.ndarray | None = None
+    _marks: _Marks | None = field(default=None, init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        warm_up()
 
     def plan(self, free: np.ndarray, at: Cell, goal: Cell, changed: Sequence[Cell]) -> Replan:
-        grid = FreeArray(free)
-        if not grid.is_free(goal) or not grid.is_free(at):
+        height, width = free.shape
+        if not (0 <= at[0] < height and 0 <= at[1] < width and free[at]) or not (
+            0 <= goal[0] < height and 0 <= goal[1] < width and free[goal]
+        ):
             return Replan(None, 0, 0)
-        g: dict[Cell, float] = {goal: 0.0}
-        closed: set[Cell] = set()
-        counter = itertools.count()
-        heap = [(self.motion.heuristic(goal, at), next(counter), goal)]
-        bound = INF
-        while heap:
-            f, _, cell = heapq.heappop(heap)
-            if f > bound + TIE:
-                break
-            if cell in closed or f > g[cell] + self.motion.heuristic(cell, at) + TIE:
-                continue
-            closed.add(cell)
-            if cell == at:
-                bound = g[cell]
-            for neighbour, cost in edges(self.motion, grid, cell):
-                tentative = g[cell] + cost
-                if neighbour not in closed and tentative < g.get(neighbour, INF) - TIE / 2:
-                    g[neighbour] = tentative
-                    heapq.heappush(heap, (tentative + self.motion.heuristic(neighbour, at), next(counter), neighbour))
-        if at not in closed:
-            return Replan(None, len(closed), len(g), closed, set(g))
-        path = canonical_path(self.motion, grid, at, goal, lambda c: g[c] if c in closed else INF)
-        return Replan(path, len(closed), len(g), closed, set(g))
+        graph = _graph(free, *_multipliers(self.costs), self.motion)
+        ws = workspace(free.size)
+        at_flat, goal_flat = at[0] * width + at[1], goal[0] * width + goal[1]
+        reached = rk.repeated_astar(
+            graph, at_flat, goal_flat, ws.g, ws.state, ws.touched, ws.heap, ws.counters, ws.order
+        )
+        expanded, touched = int(ws.counters[1]), int(ws.counters[3])
+        closed_cells, touched_cells = ws.order[:expanded].copy(), ws.touched[:touched].copy()
+        if not reached:
+            return Replan(None, expanded, touched, closed_cells, touched_cells)
+        if self._marks is None or self._marks.cells.size != free.size:
+            self._marks = _Marks(free.size)
+        path = _path(graph, at_flat, goal_flat, ws.g, ws.state, True, self._marks)
+        return Replan(path, expanded, touched, closed_cells, touched_cells)
 
 
 class DStarLite:
     """D* Lite over a copy of the belief it is told about; `plan` repairs the previous search."""
 
-    def __init__(self, motion: MotionModel, name: str = "dstar-lite") -> None:
-        self.motion, self.name = motion, name
+    def __init__(self, motion: MotionModel, name: str = "dstar-lite", costs: np.ndarray | None = None) -> None:
+        self.motion, self.name, self.costs = motion, name, costs
         self._started = False
+        warm_up()
 
     def _setup(self, free: np.ndarray, at: Cell, goal: Cell) -> None:
-        self.grid = FreeArray(free.copy())
+        n = free.size
+        self.graph = _graph(free.copy(), *_multipliers(self.costs), self.motion)
+        self.free = self.graph[0]  # the replanner's own copy of the belief, changed in place
+        self.width = free.shape[1]
         self.goal, self.last = goal, at
         self.km = 0.0
-        self.g: dict[Cell, float] = {}
-        self.rhs: dict[Cell, float] = {goal: 0.0}
-        self.queued: dict[Cell, tuple[float, float]] = {}
-        self.heap: list[tuple[tuple[float, float], int, Cell]] = []
-        self.counter = itertools.count()
-        self._push(goal, self._key(goal, at))
+        self.g = np.full(n, np.inf)
+        self.rhs = np.full(n, np.inf)
+        self.queued_key = (np.zeros(n), np.zeros(n), np.zeros(n, dtype=np.uint8))
+        self.heap = np.empty((8 * n + 64, 4))
+        self.counters = np.zeros(5, dtype=np.int64)
+        self.seen = (_Marks(n), _Marks(n))
+        self.touched = np.empty(n, dtype=np.int64)
+        self.closed = np.empty(n, dtype=np.int64)
+        self.marks = _Marks(n)
+        goal_flat = self._flat(goal)
+        self.rhs[goal_flat] = 0.0
+        qk1, qk2, inq = self.queued_key
+        key = round(self.motion.heuristic(goal, at), rk.KEY_DIGITS)
+        qk1[goal_flat], qk2[goal_flat], inq[goal_flat] = key, 0.0, 1
+        rk._heap_push(self.heap, self.counters, key, 0.0, goal_flat)
         self._started = True
 
-    def _key(self, cell: Cell, at: Cell) -> tuple[float, float]:
-        """Rounded, so that keys equal but for the last bits of their sums are equal in the heap too."""
-        best = min(self.g.get(cell, INF), self.rhs.get(cell, INF))
-        return (round(best + self.motion.heuristic(cell, at) + self.km, KEY_DIGITS), round(best, KEY_DIGITS))
+    def _flat(self, cell: Cell) -> int:
+        return cell[0] * self.width + cell[1]
 
-    def _push(self, cell: Cell, key: tuple[float, float]) -> None:
-        self.queued[cell] = key
-        heapq.heappush(self.heap, (key, next(self.counter), cell))
+    def _state(self) -> tuple:
+        """The kernels' `dstar` tuple (made again after the heap grows)."""
+        return (self.g, self.rhs, *self.queued_key, self.heap, self.counters)
 
-    def _top(self) -> tuple[tuple[float, float], Cell] | None:
-        while self.heap:
-            key, _, cell = self.heap[0]
-            if self.queued.get(cell) == key:
-                return key, cell
-            heapq.heappop(self.heap)  # stale: the cell was re-keyed or made consistent since
-        return None
-
-    def _update(self, cell: Cell, at: Cell) -> None:
-        if cell != self.goal:
-            self.rhs[cell] = min(
-                (cost + self.g.get(n, INF) for n, cost in edges(self.motion, self.grid, cell)), default=INF
-            )
-        self.queued.pop(cell, None)
-        if not math.isclose(self.g.get(cell, INF), self.rhs.get(cell, INF), abs_tol=TIE) and not (
-            self.g.get(cell, INF) == INF and self.rhs.get(cell, INF) == INF
-        ):
-            self._push(cell, self._key(cell, at))
-
-    def _compute(self, at: Cell, touched: set[Cell], closed: set[Cell]) -> int:
-        expanded = 0
-        while True:
-            top = self._top()
-            start_key = self._key(at, at)
-            consistent = math.isclose(self.g.get(at, INF), self.rhs.get(at, INF), abs_tol=TIE) or self.g.get(
-                at, INF
-            ) == self.rhs.get(at, INF)
-            if top is None or (top[0] > start_key and consistent):
-                return expanded
-            key, cell = top
-            new_key = self._key(cell, at)
-            if key < new_key:
-                self._push(cell, new_key)
-                continue
-            del self.queued[cell]
-            expanded += 1
-            closed.add(cell)
-            touched.add(cell)
-            if self.g.get(cell, INF) > self.rhs.get(cell, INF):
-                self.g[cell] = self.rhs[cell]
-                for neighbour, _ in edges(self.motion, self.grid, cell):
-                    touched.add(neighbour)
-                    self._update(neighbour, at)
-            else:
-                self.g[cell] = INF
-                self._update(cell, at)
-                for neighbour, _ in edges(self.motion, self.grid, cell):
-                    touched.add(neighbour)
-                    self._update(neighbour, at)
+    def _room(self, rows: int) -> None:
+        """Make room for `rows` more heap rows: drop stale rows, and grow the heap if that is not enough."""
+        if self.counters[rk.D_SIZE] + rows <= self.heap.shape[0]:
+            return
+        rk._compact(self.heap, self.counters, *self.queued_key)
+        while self.counters[rk.D_SIZE] + rows > self.heap.shape[0]:
+            grown = np.empty((2 * self.heap.shape[0], 4))
+            grown[: self.heap.shape[0]] = self.heap
+            self.heap = grown
 
     def plan(self, free: np.ndarray, at: Cell, goal: Cell, changed: Sequence[Cell]) -> Replan:
-        touched: set[Cell] = set()
-        closed: set[Cell] = set()
         if not self._started or goal != self.goal:
             self._setup(free, at, goal)
         else:
             self.km += self.motion.heuristic(self.last, at)
             self.last = at
-            for cell in changed:
-                self.grid.free[cell] = free[cell]
-            for cell in changed:
-                # A cell's state changes the moves into and out of it and the diagonals past its corner:
-                # all of them join cells of the 3x3 block around it.
-                for i in range(cell[0] - 1, cell[0] + 2):
-                    for j in range(cell[1] - 1, cell[1] + 2):
-                        if self.grid.in_bounds((i, j)):
-                            self._update((i, j), at)
-        expanded = self._compute(at, touched, closed)
-        if self.g.get(at, INF) == INF or not self.grid.is_free(at):
-            return Replan(None, expanded, len(touched), closed, touched)
-        path = canonical_path(self.motion, self.grid, at, goal, lambda c: self.g.get(c, INF))
-        return Replan(path, expanded, len(touched), closed, touched)
+            flat = np.array([self._flat(c) for c in changed], dtype=np.int64)
+            if flat.size:
+                self.free.ravel()[flat] = np.ascontiguousarray(free, dtype=np.uint8).ravel()[flat]
+                self._room(9 * flat.size + 16)
+                rk.dstar_update_block(self.graph, self._state(), self._flat(at), self._flat(goal), self.km, flat)
+        at_flat, goal_flat = self._flat(at), self._flat(goal)
+        seen_touched, seen_closed = self.seen
+        stamp = seen_touched.next()
+        seen_closed.stamp = stamp
+        self.counters[rk.D_EXPANDED] = self.counters[rk.D_TOUCHED] = self.counters[rk.D_CLOSED] = 0
+        while True:
+            done = rk.dstar_compute(
+                self.graph,
+                self._state(),
+                at_flat,
+                goal_flat,
+                self.km,
+                seen_touched.cells,
+                seen_closed.cells,
+                stamp,
+                self.touched,
+                self.closed,
+            )
+            if done == rk.DONE:
+                break
+            self._room(self.heap.shape[0])
+        expanded = int(self.counters[rk.D_EXPANDED])
+        touched = self.touched[: self.counters[rk.D_TOUCHED]].copy()
+        closed = self.closed[: self.counters[rk.D_CLOSED]].copy()
+        if self.g[at_flat] == np.inf or not self.free[at]:
+            return Replan(None, expanded, touched.size, closed, touched)
+        path = _path(self.graph, at_flat, goal_flat, self.g, self.queued_key[2], False, self.marks)
+        return Replan(path, expanded, touched.size, closed, touched)
 
 
 @dataclass
@@ -213,11 +264,10 @@ class PlannerReplanner:
     def plan(self, free: np.ndarray, at: Cell, goal: Cell, changed: Sequence[Cell]) -> Replan:
         planner = self.build(self.remaining())
         result = planner.plan(Problem(Grid(free, "belief"), at, goal, self.motion), trace=True)
-        closed: set[Cell] = set()
-        opened: set[Cell] = set()
+        closed, opened = _NO_CELLS, _NO_CELLS
         if result.trace is not None:
-            closed = {(int(i), int(j)) for i, j in np.argwhere(result.trace.closed_mask)}
-            opened = {(int(i), int(j)) for i, j in np.argwhere(result.trace.open_mask)}
+            closed = np.flatnonzero(result.trace.closed_mask)
+            opened = np.flatnonzero(result.trace.open_mask)
         searched = result.stats.open_size + result.stats.closed_size
         if result.stats.accessed is not None:
             searched = result.stats.accessed

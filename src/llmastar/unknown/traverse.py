@@ -15,12 +15,10 @@ import numpy as np
 
 from llmastar.advice.advisor import Progress, Walked
 from llmastar.grid.core import Cell
-from llmastar.planners.base import make_trace
 from llmastar.search.budget import Budget
 from llmastar.search.motion import MotionModel
 from llmastar.search.problem import Problem
-from llmastar.search.result import Result, SearchStats, Status
-from llmastar.unknown.graph import FreeArray
+from llmastar.search.result import Result, SearchStats, Status, Trace
 from llmastar.unknown.replanners import Replan, Replanner
 from llmastar.unknown.sensing import Belief, SensingModel
 from llmastar.usage import Usage
@@ -28,23 +26,32 @@ from llmastar.usage import Usage
 
 @dataclass
 class Effort:
-    """Summed over every plan of a walk."""
+    """Summed over every plan of a walk; the cells searched are masks over the map, flat."""
 
+    n_cells: int
     plans: int = 0
     expanded: int = 0
     searched: int = 0
-    closed: set[Cell] = field(default_factory=set)
-    touched: set[Cell] = field(default_factory=set)
+    #: Seconds inside the replanner (LLM replies included; `llm.seconds` says how many of them).
+    seconds: float = 0.0
+    closed: np.ndarray = field(init=False)
+    touched: np.ndarray = field(init=False)
     llm: Usage = Usage()
     fallbacks: int = 0
     subgoals: list[list[int]] = field(default_factory=list)
 
-    def add(self, replan: Replan) -> None:
+    def __post_init__(self) -> None:
+        self.closed = np.zeros(self.n_cells, dtype=bool)
+        self.touched = np.zeros(self.n_cells, dtype=bool)
+
+    def add(self, replan: Replan, seconds: float) -> None:
         self.plans += 1
         self.expanded += replan.expanded
         self.searched += replan.searched
-        self.closed |= replan.closed
-        self.touched |= replan.touched | replan.closed
+        self.seconds += seconds
+        self.closed[replan.closed] = True
+        self.touched[replan.touched] = True
+        self.touched[replan.closed] = True
         if replan.result is not None:
             s = replan.result.stats
             self.llm += s.llm
@@ -53,9 +60,21 @@ class Effort:
 
 
 def plan_still_good(motion: MotionModel, free: np.ndarray, plan: list[Cell]) -> bool:
-    """Every move of the rest of the plan is still valid on the belief (the corner rule included)."""
-    grid = FreeArray(free)
-    return all(motion.is_valid_move(grid, a, (b[0] - a[0], b[1] - a[1])) for a, b in zip(plan, plan[1:]))
+    """Every move of the rest of the plan is still valid on the belief (the corner rule included); the plan's
+    moves are valid moves of `motion` (it made them), so only the cells they need are checked, all at once."""
+    if len(plan) < 2:
+        return True
+    cells = np.asarray(plan, dtype=np.int64)
+    here, there = cells[:-1], cells[1:]
+    if not free[there[:, 0], there[:, 1]].all():
+        return False
+    diagonal = (here[:, 0] != there[:, 0]) & (here[:, 1] != there[:, 1])
+    if not diagonal.any():
+        return True
+    side_a = free[there[diagonal, 0], here[diagonal, 1]]
+    side_b = free[here[diagonal, 0], there[diagonal, 1]]
+    passable = (side_a | side_b) if motion.corner_cutting else (side_a & side_b)
+    return bool(passable.all())
 
 
 @dataclass
@@ -80,7 +99,7 @@ class Traversal:
             return Result(name, Status.START_BLOCKED, stats=SearchStats(wall_s=time.perf_counter() - started))
         belief = Belief(truth, self.prior) if self.prior is not None else Belief.free_space(truth)
         belief.free[problem.start] = True  # the robot stands there
-        effort = Effort()
+        effort = Effort(truth.height * truth.width)
         planned_on = belief.free.copy()
         steps: list[dict] = []
         at, walk, replans = problem.start, [problem.start], 0
@@ -94,8 +113,9 @@ class Traversal:
                 free = belief.free | ~belief.known if distrusted else belief.free.copy()
                 changed = [(int(i), int(j)) for i, j in np.argwhere(free != planned_on)]
                 planned_on = free
+                began = time.perf_counter()
                 made = self.replanner.plan(free, at, problem.goal, changed)
-                effort.add(made)
+                effort.add(made, time.perf_counter() - began)
                 # A prior that blocks unsensed cells may be wrong: with no path, plan through them too.
                 doubtful = self.prior is not None and (~belief.free & ~belief.known).any()
                 if made.path is not None or distrusted or not doubtful:
@@ -141,13 +161,14 @@ class Traversal:
         found = status is Status.FOUND
         wall = time.perf_counter() - started
         # The plans searched the belief; figures and counts keep the cells that are free on the true map.
-        closed = {c for c in effort.closed if truth.free[c]}
-        opened = {c for c in effort.touched if truth.free[c]} - closed
+        true_free = truth.free.ravel()
+        closed_mask = effort.closed & true_free
+        open_mask = effort.touched & true_free & ~closed_mask
         stats = SearchStats(
             expanded=effort.expanded,
-            open_size=len(opened),
-            closed_size=len(closed),
-            search_s=max(wall - effort.llm.seconds, 0.0),
+            open_size=int(open_mask.sum()),
+            closed_size=int(closed_mask.sum()),
+            search_s=max(effort.seconds - effort.llm.seconds, 0.0),
             wall_s=wall,
             llm=effort.llm,
             fallbacks=effort.fallbacks,
@@ -170,7 +191,12 @@ class Traversal:
         search_trace = None
         if trace:
             extras["steps"] = steps
-            search_trace = make_trace(truth, sorted(closed), opened)
+            closed_cells = np.flatnonzero(closed_mask)
+            search_trace = Trace(
+                expansion_order=np.stack([closed_cells // truth.width, closed_cells % truth.width], axis=1),
+                open_mask=open_mask.reshape(truth.shape),
+                closed_mask=closed_mask.reshape(truth.shape),
+            )
         return Result(
             name, status, tuple(walk), motion.path_cost(walk) if found else math.inf, stats, search_trace, extras
         )
