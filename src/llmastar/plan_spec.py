@@ -24,7 +24,8 @@ from pydantic.dataclasses import dataclass
 
 from llmastar.advice.steering import VetoRule
 from llmastar.errors import InputError
-from llmastar.grid.core import Cell, Grid
+from llmastar.grid.core import Cell, Grid, cell_text
+from llmastar.grid.costmap import length_text, robot_map
 from llmastar.llm.spec import SPEC_HELP, LlmSettings
 from llmastar.planners.env_value import DEFAULT_ENV_VALUE, EnvValueChoice
 from llmastar.planners.hierarchical import DEFAULT_MAX_STAGES
@@ -53,6 +54,26 @@ class Sensing:
 
 
 @dataclass(frozen=True, config=STRICT)
+class Robot:
+    """The robot's size and what moving costs it (grid/costmap.py). Lengths are in the map's unit: metres
+    for a map with a resolution (ROS yaml), else cells. The defaults are a point robot on uniform costs."""
+
+    radius: Annotated[float, Field(ge=0.0)] = 0.0
+    #: Costs from the map by nav2's inflation rule, out to this distance from obstacles.
+    inflation_radius: Annotated[float, Field(ge=0.0)] | None = None
+    #: nav2's cost_scaling_factor: how fast the inflation cost falls with distance (per unit of length).
+    cost_scaling: Annotated[float, Field(gt=0.0)] = 3.0
+    #: nav2 Smac's cost_travel_multiplier: a move costs length * (1 + weight * cost / 252).
+    cost_weight: Annotated[float, Field(ge=0.0)] = 2.0
+    #: A costmap image whose gray values are nav2 costs (254 lethal, 255 unknown), the map's size.
+    costmap: Path | None = None
+
+    @property
+    def is_point(self) -> bool:
+        return self == Robot()
+
+
+@dataclass(frozen=True, config=STRICT)
 class PlanSpec:
     planner: str = "astar"
     #: 'llm' (the model in `llm`), 'oracle', 'noisy-oracle:P', 'person', or an LLM spec (embedded, openai:M).
@@ -72,6 +93,7 @@ class PlanSpec:
     #: With a person in the loop: 'soft' (a declined proposal is held back; the plan stays complete) or
     #: 'binding' (never taken again; the plan may end with no path under the person's vetoes).
     veto: VetoRule = "soft"
+    robot: Robot = Robot()
 
     def __post_init__(self) -> None:
         if self.ranking == "seed" and not self.motion.corner_cutting:
@@ -84,8 +106,25 @@ class PlanSpec:
         return default if self.weight is None else self.weight
 
     def problem(self, grid: Grid, start: Cell, goal: Cell) -> Problem:
-        """The query under this spec's motion model: the one way a front end makes a Problem to plan."""
-        return Problem(grid, start, goal, self.motion)
+        """The query under this spec's motion model and robot: the one way a front end makes a Problem to
+        plan. A start or goal that the robot's footprint cannot stand on is refused in one sentence."""
+        if self.robot.is_point:
+            return Problem(grid, start, goal, self.motion)
+        robot = self.robot
+        if robot.costmap is not None and robot.inflation_radius is not None:
+            raise InputError("--costmap and --inflation-radius both give costs; choose one.")
+        made = robot_map(
+            grid, robot.radius, robot.inflation_radius, robot.cost_scaling, robot.cost_weight, robot.costmap
+        )
+        for name, cell in (("start", start), ("goal", goal)):
+            if grid.is_free(cell) and not made.grid.is_free(cell):
+                unit = made.costmap.unit
+                away = length_text(round(float(made.costmap.clearance[cell]), 2), unit)
+                raise InputError(
+                    f"the {name} {cell_text(cell)} is {away} from the nearest obstacle, within the robot's radius "
+                    f"of {length_text(robot.radius, unit)}: the robot cannot stand there."
+                )
+        return Problem(made.grid, start, goal, self.motion, made.costmap)
 
     def replace(self, **changes: Any) -> PlanSpec:
         """A copy with some fields changed, validated again."""
@@ -169,6 +208,29 @@ OPTIONS: dict[str, Option] = {
         "walk D* Lite makes) or 'forward' (textbook A* from the robot).",
     ),
     "seed": Option("--seed", "Seed for the LLM's sampling and any other randomness."),
+    "robot.radius": Option(
+        "--robot-radius",
+        "The robot's radius (metres on a map with a resolution, such as ROS yaml; else cells): cells this "
+        "close to an obstacle are blocked for every planner.",
+    ),
+    "robot.inflation_radius": Option(
+        "--inflation-radius",
+        "Traversal costs from the map by nav2's inflation rule, falling from 252 at the robot's radius to 0 at "
+        "this distance from obstacles (same unit as --robot-radius).",
+    ),
+    "robot.cost_scaling": Option(
+        "--cost-scaling", "With --inflation-radius: nav2's cost_scaling_factor, how fast the cost falls (per unit)."
+    ),
+    "robot.cost_weight": Option(
+        "--cost-weight",
+        "With a costmap: a move costs its length x (1 + weight x cost / 252), cost the mean over its two cells "
+        "(nav2 Smac's cost_travel_multiplier).",
+    ),
+    "robot.costmap": Option(
+        "--costmap",
+        "A costmap image of the map's size whose gray values are nav2 costs: 0 free, 1-253 a cost, 254 lethal, "
+        "255 unknown (blocked).",
+    ),
     "veto": Option(
         "--veto",
         "With a person in the loop: 'soft' (a declined move is held back and taken only when nothing "
@@ -321,7 +383,9 @@ class LeafType:
 
 
 def leaf_type(leaf: str) -> LeafType:
-    owner: Any = {"motion": MotionModel, "sensing": Sensing, "llm": LlmSettings}.get(leaf.split(".")[0], PlanSpec)
+    owner: Any = {"motion": MotionModel, "sensing": Sensing, "llm": LlmSettings, "robot": Robot}.get(
+        leaf.split(".")[0], PlanSpec
+    )
     for part in leaf.split(".")[1:-1]:  # llm.budget.max_calls
         owner = typing.get_type_hints(owner)[part]
     annotation = (
@@ -343,6 +407,7 @@ SERVER_ONLY = frozenset(
         "model",
         "ppo_episodes",
         "sensing.prior",
+        "robot.costmap",
         "llm.spec",
         "llm.base_url",
         "llm.cache",

@@ -18,7 +18,7 @@ import numpy as np
 
 from llmastar.advisors import advisor_factory, is_llm_advisor, seeded_advice, true_map_advisor
 from llmastar.errors import InputError
-from llmastar.plan_spec import PlanSpec, changed, flag
+from llmastar.plan_spec import PlanSpec, Robot, changed, flag
 from llmastar.search.jps import JPS_MOTION
 from llmastar.search.motion import MotionModel
 from llmastar.search.planners import CLASSICAL, PLANNER_HELP, Planner, classical_planner
@@ -80,7 +80,7 @@ class PlannerEntry:
 
     def reads(self, leaf: str) -> bool:
         """Whether it reads this leaf (or, for a field like 'sensing', any leaf under it)."""
-        if leaf == "motion" or leaf.startswith("motion."):
+        if leaf == "motion" or leaf.startswith("motion.") or leaf in FOOTPRINT_OPTIONS:
             return True
         return any(leaf == o or leaf.startswith(o + ".") or o.startswith(leaf + ".") for o in self.options)
 
@@ -90,6 +90,10 @@ ADVISOR_OPTIONS = frozenset({"advisor", "llm", "seed"})
 SENSING_OPTIONS = frozenset({"sensing.radius", "sensing.model", "sensing.prior"})
 #: What a steerable planner reads when a person steers it.
 STEERING_OPTIONS = frozenset({"veto"})
+#: Every planner plans for the robot's footprint (the map it is handed has the inflated cells blocked).
+FOOTPRINT_OPTIONS = frozenset({"robot.radius"})
+#: What the planners that honour a costmap read (the search kernels and the advised A* planners).
+COST_OPTIONS = frozenset({"robot.inflation_radius", "robot.cost_scaling", "robot.cost_weight", "robot.costmap"})
 
 
 def _llm_step(spec: PlanSpec, attached: Attached) -> Planner:
@@ -148,17 +152,18 @@ def _repeated_astar(spec: PlanSpec, problem: Problem) -> Replanner:
     assert spec.sensing is not None
     if spec.sensing.replan_search == "forward":
         return _planner_replanner(spec, problem, Attached())
-    return RepeatedAStar(problem.motion, name="astar")
+    return RepeatedAStar(problem.motion, name="astar", costs=problem.multipliers)
 
 
 def _dstar_replanner(spec: PlanSpec, problem: Problem) -> Replanner:
     from llmastar.unknown.replanners import DStarLite
 
-    return DStarLite(problem.motion)
+    return DStarLite(problem.motion, costs=problem.multipliers)
 
 
 def _classical(name: str, reads: frozenset[str], **capabilities: Any) -> PlannerEntry:
     kernel = reads & {"ranking", "weight"}
+    reads = reads if name == "jps" else reads | COST_OPTIONS
     return PlannerEntry(
         name,
         PLANNER_HELP[name],
@@ -188,14 +193,14 @@ REGISTRY: dict[str, PlannerEntry] = {
             "D* Lite (Koenig and Likhachev 2002): with --sensing it repairs its last search "
             "as the robot sees new cells; on a known map it is one backward search",
             _dstar_lite,
-            SENSING_OPTIONS,
+            SENSING_OPTIONS | COST_OPTIONS,
             replanner=_dstar_replanner,
         ),
         PlannerEntry(
             "llm-astar-step",
             "the paper's LLM A*: the advisor names the moves worth taking at each expanded cell",
             _llm_step,
-            ADVISOR_OPTIONS | SENSING_OPTIONS | STEERING_OPTIONS | {"ranking", "weight"},
+            ADVISOR_OPTIONS | SENSING_OPTIONS | STEERING_OPTIONS | COST_OPTIONS | {"ranking", "weight"},
             needs_advisor=True,
             steerable=True,
             asks_moves=True,
@@ -214,7 +219,11 @@ REGISTRY: dict[str, PlannerEntry] = {
             "llm-astar",
             "the paper's hierarchical planner: advisor sub-goals, A* stages, jump points, learned value",
             _hierarchical,
-            ADVISOR_OPTIONS | SENSING_OPTIONS | STEERING_OPTIONS | {"max_stages", "env_value", "ranking"},
+            ADVISOR_OPTIONS
+            | SENSING_OPTIONS
+            | STEERING_OPTIONS
+            | COST_OPTIONS
+            | {"max_stages", "env_value", "ranking"},
             needs_advisor=True,
             steerable=True,
             seeded=True,
@@ -223,7 +232,7 @@ REGISTRY: dict[str, PlannerEntry] = {
             "llm-waypoints",
             "Meng et al.'s LLM-A* (EMNLP 2024): one call for waypoints, A* switching targets",
             _waypoints,
-            ADVISOR_OPTIONS | SENSING_OPTIONS | STEERING_OPTIONS | {"ranking"},
+            ADVISOR_OPTIONS | SENSING_OPTIONS | STEERING_OPTIONS | COST_OPTIONS | {"ranking"},
             needs_advisor=True,
             steerable=True,
         ),
@@ -305,6 +314,11 @@ def check_spec(spec: PlanSpec, attached: Attached = Attached(), steered: bool = 
                     f"--move-advice has no effect on {entry.name}; only {' and '.join(move_askers())} "
                     "ask move questions."
                 )
+        elif leaf in COST_OPTIONS and not entry.reads(leaf):
+            raise InputError(
+                f"{entry.name} assumes every move costs its length and takes no costmap ({flag(leaf)}); "
+                f"the planners that take one are {users(leaf)}."
+            )
         elif not entry.reads(leaf):
             raise InputError(f"{flag(leaf)} has no effect on {entry.name}; it is for {users(leaf)}.")
     if not entry.motions(spec.motion):
@@ -314,6 +328,11 @@ def check_spec(spec: PlanSpec, attached: Attached = Attached(), steered: bool = 
         )
     if attached.advisor is not None and not entry.needs_advisor:
         raise InputError(f"{entry.name} does not use the option 'advisor'; it consults no advisor.")
+    robot = spec.robot
+    if robot.cost_scaling != Robot().cost_scaling and robot.inflation_radius is None:
+        raise InputError("--cost-scaling shapes nav2's inflation costs: add --inflation-radius.")
+    if robot.cost_weight != Robot().cost_weight and robot.inflation_radius is None and robot.costmap is None:
+        raise InputError("--cost-weight scales a costmap's costs: add --costmap or --inflation-radius.")
     if spec.sensing is not None and entry.replanner is _repeated_astar and spec.ranking != "textbook":
         raise InputError("--ranking seed has no effect with --sensing: the robot replans with textbook A*.")
     return entry
@@ -372,4 +391,4 @@ def _planner_replanner(spec: PlanSpec, truth: Problem, attached: Attached) -> Re
     def build(remaining: LlmBudget) -> Planner:
         return entry.build(plain.replace(llm=dataclasses.replace(plain.llm, budget=remaining)), inner)
 
-    return PlannerReplanner(build, truth.motion, entry.name, spec.llm.budget)
+    return PlannerReplanner(build, truth.motion, entry.name, spec.llm.budget, costmap=truth.costmap)

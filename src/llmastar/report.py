@@ -43,5 +43,6 @@ def result_record(result: Result, problem: Problem, map_name: str) -> dict[str, 
             "corner_cutting": problem.motion.corner_cutting,
             "cost": problem.motion.cost,
         },
+        **({"robot": problem.costmap.describe()} if problem.costmap is not None else {}),
         **result.extras,
     }

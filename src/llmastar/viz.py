@@ -22,6 +22,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, Rectangle
 
 from llmastar.grid.core import Cell, Grid
+from llmastar.grid.costmap import MAX_COST, Costmap
 from llmastar.search.result import Result, Trace
 
 FREE = (1.0, 1.0, 1.0)
@@ -36,10 +37,21 @@ AVOID = (0.85, 0.1, 0.1)
 PATH_CMAP = LinearSegmentedColormap.from_list("start_to_goal", [(0.1, 0.3, 1.0), (0.9, 0.1, 0.1)])
 
 
-def _base_image(grid: Grid, result: Result | None) -> np.ndarray:
+#: Cells the robot's footprint cannot enter although the map has them free; costly cells are tinted toward COSTLY.
+INFLATED = (0.62, 0.55, 0.50)
+COSTLY = (0.98, 0.62, 0.25)
+
+
+def _base_image(grid: Grid, result: Result | None, costmap: Costmap | None = None) -> np.ndarray:
     image = np.empty((*grid.shape, 3))
     image[:] = FREE
-    image[~grid.free] = OBSTACLE
+    if costmap is not None:
+        share = (np.minimum(costmap.costs, MAX_COST) / MAX_COST)[..., None] * grid.free[..., None]
+        image[:] = (1 - share) * np.array(FREE) + share * np.array(COSTLY)
+        image[costmap.inflated] = INFLATED
+        image[~grid.free & ~costmap.inflated] = OBSTACLE
+    else:
+        image[~grid.free] = OBSTACLE
     if result is not None and result.trace is not None:
         image[result.trace.open_mask] = OPEN
         image[result.trace.closed_mask] = CLOSED
@@ -53,15 +65,17 @@ def draw(
     result: Result | None = None,
     title: str | None = None,
     ax: plt.Axes | None = None,
+    costmap: Costmap | None = None,
 ) -> plt.Figure:
-    """Draw one map with its search and path; returns the figure (new unless `ax` is given)."""
+    """Draw one map with its search and path; returns the figure (new unless `ax` is given). With the
+    problem's `costmap`, the cells only the robot's footprint blocks and the costly cells are drawn apart."""
     if ax is None:
         side = 6.0
         aspect = grid.height / grid.width
         fig, ax = plt.subplots(figsize=(side, max(side * aspect, 2.0)), dpi=150)
     else:
         fig = cast(plt.Figure, ax.figure)
-    image = _base_image(grid, result)
+    image = _base_image(grid, result, costmap)
     path: Sequence[Cell] = result.path if result is not None else ()
     for k, (i, j) in enumerate(path):
         image[i, j] = PATH_CMAP(k / max(len(path) - 1, 1))[:3]
@@ -108,6 +122,10 @@ def draw(
         Patch(facecolor=FREE, edgecolor="0.6", label="free"),
         Patch(color=OBSTACLE, label="obstacle"),
     ]
+    if costmap is not None and costmap.inflated.any():
+        handles.append(Patch(color=INFLATED, label="inflated (robot radius)"))
+    if costmap is not None and costmap.multipliers is not None:
+        handles.append(Patch(color=COSTLY, label="costly (darker: more)"))
     if jump_points:
         handles += [
             Line2D([], [], color=CLOSED, marker="x", linestyle="", label="jump point (expanded)"),
@@ -170,9 +188,19 @@ def save_figure(fig: plt.Figure, path: Path) -> None:
 ANSI = {"#": "\x1b[40m", "*": "\x1b[44m", "+": "\x1b[42m", "o": "\x1b[102m", "S": "\x1b[45m", "G": "\x1b[43m"}
 
 
-def render_text(grid: Grid, start: Cell, goal: Cell, result: Result | None = None, color: bool = False) -> str:
-    """One character a cell: '#' obstacle, '.' free, '+' closed, 'o' open, '*' path, 'S' start, 'G' goal."""
+def render_text(
+    grid: Grid,
+    start: Cell,
+    goal: Cell,
+    result: Result | None = None,
+    color: bool = False,
+    costmap: Costmap | None = None,
+) -> str:
+    """One character a cell: '#' obstacle, ':' blocked only by the robot's footprint, '.' free, '+' closed,
+    'o' open, '*' path, 'S' start, 'G' goal."""
     chars = np.where(grid.free, ".", "#").astype("<U1")
+    if costmap is not None:
+        chars[costmap.inflated] = ":"
     if result is not None and result.trace is not None:
         chars[result.trace.open_mask] = "o"
         chars[result.trace.closed_mask] = "+"

@@ -83,9 +83,16 @@ def test_an_llm_failure_part_way_prints_the_partial_result_then_the_sentence(tmp
      "--rules has no effect here: the advisor is 'oracle'"),
     (("--show-setup",), "--show-setup shows what an advisor is told; astar consults none."),
     (("--planner", "llm-astar", "--interactive", "--veto", "hard"), "--veto must be 'soft' or 'binding', not 'hard'"),
+    (("--planner", "jps", "--inflation-radius", "3"), "jps assumes every move costs its length and takes no costmap"),
+    (("--cost-scaling", "2"), "--cost-scaling shapes nav2's inflation costs: add --inflation-radius."),
+    (("--cost-weight", "1"), "--cost-weight scales a costmap's costs: add --costmap or --inflation-radius."),
+    (("--robot-radius", "-1"), "--robot-radius must be at least 0.0, not -1.0."),
+    (("--costmap", "nothere.png"), "nothere.png: no such image file."),
+    (("--map", "canyon-24", "--robot-radius", "1.5"),
+     "the goal (15, 2) is 1 cell from the nearest obstacle, within the robot's radius of 1.5 cells"),
 ])
 def test_an_option_the_planner_would_ignore_is_refused_in_one_sentence(args, says):
-    done = llmastar("plan", "--map", "aisle-24", *args)
+    done = llmastar("plan", "--map", "aisle-24", *args)  # a later --map wins
     assert done.returncode == 2
     assert says in one_sentence(done.stderr)
 

@@ -102,10 +102,7 @@ def move_question(problem: Problem, cell: Cell, parent: Cell | None, g: float) -
     """The move question at `cell`, reached at cost `g`, with every valid neighbour's g, h and f."""
     motion = problem.motion
     valid = tuple(motion.neighbours(problem.grid, cell))
-    candidates = tuple(
-        Candidate(n, g + motion.step_cost((n[0] - cell[0], n[1] - cell[1])), motion.heuristic(n, problem.goal))
-        for n in valid
-    )
+    candidates = tuple(Candidate(n, g + problem.step_cost(cell, n), motion.heuristic(n, problem.goal)) for n in valid)
     return MoveQuestion(cell, parent, problem.goal, valid, candidates=candidates)
 
 

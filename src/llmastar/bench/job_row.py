@@ -92,7 +92,10 @@ def run_job(job: Job, figure_dir: str | None = None) -> dict[str, Any]:
         from llmastar.viz import draw, figure_title, save_figure
 
         title = figure_title(job.row, grid.name, result, problem.start, problem.goal)
-        save_figure(draw(grid, problem.start, problem.goal, result, title), Path(figure_dir) / figure_name(job))
+        save_figure(
+            draw(problem.grid, problem.start, problem.goal, result, title, costmap=problem.costmap),
+            Path(figure_dir) / figure_name(job),
+        )
     row = {column: record.get(column) for column in COLUMNS}
     row.update(
         key=job.key(),

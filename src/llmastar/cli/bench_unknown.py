@@ -43,11 +43,17 @@ def unknown_command(
     movingai: Annotated[
         Optional[Path],
         typer.Option(
-            help="A folder of MovingAI .map files with their .scen "
-            "beside them: two queries a map (scen buckets 5 and "
-            "10)."
+            help="A folder of MovingAI .map files with their .scen beside them: the first query of each of "
+            "--buckets on each map."
         ),
     ] = None,
+    buckets: Annotated[
+        str,
+        typer.Option(
+            help="With --movingai: comma-separated scen buckets, or 'auto' (5 and 10, and on maps of 512x512 "
+            "cells or more the longest bucket)."
+        ),
+    ] = "auto",
     advisor: Annotated[
         Optional[str],
         typer.Option(
@@ -95,8 +101,24 @@ def unknown_command(
             raise InputError(f"--maps takes paper map names ({', '.join(PAPER_MAPS)}), not '{unknown[0]}'.")
         if movingai is not None and not movingai.is_dir():
             raise InputError(f"--movingai must be a folder of .map files, not {movingai}.")
+        if buckets != "auto" and movingai is None:
+            raise InputError("--buckets chooses MovingAI queries: add --movingai FOLDER.")
+        try:
+            chosen_buckets = None if buckets == "auto" else sorted({int(b) for b in buckets.split(",") if b.strip()})
+        except ValueError:
+            raise InputError(
+                f"--buckets must be 'auto' or whole numbers separated by commas, not '{buckets}'."
+            ) from None
         jobs = unknown_jobs(
-            names, chosen, [k == "stale" for k in kinds], settings, advisor, names_of_maps, movingai, kind
+            names,
+            chosen,
+            [k == "stale" for k in kinds],
+            settings,
+            advisor,
+            names_of_maps,
+            movingai,
+            kind,
+            chosen_buckets,
         )
     run_into_folder(
         "unknown",
@@ -110,6 +132,7 @@ def unknown_command(
             "sensing_model": sensing_model,
             "maps": names_of_maps,
             "movingai": str(movingai) if movingai else None,
+            "buckets": buckets,
             "advisor": advisor,
             "llm": settings,
         },

@@ -116,7 +116,16 @@ def plan_command(
     if show:
         from llmastar.viz import render_text
 
-        echo(render_text(problem.grid, problem.start, problem.goal, result, color=sys.stdout.isatty() and not as_json))
+        echo(
+            render_text(
+                problem.grid,
+                problem.start,
+                problem.goal,
+                result,
+                color=sys.stdout.isatty() and not as_json,
+                costmap=problem.costmap,
+            )
+        )
     if figure is not None:
         _write_figure(problem, result, map_label, figure)
     if animation is not None:
@@ -182,10 +191,13 @@ def _interactive(
 def _print_summary(record: dict) -> None:
     typer.echo(f"{record['planner']} on {record['map']}: {record['status']}")
     if record["found"]:
-        typer.echo(
-            f"  path length {record['path_length']} cells, {record['moves']} moves, cost {record['cost']:.4f}, "
-            f"MDT {record['mdt']}"
-        )
+        cost = f"cost {record['cost']:.4f}"
+        if record.get("robot", {}).get("costs"):
+            cost = f"cost {record['cost']:.4f} under the costmap (length {record['octile_cost']:.4f})"
+        typer.echo(f"  path length {record['path_length']} cells, {record['moves']} moves, {cost}, MDT {record['mdt']}")
+    robot = record.get("robot")
+    if robot:
+        typer.echo(f"  robot: {robot['source']}; {robot['inflated_cells']} cells blocked by its footprint alone")
     elif record["path"]:
         typer.echo(
             f"  partial path {record['path_length']} cells, from {tuple(record['path'][0])} to "
@@ -238,7 +250,7 @@ def _write_figure(problem: Problem, result: Result, map_name: str, figure: Path)
 
     title = figure_title(result.planner, map_name, result, problem.start, problem.goal)
     try:
-        save_figure(draw(problem.grid, problem.start, problem.goal, result, title), figure)
+        save_figure(draw(problem.grid, problem.start, problem.goal, result, title, costmap=problem.costmap), figure)
     except OSError as error:
         fail(f"cannot write the figure {figure} ({error.strerror or error}).")
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 import statistics
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -72,7 +72,7 @@ class Truth:
 
     def cost(self, a: Cell, b: Cell) -> float:
         if b not in self._from:
-            self._from[b] = cost_to_goal(Problem(self.problem.grid, b, b, self.problem.motion))
+            self._from[b] = cost_to_goal(replace(self.problem, start=b, goal=b))
         return float(self._from[b][a])
 
     def reachable(self, cell: Cell) -> bool:

@@ -44,6 +44,8 @@ class Grid:
 
     free: np.ndarray
     name: str = "grid"
+    #: Metres per cell when the map says (ROS map_server yaml); lengths a user gives are then in metres.
+    resolution: float | None = None
 
     def __post_init__(self) -> None:
         array = np.array(self.free, dtype=bool, copy=True)

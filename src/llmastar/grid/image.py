@@ -35,6 +35,25 @@ def read_gray(path: Path) -> np.ndarray:
         raise MapFormatError(f"{path}: not a readable image ({error}).") from None
 
 
+def read_levels(path: Path) -> np.ndarray:
+    """A one-channel image's values as they are stored (8 or 16 bits or more; no conversion), for images whose
+    values are numbers rather than shades, such as costmaps."""
+    path = Path(path)
+    if not path.is_file():
+        raise MapFormatError(f"{path}: no such image file.")
+    try:
+        with Image.open(path) as image:
+            width, height = image.size
+            check_size(height, width, str(path))
+            if image.mode not in ("L", "I", "I;16", "I;16B", "I;16L"):
+                raise MapFormatError(f"{path}: a costmap must be a one-channel gray image, not mode {image.mode}.")
+            return np.asarray(image).astype(np.int64)
+    except MapFormatError:
+        raise
+    except (UnidentifiedImageError, OSError, ValueError, Image.DecompressionBombError) as error:
+        raise MapFormatError(f"{path}: not a readable image ({error}).") from None
+
+
 def load_image(path: Path, threshold: int = 128, invert: bool = False) -> Grid:
     """Pixels at or above `threshold` (0-255) are free; `invert` flips that for dark-is-free images."""
     if not 0 <= threshold <= 255:

@@ -41,7 +41,7 @@ def proposal_event(proposal: Proposal, index: int, problem: Problem) -> dict[str
     }
     if isinstance(question, MoveQuestion):
         here = question.cell
-        costs = [round(problem.motion.step_cost((c[0] - here[0], c[1] - here[1])), 4) for c in proposal.cells]
+        costs = [round(problem.step_cost(here, c), 4) for c in proposal.cells]
         proposed = set(proposal.cells)
         event.update(
             cell=list(here),

@@ -125,7 +125,7 @@ def hooked_astar(
             return
         if seed_ranking and neighbour in g:
             return  # the authors' search never improves an open cell's g
-        tentative = g[cell] + motion.step_cost(move)
+        tentative = g[cell] + problem.step_cost(cell, neighbour)
         if shaping is not None and not seed_ranking:
             tentative += shaping.cost(neighbour)
         if tentative < g.get(neighbour, math.inf):
@@ -177,7 +177,7 @@ def hooked_astar(
         if cell == targets[-1]:
             record.status = Status.FOUND
             record.path = _trace(parent, cell)
-            record.cost = g[cell] if shaping is None else motion.path_cost(record.path)
+            record.cost = g[cell] if shaping is None else problem.path_cost(record.path)
             return finish()
         if targets[target_index] in record.closed_cells:
             # Skip every target already expanded (reached early, on the way to another).

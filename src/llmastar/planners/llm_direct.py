@@ -68,6 +68,6 @@ class LlmDirect(AdvisedPlanner):
             written_path=[list(c) for c in written],
         )
         if check.invalid_moves == 0 and check.reaches_goal:
-            run.status, run.cost = Status.FOUND, problem.motion.path_cost(check.valid_prefix)
+            run.status, run.cost = Status.FOUND, problem.path_cost(check.valid_prefix)
         else:
             run.status = Status.INVALID_PATH

@@ -49,7 +49,7 @@ class LlmGreedy(AdvisedPlanner):
                     run.status = Status.BUDGET_SECONDS
                     break
                 seen_states.add((cell, parent))
-                question = move_question(problem, cell, parent, motion.path_cost(walk))
+                question = move_question(problem, cell, parent, problem.path_cost(walk))
                 advisor.observe(Expanded(cell, accessed, walked, lambda: walk))
                 proposed = set(advisor.moves(question) or [])
                 vetoes = vetoes_of(advisor)
@@ -67,5 +67,5 @@ class LlmGreedy(AdvisedPlanner):
         finally:
             run.closed_cells = set(walk)
             run.accessed = len(accessed)
-            run.cost = motion.path_cost(walk)
+            run.cost = problem.path_cost(walk)
             run.extras["walk_steps"] = len(walk) - 1

@@ -42,12 +42,10 @@ class OracleAdvisor(QuietAdvisor):
     def _optimal_moves(self, cell: Cell) -> list[Cell]:
         grid, motion = self.problem.grid, self.problem.motion
         here = self._dist[cell] if grid.in_bounds(cell) else math.inf
-        return [
-            (cell[0] + m[0], cell[1] + m[1])
-            for m in motion.moves
-            if motion.is_valid_move(grid, cell, m)
-            and abs(motion.step_cost(m) + self._dist[cell[0] + m[0], cell[1] + m[1]] - here) < 1e-6
-        ]
+        if not math.isfinite(here):
+            return []  # no move is on an optimal path to a goal it cannot reach
+        moves = [(cell[0] + m[0], cell[1] + m[1]) for m in motion.moves if motion.is_valid_move(grid, cell, m)]
+        return [n for n in moves if abs(self.problem.step_cost(cell, n) + self._dist[n] - here) < 1e-6]
 
     def optimal_path(self, start: Cell) -> list[Cell]:
         """One optimal path from `start` to the goal, preferring straight moves (empty if unreachable)."""

@@ -77,4 +77,4 @@ class PpoPlanner(PlannerBase[None]):
         finally:
             run.closed_cells = set(env.visited)
             run.accessed = len(env.visited)
-            run.cost = problem.motion.path_cost(path)
+            run.cost = problem.path_cost(path)

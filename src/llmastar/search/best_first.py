@@ -45,6 +45,18 @@ def workspace(n_cells: int) -> kernel.Workspace:
     return workspace
 
 
+#: What the kernel reads as multipliers when every move costs its length (it reads them only when weighted).
+UNIFORM = np.ones(1)
+
+
+def multipliers(problem: Problem) -> tuple[np.ndarray, bool]:
+    """The kernel's (multipliers, weighted) for the problem's costmap."""
+    found = problem.multipliers
+    if found is None:
+        return UNIFORM, False
+    return np.ascontiguousarray(found, dtype=np.float64).ravel(), True
+
+
 def _free_bytes(grid: Grid) -> np.ndarray:
     """The grid as the uint8 array the kernel reads, converted once per grid."""
     cached = grid.__dict__.get("_free_uint8")
@@ -83,6 +95,7 @@ def run_best_first(
     moves = motion.moves_array()
     h_code = motion.heuristic_code
     counters = ws.counters
+    mult, weighted = multipliers(problem)
 
     search_start = time.perf_counter()
     kernel.start_search(
@@ -103,6 +116,8 @@ def run_best_first(
     def advance(limit: int) -> int:
         return kernel.advance(
             free,
+            mult,
+            weighted,
             start,
             goal,
             moves,

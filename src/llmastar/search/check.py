@@ -27,10 +27,8 @@ def result_problems(problem: Problem, result: Result) -> list[str]:
         violation = path_violation(problem, result.path)
         if violation is not None:
             found.append(f"the path is invalid: {violation}")
-        elif abs(result.cost - problem.motion.path_cost(result.path)) > COST_TOLERANCE:
-            found.append(
-                f"the reported cost {result.cost} is not the path's cost {problem.motion.path_cost(result.path)}"
-            )
+        elif abs(result.cost - problem.path_cost(result.path)) > COST_TOLERANCE:
+            found.append(f"the reported cost {result.cost} is not the path's cost {problem.path_cost(result.path)}")
     else:
         if not math.isinf(result.cost):
             found.append(f"a run that found no path reports the cost {result.cost}")

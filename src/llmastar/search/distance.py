@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from llmastar.search import kernel
-from llmastar.search.best_first import _free_bytes, workspace
+from llmastar.search.best_first import _free_bytes, multipliers, workspace
 from llmastar.search.problem import Problem
 
 #: A goal index no cell has, so the search runs until every reachable cell is closed.
@@ -16,7 +16,8 @@ _NOWHERE = -1
 def cost_to_goal(problem: Problem) -> np.ndarray:
     """Optimal cost from every cell to the goal (inf where unreachable or blocked).
 
-    Every motion model here has symmetric moves and costs, so a Dijkstra from the goal gives costs to it.
+    Every motion model here has symmetric moves and costs (a costmap's too: a move costs the mean of its two
+    cells' multipliers), so a Dijkstra from the goal gives costs to it.
     """
     grid, motion = problem.grid, problem.motion
     if not grid.is_free(problem.goal):
@@ -40,6 +41,7 @@ def cost_to_goal(problem: Problem) -> np.ndarray:
     )
     kernel.advance(
         _free_bytes(grid),
+        *multipliers(problem),
         source,
         _NOWHERE,
         motion.moves_array(),

@@ -2,7 +2,9 @@
 
 One loop covers A* (g + h), Dijkstra (h weight 0), weighted A* (g + w*h), greedy best-first
 (g weight 0) and the authors' ranking (|h(start) - h(n)| + h(n), Manhattan h, first-in first-out
-ties). Choices made for speed (BENCHMARKS.md has the timings of the whole, not of each choice):
+ties). With `weighted`, a move costs its length times the mean of its two cells' multipliers (a costmap,
+grid/costmap.py); every multiplier is at least 1, so the heuristic stays consistent.
+Choices made for speed (BENCHMARKS.md has the timings of the whole, not of each choice):
 - all state lives in a Workspace the caller reuses, so a query touches only the cells it searches
   (no per-query allocation of map-sized arrays, no page faults) and is reset in time proportional to
   what it touched;
@@ -142,6 +144,8 @@ def start_search(start, goal, width, h_code, h_weight, seed_ranking, g, parent, 
 @njit(cache=True, nogil=True, _nrt=False)  # type: ignore[call-overload]  # no reference counting: it allocates nothing
 def advance(
     free,
+    mult,
+    weighted,
     start,
     goal,
     moves,
@@ -218,6 +222,8 @@ def advance(
                     continue
                 step = diag_cost
             nb = ni * width + nj
+            if weighted:
+                step *= 0.5 * (mult[cell] + mult[nb])
             seen = state[nb]
             if seen == CLOSED:
                 continue

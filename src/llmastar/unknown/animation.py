@@ -15,7 +15,10 @@ from llmastar.errors import InputError
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result
 from llmastar.unknown.sensing import SensingModel
-from llmastar.viz import save_figure  # first: it selects matplotlib's Agg backend
+from llmastar.viz import (
+    INFLATED,
+    save_figure,  # first: it selects matplotlib's Agg backend
+)
 
 #: At most this many frames: long walks are sampled, the last step always kept.
 MAX_FRAMES = 240
@@ -40,6 +43,8 @@ def _picture(problem: Problem, known: np.ndarray) -> np.ndarray:
     image[~free & ~known] = 0.62
     image[free & known] = 1.0
     image[~free & known] = 0.0
+    if problem.costmap is not None:  # cells only the robot's footprint blocks, in the figures' colour
+        image[problem.costmap.inflated & known] = INFLATED
     return image
 
 

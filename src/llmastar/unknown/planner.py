@@ -27,7 +27,7 @@ class DStarLitePlanner:
 
     def plan(self, problem: Problem, budget: Budget = Budget(), trace: bool = False) -> Result:
         whole = SensingModel(max(problem.grid.shape))
-        return Traversal(DStarLite(problem.motion), whole).run(problem, budget, trace)
+        return Traversal(DStarLite(problem.motion, costs=problem.multipliers), whole).run(problem, budget, trace)
 
 
 @dataclass(frozen=True)

@@ -22,6 +22,7 @@ from typing import Protocol
 import numpy as np
 
 from llmastar.grid.core import Cell, Grid
+from llmastar.grid.costmap import Costmap
 from llmastar.search.best_first import workspace
 from llmastar.search.motion import MotionModel
 from llmastar.search.planners import Planner
@@ -257,13 +258,15 @@ class PlannerReplanner:
     name: str
     budget: LlmBudget = LlmBudget()
     used: Usage = Usage()
+    #: The true map's costmap: its costs are the robot's to know; the obstacles are what it believes.
+    costmap: Costmap | None = None
 
     def remaining(self) -> LlmBudget:
         return self.budget.less(self.used)
 
     def plan(self, free: np.ndarray, at: Cell, goal: Cell, changed: Sequence[Cell]) -> Replan:
         planner = self.build(self.remaining())
-        result = planner.plan(Problem(Grid(free, "belief"), at, goal, self.motion), trace=True)
+        result = planner.plan(Problem(Grid(free, "belief"), at, goal, self.motion, self.costmap), trace=True)
         closed, opened = _NO_CELLS, _NO_CELLS
         if result.trace is not None:
             closed = np.flatnonzero(result.trace.closed_mask)

@@ -182,7 +182,7 @@ class Traversal:
             "search_effort": effort.searched,
             "expanded_summed": effort.expanded,
             "cells_known": int(belief.known.sum()),
-            "travelled_cost": motion.path_cost(walk),
+            "travelled_cost": problem.path_cost(walk),
         }
         if effort.subgoals:
             extras["subgoals"] = effort.subgoals
@@ -198,5 +198,5 @@ class Traversal:
                 closed_mask=closed_mask.reshape(truth.shape),
             )
         return Result(
-            name, status, tuple(walk), motion.path_cost(walk) if found else math.inf, stats, search_trace, extras
+            name, status, tuple(walk), problem.path_cost(walk) if found else math.inf, stats, search_trace, extras
         )

@@ -18,8 +18,19 @@ from llmastar.plan_spec import Sensing, SensingKind
 from llmastar.registry import fit_spec
 from llmastar.search.problem import Problem
 
-#: The MovingAI queries walked: the first of these scen buckets (optimal lengths about 20 and 40).
+#: The MovingAI queries walked by default: the first of these scen buckets (optimal lengths about 20 and 40),
+#: and on maps of 512x512 cells or more the first query of the longest bucket (the walks a real robot makes,
+#: where replanning speed shows).
 MOVINGAI_BUCKETS = (5, 10)
+LARGE_SIDE = 512
+
+
+def default_buckets(grid: Grid, scenarios: Sequence) -> tuple[int, ...]:
+    if min(grid.shape) >= LARGE_SIDE and scenarios:
+        return (max(s.bucket for s in scenarios),)
+    return MOVINGAI_BUCKETS
+
+
 #: The pseudo-planner for textbook A* repeated from the robot (astar with --replan-search forward).
 FORWARD_ASTAR = "astar-forward"
 
@@ -49,7 +60,9 @@ def unknown_jobs(
     maps: Sequence[str],
     movingai: Path | None,
     sensing_model: SensingKind = "square",
+    buckets: Sequence[int] | None = None,
 ) -> list[Job]:
+    """`buckets`: the scen buckets whose first query each MovingAI map walks (None: `default_buckets`)."""
     queries: list[tuple[str, tuple[int, int], tuple[int, int], float, int]] = []
     for name in maps:
         m = PAPER_MAPS[name]
@@ -60,7 +73,7 @@ def unknown_jobs(
             continue
         scenarios = load_scen(scen)
         grid = load_movingai(map_path)
-        for bucket in MOVINGAI_BUCKETS:
+        for bucket in buckets if buckets is not None else default_buckets(grid, scenarios):
             index = next((k for k, s in enumerate(scenarios) if s.bucket == bucket), None)
             if index is not None:
                 s = scenarios[index]
