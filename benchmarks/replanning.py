@@ -16,8 +16,6 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from markers import write_block
-
 from llmastar import get_planner
 from llmastar.grid.movingai import load_movingai, load_scen
 from llmastar.search.problem import Problem
@@ -25,6 +23,7 @@ from llmastar.search.result import Result
 from llmastar.unknown import reference, replanners
 from llmastar.unknown.sensing import SensingModel
 from llmastar.unknown.traverse import Traversal
+from markers import write_block
 
 ROOT = Path(__file__).resolve().parents[1]
 MOVINGAI = ROOT.parent / "shared" / "benchmarks" / "movingai"
@@ -37,12 +36,18 @@ def walk(replanner: object, problem: Problem) -> Result:
     return Traversal(replanner, SensingModel(RADIUS)).run(problem)  # type: ignore[arg-type]
 
 
+def per_replan_ms(result: Result) -> float:
+    """The mean time of the plans after the first (the first is a whole search for every replanner)."""
+    return 1000 * (result.stats.search_s - result.extras["first_plan_s"]) / max(result.extras["plans"] - 1, 1)
+
+
 def row(map_name: str, label: str, result: Result) -> tuple[str, float]:
     plans = result.extras["plans"]
     search = result.stats.search_s
     return (
         f"| {map_name} | {label} | {len(result.path)} | {result.extras['replans']} | {result.stats.expanded:,} "
-        f"| {search:.3f} | {1000 * search / plans:.2f} | {result.stats.wall_s:.2f} |",
+        f"| {search:.3f} | {1000 * result.extras['first_plan_s']:.1f} | {per_replan_ms(result):.2f} "
+        f"| {1000 * search / plans:.2f} | {result.stats.wall_s:.2f} |",
         search,
     )
 
@@ -51,8 +56,9 @@ def main() -> None:
     get_planner("jps").plan(Problem(load_movingai(MOVINGAI / "arena.map"), (1, 1), (1, 2)))  # load its kernel
     replanners.warm_up()
     lines = [
-        "| map | replanner | cells walked | replans | expanded | search s | ms a plan | walk s |",
-        "|---|---|---:|---:|---:|---:|---:|---:|",
+        "| map | replanner | cells walked | replans | expanded | search s | first plan ms | ms a replan "
+        "| ms a plan (all) | walk s |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     checks = []
     for path in sorted(MOVINGAI.glob("*.map")):
@@ -83,8 +89,9 @@ def main() -> None:
         checks.append(
             f"- {path.stem}: compiled and Python walk the same cells with the same expansions: {'yes' if same else 'NO'}; "
             f"D* Lite {seconds['dstar-lite (Python)'] / seconds['dstar-lite (compiled)']:.0f}x faster than its "
-            f"Python, {1000 * seconds['dstar-lite (compiled)'] / dstar.extras['plans']:.2f} ms a plan, "
-            f"{seconds['jps from scratch'] / seconds['dstar-lite (compiled)']:.1f}x less search time than jps; "
+            f"Python, {per_replan_ms(dstar):.2f} ms a replan "
+            f"({1000 * seconds['dstar-lite (compiled)'] / dstar.extras['plans']:.2f} ms a plan with the first), "
+            f"search time {seconds['dstar-lite (compiled)'] / seconds['jps from scratch']:.2f} of jps's; "
             f"repeated A* {seconds['repeated astar (Python)'] / seconds['repeated astar (compiled)']:.0f}x faster "
             "than its Python."
         )

@@ -52,11 +52,21 @@ def test_each_readme_python_block_prints_what_its_comments_say(index):
 OWN_MAP = ROOT / "tests" / "data" / "shared" / "benchmarks" / "movingai" / "random512-10-0.map"
 
 
-def using_it_commands() -> list[str]:
-    """The commands of README's "Using it" block, comments removed."""
-    section = (ROOT / "README.md").read_text(encoding="utf-8").split("## Using it", 1)[1]
+def section_commands(heading: str) -> list[str]:
+    """The commands of the first bash block under README's `heading`, comments removed."""
+    section = (ROOT / "README.md").read_text(encoding="utf-8").split(f"## {heading}", 1)[1]
     block = section.split("```bash\n", 1)[1].split("```", 1)[0]
     return [line.split("  #", 1)[0].strip() for line in block.splitlines() if line.strip()]
+
+
+def using_it_commands() -> list[str]:
+    return section_commands("Using it")
+
+
+def run_in(folder: Path, command: str) -> subprocess.CompletedProcess:
+    args = shlex.split(command.removeprefix(".venv/bin/llmastar "))
+    return subprocess.run([sys.executable, "-m", "llmastar.cli", *args], cwd=folder, capture_output=True, text=True,
+                          timeout=900)
 
 
 def test_every_using_it_command_runs_and_exits_zero(tmp_path):
@@ -65,8 +75,17 @@ def test_every_using_it_command_runs_and_exits_zero(tmp_path):
     commands = using_it_commands()
     assert len(commands) >= 10 and all(c.startswith(".venv/bin/llmastar ") for c in commands)
     for command in commands:
-        args = shlex.split(command.removeprefix(".venv/bin/llmastar "))
-        done = subprocess.run([sys.executable, "-m", "llmastar.cli", *args], cwd=tmp_path, capture_output=True,
-                              text=True, timeout=900)
+        done = run_in(tmp_path, command)
         assert done.returncode == 0, f"{command}: {done.stderr[-500:]}"
     assert (tmp_path / "out.png").exists() and (tmp_path / "ppo" / "aisle-16.zip").exists()
+
+
+def test_every_robot_command_runs_on_the_ros_example_and_says_what_the_robot_is(tmp_path):
+    shutil.copytree(ROOT / "docs" / "examples", tmp_path / "docs" / "examples")
+    commands = section_commands("A robot with a size")
+    assert len(commands) >= 4 and all(c.startswith(".venv/bin/llmastar ") for c in commands)
+    for command in commands:
+        done = run_in(tmp_path, command)
+        assert done.returncode == 0, f"{command}: {done.stderr[-500:]}"
+        assert "robot: " in done.stdout, done.stdout
+    assert (tmp_path / "robot.png").exists() and (tmp_path / "walk.gif").exists() and (tmp_path / "walk.png").exists()

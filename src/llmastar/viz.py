@@ -38,7 +38,7 @@ PATH_CMAP = LinearSegmentedColormap.from_list("start_to_goal", [(0.1, 0.3, 1.0),
 
 
 #: Cells the robot's footprint cannot enter although the map has them free; costly cells are tinted toward COSTLY.
-INFLATED = (0.62, 0.55, 0.50)
+INFLATED = (0.60, 0.40, 0.22)
 COSTLY = (0.98, 0.62, 0.25)
 
 

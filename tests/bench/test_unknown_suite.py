@@ -8,6 +8,7 @@ from typer.testing import CliRunner
 
 from llmastar.cli import app
 from llmastar.grid.builtin import PAPER_MAPS
+from llmastar.grid.movingai import load_scen
 from llmastar.unknown.prior import STALE_PATCHES, stale_prior
 from tests.bench.ray_and_local import rows_both_ways
 from tests.bench.test_advice import read_rows
@@ -35,15 +36,32 @@ def test_the_suite_walks_every_row_resumes_and_dstar_lite_travels_as_repeated_as
     assert rerun.exit_code == 0 and read_rows(tmp_path / "results.csv") == rows
 
 
-def test_movingai_maps_add_two_queries_each_at_the_scen_optimum(tmp_path):
+def test_movingai_maps_walk_buckets_5_and_10_and_the_longest_bucket_on_512x512_maps(tmp_path):
     done = runner.invoke(app, ["bench", "unknown", "--maps", "aisle-16", "--radii", "2", "--priors", "none",
                                "--planners", "dstar-lite", "--movingai", str(MOVINGAI_DIR), "--out", str(tmp_path),
                                "--no-progress"])
     assert done.exit_code == 0, done.output
     rows = read_rows(tmp_path / "results.csv")
     walked = [r for r in rows if r["map"].startswith("file:")]
-    assert len(walked) == 2 * len(list(MOVINGAI_DIR.glob("*.map.scen")))
+    large = [p for p in MOVINGAI_DIR.glob("*.map") if "512" in p.read_text()[:40]]
+    assert len(large) == 2
+    assert len(walked) == 2 * len(list(MOVINGAI_DIR.glob("*.map.scen"))) - len(large)
     assert all(r["found"] == "True" and float(r["cost"]) >= float(r["optimum"]) - 1e-6 for r in walked)
+    for path in large:
+        (row,) = [r for r in walked if r["map"].endswith(path.name)]
+        longest = max(s.bucket for s in load_scen(path.with_name(path.name + ".scen")))
+        assert float(row["optimum"]) >= 4 * (longest - 1), row  # a bucket spans optimal lengths of 4 cells
+
+
+def test_buckets_choose_the_movingai_queries_and_need_a_folder(tmp_path):
+    base = ["bench", "unknown", "--maps", "aisle-16", "--radii", "2", "--priors", "none", "--planners", "dstar-lite",
+            "--out", str(tmp_path), "--no-progress"]
+    done = runner.invoke(app, [*base, "--movingai", str(MOVINGAI_DIR), "--buckets", "3"])
+    assert done.exit_code == 0, done.output
+    with_bucket = [p for p in MOVINGAI_DIR.glob("*.map.scen") if any(s.bucket == 3 for s in load_scen(p))]
+    assert len([r for r in read_rows(tmp_path / "results.csv") if r["map"].startswith("file:")]) == len(with_bucket)
+    refused = runner.invoke(app, [*base, "--buckets", "3"])
+    assert refused.exit_code == 2 and "--buckets chooses MovingAI queries: add --movingai FOLDER." in refused.output
 
 
 @pytest.mark.slow  # starts a local Ray

@@ -110,6 +110,9 @@ ORACLE = {"advisor": "oracle"}
     ({}, {"map_name": "double-door-16"}, {"sensing.prior": "/etc/passwd"}, "the page cannot set 'sensing.prior'"),
     ({}, {"map_name": "double-door-16"}, {"llm.base_url": "http://evil"}, "the page cannot set 'llm.base_url'"),
     ({}, {"map_name": "double-door-16"}, {"advisor": "openai:gpt"}, "advisor must be one of"),
+    ({}, {"map_name": "double-door-16"}, {"robot.costmap": "/etc/passwd"}, "the page cannot set 'robot.costmap'"),
+    ({}, {"map_name": "canyon-24"}, {**ORACLE, "robot.radius": 1.5},
+     "the goal (15, 2) is 1 cell from the nearest obstacle, within the robot's radius of 1.5 cells"),
 ])
 def test_bad_requests_get_a_sentence_and_the_server_keeps_serving(client, files, data, options, message):
     reply = client.post("/api/sessions", data={"spec": json.dumps(options), **data}, files=files or None)
@@ -132,6 +135,15 @@ def test_the_motion_model_chosen_on_the_page_is_the_plan_s(client):
         state = wait_pending(client, session["id"])
     path = state["finished"]["path"]
     assert all(abs(a[0] - b[0]) + abs(a[1] - b[1]) == 1 for a, b in zip(path, path[1:]))  # no diagonal move
+
+
+def test_the_robot_chosen_on_the_page_is_the_plan_s(client):
+    session = start(client, {"robot.radius": 1.0, "robot.inflation_radius": 3.0}, mode="auto")
+    assert session["spec"]["robot"]["radius"] == 1.0 and session["spec"]["robot"]["inflation_radius"] == 3.0
+    state = wait_pending(client, session["id"])
+    while not state["done"]:
+        state = wait_pending(client, session["id"])
+    assert state["finished"]["robot"]["inflated_cells"] > 0 and state["finished"]["robot"]["costs"]
 
 
 def test_the_form_is_the_plan_spec_s_options(client):

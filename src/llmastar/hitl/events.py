@@ -82,8 +82,8 @@ def proposal_event(proposal: Proposal, index: int, problem: Problem) -> dict[str
     return event
 
 
-#: Said with the ending only when the plan had them: the vetoes in force and why no path was found.
-FINISHED_OPTIONAL = ("veto", "vetoed", "no_path_reason")
+#: Said with the ending only when the plan had them: the vetoes in force, why no path was found, the robot.
+FINISHED_OPTIONAL = ("veto", "vetoed", "no_path_reason", "robot")
 
 
 def finished_event(record: dict[str, Any]) -> dict[str, Any]:

@@ -49,12 +49,16 @@ def workspace(n_cells: int) -> kernel.Workspace:
 UNIFORM = np.ones(1)
 
 
+def kernel_costs(multipliers: np.ndarray | None) -> tuple[np.ndarray, bool]:
+    """The kernels' (multipliers, weighted) for per-cell multipliers, or for none (every move its length)."""
+    if multipliers is None:
+        return UNIFORM, False
+    return np.ascontiguousarray(multipliers, dtype=np.float64).ravel(), True
+
+
 def multipliers(problem: Problem) -> tuple[np.ndarray, bool]:
     """The kernel's (multipliers, weighted) for the problem's costmap."""
-    found = problem.multipliers
-    if found is None:
-        return UNIFORM, False
-    return np.ascontiguousarray(found, dtype=np.float64).ravel(), True
+    return kernel_costs(problem.multipliers)
 
 
 def _free_bytes(grid: Grid) -> np.ndarray:

@@ -267,10 +267,25 @@ def _key1(g, rhs, cell, ai, aj, width, h_code, km) -> float:
 
 
 @njit(cache=True, nogil=True)
+def _requeue(graph, dstar, at, km, cell) -> None:
+    """The second half of UpdateVertex: the cell leaves the queue, and joins it again while inconsistent."""
+    g, rhs, qk1, qk2, inq, heap, counters = dstar
+    width = graph[0].shape[1]
+    inq[cell] = 0
+    if not _close(g[cell], rhs[cell]) and not (g[cell] == INF and rhs[cell] == INF):
+        k1 = _key1(g, rhs, cell, at // width, at % width, width, graph[6], km)
+        k2 = round(min(g[cell], rhs[cell]), KEY_DIGITS)
+        qk1[cell] = k1
+        qk2[cell] = k2
+        inq[cell] = 1
+        _heap_push(heap, counters, k1, k2, cell)
+
+
+@njit(cache=True, nogil=True)
 def dstar_update(graph, dstar, at, goal, km, cell) -> None:
     """D* Lite's UpdateVertex: rhs from the cell's best neighbour, and the cell queued while inconsistent."""
-    free, mult, weighted, moves, corner_cutting, diag_cost, h_code = graph
-    g, rhs, qk1, qk2, inq, heap, counters = dstar
+    free, mult, weighted, moves, corner_cutting, diag_cost, _ = graph
+    g, rhs = dstar[0], dstar[1]
     width = free.shape[1]
     ci, cj = cell // width, cell % width
     if cell != goal:
@@ -284,14 +299,7 @@ def dstar_update(graph, dstar, at, goal, km, cell) -> None:
                 if value < best:
                     best = value
         rhs[cell] = best
-    inq[cell] = 0
-    if not _close(g[cell], rhs[cell]) and not (g[cell] == INF and rhs[cell] == INF):
-        k1 = _key1(g, rhs, cell, at // width, at % width, width, h_code, km)
-        k2 = round(min(g[cell], rhs[cell]), KEY_DIGITS)
-        qk1[cell] = k1
-        qk2[cell] = k2
-        inq[cell] = 1
-        _heap_push(heap, counters, k1, k2, cell)
+    _requeue(graph, dstar, at, km, cell)
 
 
 @njit(cache=True, nogil=True)
@@ -358,7 +366,8 @@ def dstar_compute(graph, dstar, at, goal, km, seen_touched, seen_closed, stamp, 
         _once(cell, seen_closed, stamp, closed, counters, D_CLOSED)
         _once(cell, seen_touched, stamp, touched, counters, D_TOUCHED)
         ci, cj = cell // width, cell % width
-        if g[cell] > rhs[cell]:
+        lowered = g[cell] > rhs[cell]
+        if lowered:
             g[cell] = rhs[cell]
         else:
             g[cell] = INF
@@ -370,4 +379,11 @@ def dstar_compute(graph, dstar, at, goal, km, seen_touched, seen_closed, stamp, 
                     continue
                 nb = (ci + moves[m, 0]) * width + cj + moves[m, 1]
                 _once(nb, seen_touched, stamp, touched, counters, D_TOUCHED)
-                dstar_update(graph, dstar, at, goal, km, nb)
+                if lowered:
+                    # g fell, so the neighbour's best can only be this move: the same value the full minimum
+                    # over its neighbours gives (the others' g did not change), without computing it.
+                    if nb != goal and step + g[cell] < rhs[nb]:
+                        rhs[nb] = step + g[cell]
+                    _requeue(graph, dstar, at, km, nb)
+                else:
+                    dstar_update(graph, dstar, at, goal, km, nb)

@@ -23,7 +23,7 @@ import numpy as np
 
 from llmastar.grid.core import Cell, Grid
 from llmastar.grid.costmap import Costmap
-from llmastar.search.best_first import workspace
+from llmastar.search.best_first import kernel_costs, workspace
 from llmastar.search.motion import MotionModel
 from llmastar.search.planners import Planner
 from llmastar.search.problem import Problem
@@ -32,8 +32,6 @@ from llmastar.unknown import replan_kernel as rk
 from llmastar.usage import LlmBudget, Usage
 
 _NO_CELLS = np.empty(0, dtype=np.int64)
-#: Stand-in multipliers for a plan without a costmap (the kernels read them only when weighted).
-_UNIFORM = np.ones(1)
 
 
 @dataclass
@@ -59,13 +57,6 @@ class Replanner(Protocol):
     def plan(self, free: np.ndarray, at: Cell, goal: Cell, changed: Sequence[Cell]) -> Replan:
         """Plan from `at` on the belief `free`; `changed` are the cells whose state changed since the last call."""
         ...
-
-
-def _multipliers(costs: np.ndarray | None) -> tuple[np.ndarray, bool]:
-    """The kernels' (multipliers, weighted) for an optional costmap of per-cell multipliers."""
-    if costs is None:
-        return _UNIFORM, False
-    return np.ascontiguousarray(costs, dtype=np.float64).ravel(), True
 
 
 def _graph(free: np.ndarray, mult: np.ndarray, weighted: bool, motion: MotionModel) -> tuple:
@@ -142,7 +133,7 @@ class RepeatedAStar:
             0 <= goal[0] < height and 0 <= goal[1] < width and free[goal]
         ):
             return Replan(None, 0, 0)
-        graph = _graph(free, *_multipliers(self.costs), self.motion)
+        graph = _graph(free, *kernel_costs(self.costs), self.motion)
         ws = workspace(free.size)
         at_flat, goal_flat = at[0] * width + at[1], goal[0] * width + goal[1]
         reached = rk.repeated_astar(
@@ -168,7 +159,7 @@ class DStarLite:
 
     def _setup(self, free: np.ndarray, at: Cell, goal: Cell) -> None:
         n = free.size
-        self.graph = _graph(free.copy(), *_multipliers(self.costs), self.motion)
+        self.graph = _graph(free.copy(), *kernel_costs(self.costs), self.motion)
         self.free = self.graph[0]  # the replanner's own copy of the belief, changed in place
         self.width = free.shape[1]
         self.goal, self.last = goal, at

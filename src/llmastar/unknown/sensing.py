@@ -100,15 +100,15 @@ class Belief:
         return cls(truth, np.ones(truth.shape, dtype=bool))
 
     def sense(self, cells: list[Cell]) -> list[Cell]:
-        """Learn the true state of `cells`; returns those whose believed state changed."""
-        changed = []
-        for cell in cells:
-            self.known[cell] = True
-            actual = bool(self.truth.free[cell])
-            if self.free[cell] != actual:
-                self.free[cell] = actual
-                changed.append(cell)
-        return changed
+        """Learn the true state of `cells`; returns those whose believed state changed, in the order given."""
+        if not cells:
+            return []
+        rows, cols = np.asarray(cells, dtype=np.int64).T
+        self.known[rows, cols] = True
+        actual = self.truth.free[rows, cols]
+        differs = np.flatnonzero(self.free[rows, cols] != actual)
+        self.free[rows[differs], cols[differs]] = actual[differs]
+        return [cells[k] for k in differs.tolist()]
 
     def grid(self, optimistic: bool = False) -> Grid:
         """The map to plan on; `optimistic` also frees the unsensed cells the prior blocks (used when the

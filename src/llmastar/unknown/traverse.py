@@ -32,8 +32,10 @@ class Effort:
     plans: int = 0
     expanded: int = 0
     searched: int = 0
-    #: Seconds inside the replanner (LLM replies included; `llm.seconds` says how many of them).
+    #: Seconds inside the replanner (LLM replies included; `llm.seconds` says how many of them), and in its
+    #: first plan (a repairing replanner's first search is a whole one; the replans after it are repairs).
     seconds: float = 0.0
+    first_seconds: float = 0.0
     closed: np.ndarray = field(init=False)
     touched: np.ndarray = field(init=False)
     llm: Usage = Usage()
@@ -46,6 +48,8 @@ class Effort:
 
     def add(self, replan: Replan, seconds: float) -> None:
         self.plans += 1
+        if self.plans == 1:
+            self.first_seconds = seconds
         self.expanded += replan.expanded
         self.searched += replan.searched
         self.seconds += seconds
@@ -103,7 +107,8 @@ class Traversal:
         planned_on = belief.free.copy()
         steps: list[dict] = []
         at, walk, replans = problem.start, [problem.start], 0
-        belief.sense(self.sensing.visible(truth, at))
+        #: Cells whose belief sensing changed since the last plan.
+        sensed: list[Cell] = belief.sense(self.sensing.visible(truth, at))
 
         distrusted = False  # set once the prior left no path: from then on its unsensed blocks are not believed
 
@@ -111,7 +116,11 @@ class Traversal:
             nonlocal planned_on, distrusted
             while True:
                 free = belief.free | ~belief.known if distrusted else belief.free.copy()
-                changed = [(int(i), int(j)) for i, j in np.argwhere(free != planned_on)]
+                if distrusted or self.prior is not None:
+                    changed = [(int(i), int(j)) for i, j in np.argwhere(free != planned_on)]
+                else:  # the belief changes only where sensing changed it: look there, in the same order
+                    changed = sorted({c for c in sensed if free[c] != planned_on[c]})
+                sensed.clear()
                 planned_on = free
                 began = time.perf_counter()
                 made = self.replanner.plan(free, at, problem.goal, changed)
@@ -143,6 +152,7 @@ class Traversal:
             walk.append(at)
             plan = plan[1:]
             seen = belief.sense(self.sensing.visible(truth, at))
+            sensed.extend(seen)
             replanned = False
             if at != problem.goal and not plan_still_good(motion, belief.free, plan):
                 made = replan()
@@ -183,6 +193,7 @@ class Traversal:
             "expanded_summed": effort.expanded,
             "cells_known": int(belief.known.sum()),
             "travelled_cost": problem.path_cost(walk),
+            "first_plan_s": effort.first_seconds,
         }
         if effort.subgoals:
             extras["subgoals"] = effort.subgoals
