@@ -65,9 +65,11 @@ def solve(k: ModuleType, ws: object, free: np.ndarray, start: int, goal: int) ->
     motion = MotionModel()
     width = free.shape[1]
     k.start_search(start, goal, width, 0, 1.0, False, ws.g, ws.parent, ws.state, ws.touched, ws.heap, ws.counters)
-    costs = (np.ones(1), False) if "weighted" in k.advance.py_func.__code__.co_varnames else ()  # since the costmap
+    names = k.advance.py_func.__code__.co_varnames
+    costs = (np.ones(1), False) if "weighted" in names else ()  # since the costmap
+    reparent = (False,) if "seed_reparent" in names else ()  # since the authors' re-parenting was tried
     code = k.advance(free, *costs, start, goal, motion.moves_array(), False, motion.diagonal_cost, 0, 1.0, 1.0, False,
-                     free.size + 1, ws.g, ws.parent, ws.state, ws.order, ws.touched, ws.heap, ws.stack,
+                     *reparent, free.size + 1, ws.g, ws.parent, ws.state, ws.order, ws.touched, ws.heap, ws.stack,
                      ws.counters, ws.current_f)
     assert code == k.FOUND
     return int(ws.counters[k.EXPANDED])

@@ -25,6 +25,7 @@ from llmastar.grid.core import Grid
 from llmastar.grid.movingai import Scenario, load_movingai, load_scen
 from llmastar.metrics import octile_cost
 from llmastar.search import Problem
+from markers import stamp  # the script's folder is on sys.path when it runs
 
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_MOVINGAI = ROOT.parent / "shared" / "benchmarks" / "movingai"
@@ -180,6 +181,7 @@ def render(tables: dict[str, dict[str, Row]], every: int) -> str:
 
 
 def write_section(text: str, path: Path) -> None:
+    text = text.replace(START, f"{START}\n{stamp()}\n", 1)
     content = path.read_text() if path.exists() else "# Benchmarks\n"
     if START in content and END in content:
         head, rest = content.split(START, 1)

@@ -34,7 +34,7 @@ from llmastar.search.motion import MotionModel
 from llmastar.search.problem import Problem
 
 SPEC_VERSION = 1
-Ranking = Literal["textbook", "seed"]
+Ranking = Literal["textbook", "seed", "seed-reparent"]
 SensingKind = Literal["square", "sight"]
 ReplanSearch = Literal["backward", "forward"]
 STRICT = ConfigDict(extra="forbid")
@@ -96,7 +96,7 @@ class PlanSpec:
     robot: Robot = Robot()
 
     def __post_init__(self) -> None:
-        if self.ranking == "seed" and not self.motion.corner_cutting:
+        if self.ranking.startswith("seed") and not self.motion.corner_cutting:
             object.__setattr__(self, "motion", dataclasses.replace(self.motion, corner_cutting=True))
         if self.llm.seed != self.seed:
             object.__setattr__(self, "llm", dataclasses.replace(self.llm, seed=self.seed))
@@ -169,7 +169,8 @@ OPTIONS: dict[str, Option] = {
         "--ranking",
         "For astar and the A*-based advised planners (llm-astar-step, llm-astar, "
         "llm-waypoints): 'textbook' or 'seed' (the authors' ranking; turns --corner-cutting on, as "
-        "their code had).",
+        "their code had); astar also takes 'seed-reparent' (the seed ranking with the authors' re-parenting of "
+        "open cells).",
     ),
     "weight": Option(
         "--weight",

@@ -328,6 +328,8 @@ def check_spec(spec: PlanSpec, attached: Attached = Attached(), steered: bool = 
         )
     if attached.advisor is not None and not entry.needs_advisor:
         raise InputError(f"{entry.name} does not use the option 'advisor'; it consults no advisor.")
+    if spec.ranking == "seed-reparent" and entry.name != "astar":
+        raise InputError(f"--ranking seed-reparent is for astar; {entry.name} takes 'textbook' or 'seed'.")
     robot = spec.robot
     if robot.cost_scaling != Robot().cost_scaling and robot.inflation_radius is None:
         raise InputError("--cost-scaling shapes nav2's inflation costs: add --inflation-radius.")

@@ -66,7 +66,7 @@ def test_exit_code_4_when_the_budget_runs_out():
     (["--map", "canyon-24", "--start", "a,b"], "must be 'I,J'"),
     (["--map", "canyon-42"], "did you mean 'canyon-32'"),
     (["--map", "canyon-24", "--planner", "astr"], "did you mean 'astar'"),
-    (["--map", "canyon-24", "--ranking", "bfs"], "--ranking must be 'textbook' or 'seed', not 'bfs'."),
+    (["--map", "canyon-24", "--ranking", "bfs"], "--ranking must be 'textbook', 'seed' or 'seed-reparent', not 'bfs'."),
     (["--map", "canyon-24", "--figure", "out.gif"], "must end in"),
     (["--map", "canyon-24", "--connectivity", "6"], "4 or 8"),
 ])

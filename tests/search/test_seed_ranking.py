@@ -43,6 +43,20 @@ def test_table_one_astar_row_search_complexity():
     assert row == [(372, 27), (145, 24), (210, 31)]
 
 
+def test_the_authors_re_parenting_keeps_their_counts_but_does_not_give_their_mdt():
+    """Their opt_node_select re-parents an open cell when |h(s0) - h(cur)| < |h(s0) - h(parent)|. With it the
+    counts and lengths stay 372 / 145 / 210 and 27 / 24 / 31, and the MDT becomes 0 / 1 / 1, not their 1 / 0 / 0:
+    so it is an option (`--ranking seed-reparent`), not the seed ranking."""
+    row = []
+    for name in ("aisle-24", "canyon-24", "double-door-24"):
+        paper_map = PAPER_MAPS[name]
+        problem = Problem(paper_map.grid(), paper_map.start, paper_map.goal, MotionModel(corner_cutting=True))
+        result = get_planner("astar", ranking="seed-reparent").plan(problem)
+        row.append((metrics.search_complexity(result), metrics.path_length(result.path),
+                    metrics.mdt(result.path, problem.start, problem.goal)))
+    assert row == [(372, 27, 0), (145, 24, 1), (210, 31, 1)]
+
+
 def test_textbook_astar_searches_far_less_than_the_authors_ranking():
     for name in ("aisle-24", "canyon-24", "double-door-24"):
         paper_map = PAPER_MAPS[name]

@@ -195,14 +195,14 @@ def _print_summary(record: dict) -> None:
         if record.get("robot", {}).get("costs"):
             cost = f"cost {record['cost']:.4f} under the costmap (length {record['octile_cost']:.4f})"
         typer.echo(f"  path length {record['path_length']} cells, {record['moves']} moves, {cost}, MDT {record['mdt']}")
-    robot = record.get("robot")
-    if robot:
-        typer.echo(f"  robot: {robot['source']}; {robot['inflated_cells']} cells blocked by its footprint alone")
     elif record["path"]:
         typer.echo(
             f"  partial path {record['path_length']} cells, from {tuple(record['path'][0])} to "
             f"{tuple(record['path'][-1])} (in the JSON with --json)"
         )
+    robot = record.get("robot")
+    if robot:
+        typer.echo(f"  robot: {robot['source']}; {robot['inflated_cells']} cells blocked by its footprint alone")
     entry = REGISTRY.get(record["planner"])
     walked = record.get("sensing")
     if walked:

@@ -14,7 +14,7 @@ from llmastar.hitl.session import TRANSCRIPT_VERSION, Session
 from llmastar.plan_spec import SPEC_VERSION, PlanSpec
 
 #: Keys of a result record that are clock readings, not outcomes.
-TIMING_KEYS = ("search_s", "wall_s", "llm_seconds")
+TIMING_KEYS = ("search_s", "wall_s", "llm_seconds", "first_plan_s")
 #: How long a replay may take; it answers from records, so this is only a guard against a hang.
 REPLAY_TIMEOUT_S = 3600
 

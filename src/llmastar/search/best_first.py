@@ -28,6 +28,8 @@ class Ranking:
     g_weight: float = 1.0
     h_weight: float = 1.0
     seed: bool = False
+    #: With `seed`: re-parent an open cell as the authors' code did (see the kernel).
+    reparent: bool = False
 
 
 _local = threading.local()
@@ -131,6 +133,7 @@ def run_best_first(
             ranking.g_weight,
             ranking.h_weight,
             ranking.seed,
+            ranking.reparent,
             limit,
             ws.g,
             ws.parent,

@@ -51,6 +51,7 @@ def cost_to_goal(problem: Problem) -> np.ndarray:
         1.0,
         0.0,
         False,
+        False,
         ws.n_cells + 1,
         ws.g,
         ws.parent,

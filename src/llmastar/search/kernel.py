@@ -155,6 +155,7 @@ def advance(
     g_weight,
     h_weight,
     seed_ranking,
+    seed_reparent,
     expansion_limit,
     g,
     parent,
@@ -229,7 +230,17 @@ def advance(
                 continue
             new_g = g_cell + step
             if seen == OPEN:
-                if seed_ranking or new_g >= g[nb]:
+                if seed_ranking:
+                    # The authors' rule (their opt_node_select): an open cell takes the expanded cell as its
+                    # parent when that cell's |h(start) - h| is smaller than its parent's; its key stays.
+                    if seed_reparent:
+                        h_here = abs(h_start - _heuristic(ci, cj, gi, gj, 1))
+                        was = parent[nb]
+                        if h_here < abs(h_start - _heuristic(was // width, was % width, gi, gj, 1)):
+                            g[nb] = new_g
+                            parent[nb] = cell
+                    continue
+                if new_g >= g[nb]:
                     continue
                 g[nb] = new_g
                 parent[nb] = cell

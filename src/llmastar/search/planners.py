@@ -36,19 +36,23 @@ class BestFirstPlanner:
 PlannerFactory = Callable[..., Planner]
 
 
-RANKINGS = ("textbook", "seed")
+RANKINGS = ("textbook", "seed", "seed-reparent")
 
 
 def check_ranking(ranking: str) -> str:
-    """'textbook' (f = g + h) or 'seed' (the authors' ranking); anything else is refused in one sentence."""
+    """'textbook' (f = g + h), 'seed' (the authors' ranking) or 'seed-reparent' (it, with their re-parenting of
+    open cells); anything else is refused in one sentence."""
     if ranking not in RANKINGS:
-        raise InputError(f"unknown ranking '{ranking}'; use 'textbook' or 'seed'.")
+        raise InputError(f"unknown ranking '{ranking}'; use 'textbook', 'seed' or 'seed-reparent'.")
     return ranking
 
 
 def _astar(ranking: str = "textbook", **_: object) -> Planner:
-    if check_ranking(ranking) == "seed":
+    chosen = check_ranking(ranking)
+    if chosen == "seed":
         return BestFirstPlanner("astar-seed", Ranking(seed=True))
+    if chosen == "seed-reparent":
+        return BestFirstPlanner("astar-seed-reparent", Ranking(seed=True, reparent=True))
     return BestFirstPlanner("astar", Ranking())
 
 
@@ -73,7 +77,8 @@ CLASSICAL: dict[str, PlannerFactory] = {
 }
 
 PLANNER_HELP: dict[str, str] = {
-    "astar": "textbook A* (g + h); --ranking seed ranks open cells as the authors' code did",
+    "astar": "textbook A* (g + h); --ranking seed ranks open cells as the authors' code did (seed-reparent: and "
+    "re-parents them as it did)",
     "dijkstra": "uniform-cost search (A* with a zero heuristic)",
     "wastar": "weighted A* (g + w*h), at most w times the optimal cost; --weight, default 2",
     "gbfs": "greedy best-first search (h only); fast, not optimal",
