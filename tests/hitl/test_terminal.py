@@ -71,3 +71,29 @@ def test_terminal_parse_errors_are_sentences():
     assert parse_line("g") == "guide needs some words, for example 'go through the lower door'."
     assert parse_line("a") == Decision("accept")
     assert parse_line("e 2,3 4,5") == Decision("edit", (2, 3), "", ((2, 3), (4, 5)))
+
+
+def test_a_robot_with_a_radius_is_steered_on_its_own_map_and_the_transcript_replays_it(tmp_path):
+    path = tmp_path / "t.json"
+    done = llmastar("plan", "--map", "aisle-24", "--planner", "llm-astar", "--advisor", "oracle", "--interactive",
+                    "--robot-radius", "1", "--inflation-radius", "3", "--transcript", str(path),
+                    stdin="help\nshow\n" + "accept\n" * 12)
+    assert done.returncode == 0, done.stderr
+    assert "........:#####:......." in done.stdout  # the aisle's walls, with a cell of footprint either side
+    assert ": blocked by the robot's footprint alone" in done.stdout
+    spec = json.loads(path.read_text())["spec"]
+    assert spec["robot"]["radius"] == 1.0 and spec["robot"]["inflation_radius"] == 3.0
+    replayed = llmastar("replay", str(path))
+    assert replayed.returncode == 0 and "the same result (found" in replayed.stdout
+
+
+def test_a_ros_map_s_session_keeps_its_resolution_so_the_radius_stays_in_metres(tmp_path):
+    path = tmp_path / "t.json"
+    done = llmastar("plan", "--map", "docs/examples/berlin.yaml", "--start", "6,22", "--goal", "255,253",
+                    "--planner", "llm-astar", "--advisor", "oracle", "--interactive", "--mode", "auto",
+                    "--robot-radius", "0.5", "--transcript", str(path))
+    assert done.returncode == 0, done.stderr
+    saved = json.loads(path.read_text())
+    assert saved["map"]["resolution"] == 0.25 and saved["result"]["robot"]["unit"] == "m"
+    replayed = llmastar("replay", str(path))
+    assert replayed.returncode == 0 and "the same result (found" in replayed.stdout, replayed.stderr

@@ -60,6 +60,8 @@ class Costmap:
     unit: str
     #: Every cell's distance to the nearest obstacle of the map, in `unit`.
     clearance: np.ndarray
+    #: The map as given, before the footprint: what a transcript keeps, so a replay makes this costmap again.
+    map: Grid
 
     def describe(self) -> dict[str, object]:
         """What results record of it."""
@@ -148,5 +150,5 @@ def robot_map(
         multipliers = 1.0 + weight * np.minimum(costs, MAX_COST) / INSCRIBED_DECAY
         multipliers[~robot_free] = 1.0  # never entered; 1 keeps the arrays finite
     name = grid.name if radius <= 0 else f"{grid.name} (radius {length_text(radius, unit)})"
-    costmap = Costmap(inflated, costs, multipliers, ", ".join(source) or "none", unit, distance)
+    costmap = Costmap(inflated, costs, multipliers, ", ".join(source) or "none", unit, distance, grid)
     return RobotMap(Grid(robot_free, name, grid.resolution), costmap)

@@ -58,7 +58,8 @@ def transcript_spec(data: dict[str, Any]) -> PlanSpec:
 def replay(data: dict[str, Any]) -> Session:
     try:
         name = str(data["map"]["name"])
-        grid = Grid(parse_text("\n".join(data["map"]["rows"]), name), name)
+        resolution = data["map"].get("resolution")  # metres a cell, for a map that had one (lengths in metres)
+        grid = Grid(parse_text("\n".join(data["map"]["rows"]), name), name, float(resolution) if resolution else None)
         spec = transcript_spec(data)
         problem = spec.problem(grid, tuple(data["start"]), tuple(data["goal"]))
         script = Script.from_transcript(data)

@@ -605,12 +605,16 @@ class Session:
             }
 
     def transcript(self) -> dict[str, Any]:
-        grid = self.problem.grid
+        grid = self.problem.map_grid  # the spec's robot is applied to it again on replay
         records = self._record.read_text().splitlines() if self._record.exists() else []
         with self._lock:
             return {
                 "version": TRANSCRIPT_VERSION,
-                "map": {"name": self.map_name, "rows": format_text(grid).splitlines()},
+                "map": {
+                    "name": self.map_name,
+                    "rows": format_text(grid).splitlines(),
+                    **({"resolution": grid.resolution} if grid.resolution else {}),
+                },
                 "start": list(self.problem.start),
                 "goal": list(self.problem.goal),
                 "spec": self.spec.to_json(),

@@ -21,8 +21,8 @@ HELP = (
     "stop (q) | help (h)"
 )
 LEGEND = (
-    "map: # obstacle, . free, + closed, o open, * path so far, K key point, x sub-goal reached, "
-    "~ avoid, = prefer, S start, G goal, P the proposal"
+    "map: # obstacle, : blocked by the robot's footprint alone, . free, + closed, o open, * path so far, "
+    "K key point, x sub-goal reached, ~ avoid, = prefer, S start, G goal, P the proposal"
 )
 ALIASES = {
     "a": "accept",
@@ -57,6 +57,8 @@ def draw(session: Session, proposal: list[list[int]] | None, color: bool) -> str
     points, sub-goals, the person's regions, and the proposal's cells."""
     grid, snapshot = session.problem.grid, session.snapshot()
     chars = np.where(grid.free, ".", "#").astype("<U1")
+    if session.problem.costmap is not None:
+        chars[session.problem.costmap.inflated] = ":"
     for region in [*snapshot.get("stage_regions", []), *snapshot.get("regions", [])]:
         mark = "=" if region["kind"] == "prefer" else "~"
         rows = slice(region["top"], region["bottom"] + 1)

@@ -24,6 +24,11 @@ class Problem:
     costmap: Costmap | None = None
 
     @property
+    def map_grid(self) -> Grid:
+        """The map as given, before the robot's footprint blocked cells of it (what transcripts keep)."""
+        return self.costmap.map if self.costmap is not None else self.grid
+
+    @property
     def multipliers(self) -> np.ndarray | None:
         """Per-cell move-cost multipliers, or None when every move costs its length."""
         return self.costmap.multipliers if self.costmap is not None else None
