@@ -20,7 +20,7 @@ from markers import write_block
 ROOT = Path(__file__).resolve().parents[1]
 MOVINGAI = "../shared/benchmarks/movingai"  # relative to the repository root, where the command runs
 RUNS = {
-    "oracle": ["--movingai", MOVINGAI, "--planners",
+    "oracle": ["--movingai", MOVINGAI, "--buckets", "5,10", "--planners",
                "astar,astar-forward,dstar-lite,llm-astar,llm-astar-step,llm-greedy,llm-waypoints", "--out",
                "results/unknown-oracle"],
     "embedded": ["--advisor", "llm", "--planners", "astar,astar-forward,dstar-lite,llm-astar,llm-waypoints,llm-direct",
