@@ -94,6 +94,28 @@ def test_plan_and_steer_on_double_door_in_a_real_browser(server, browser):
     page.close()
 
 
+def test_a_robot_s_footprint_is_drawn_apart_from_the_walls(server, browser):
+    page = browser.new_page(viewport={"width": 1280, "height": 800})
+    page.goto(server)
+    page.wait_for_function("() => document.getElementById('map').options.length === 9")
+    page.select_option("#map", "aisle-24")
+    page.select_option("#planner", "llm-astar")
+    page.select_option("#advisor", "oracle")
+    page.select_option("#mode", "auto")
+    page.fill("#robot_radius", "1")
+    page.click("#run")
+    page.wait_for_function("() => document.getElementById('message').textContent.startsWith('finished')",
+                           timeout=60_000)
+    ARTIFACTS.mkdir(exist_ok=True)
+    page.screenshot(path=str(ARTIFACTS / "web-robot-footprint.png"))
+    # Aisle 24's upper wall spans columns 9-13: column 8 is free on the map but within 1 cell of the wall.
+    colours = page.evaluate("""() => { const c = document.getElementById('grid').getContext('2d'), s = 640 / 24;
+        const at = (i, j) => Array.from(c.getImageData(j * s + s / 2, i * s + s / 2, 1, 1).data.slice(0, 3));
+        return { footprint: at(5, 8), wall: at(5, 11) }; }""")
+    assert colours["footprint"] == [0xD8, 0xB3, 0x65] and colours["wall"] == [0x33, 0x33, 0x33]
+    page.close()
+
+
 def test_the_form_is_the_plan_spec_and_shows_what_the_planner_reads(server, browser):
     page = browser.new_page(viewport={"width": 1280, "height": 800})
     page.goto(server)

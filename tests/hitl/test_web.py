@@ -8,6 +8,8 @@ import time
 import pytest
 from fastapi.testclient import TestClient
 
+from llmastar.grid.builtin import PAPER_MAPS
+from llmastar.grid.text import format_text
 from llmastar.hitl.server_config import ServerConfig
 from llmastar.hitl.web import create_app
 
@@ -140,6 +142,9 @@ def test_the_motion_model_chosen_on_the_page_is_the_plan_s(client):
 def test_the_robot_chosen_on_the_page_is_the_plan_s(client):
     session = start(client, {"robot.radius": 1.0, "robot.inflation_radius": 3.0}, mode="auto")
     assert session["spec"]["robot"]["radius"] == 1.0 and session["spec"]["robot"]["inflation_radius"] == 3.0
+    given = PAPER_MAPS[session["map"]].grid()
+    assert session["rows"] == format_text(given).splitlines()  # the map as given; the footprint comes apart
+    assert session["footprint"] and all(given.free[i, j] for i, j in session["footprint"])
     state = wait_pending(client, session["id"])
     while not state["done"]:
         state = wait_pending(client, session["id"])

@@ -452,11 +452,15 @@ def _map_view(loaded: MapSpec, name: str) -> dict[str, Any]:
 
 
 def _created(session_id: str, session: Session) -> dict[str, Any]:
+    """The session as the page draws it: the map as given, and apart from it the cells that only the
+    robot's footprint blocks (empty for a point robot)."""
     problem = session.problem
+    footprint = problem.costmap.inflated if problem.costmap is not None else None
     return {
         "id": session_id,
         "map": session.map_name,
-        "rows": format_text(problem.grid).splitlines(),
+        "rows": format_text(problem.map_grid).splitlines(),
+        "footprint": [] if footprint is None else [[int(i), int(j)] for i, j in zip(*footprint.nonzero())],
         "start": list(problem.start),
         "goal": list(problem.goal),
         "spec": session.spec.to_json(),

@@ -4,7 +4,7 @@
 export const COLOURS = {
   obstacle: "#333", free: "#fff", closed: "#6baed6", open: "#c6dbef", path: "#f90", subgoal: "#8c564b",
   key: "#e377c2", start: "#2a2", goal: "#d22", proposal: "#a0f", selected: "#0cc", prefer: "#1a9850",
-  avoid: "#d73027", walk: "#111",
+  avoid: "#d73027", walk: "#111", footprint: "#d8b365",
 };
 export const SIDE = 640;
 
@@ -18,7 +18,8 @@ export function cellAt(canvas, rows, event) {
   return rows && cell[0] >= 0 && cell[1] >= 0 && cell[0] < rows.length && cell[1] < rows[0].length ? cell : null;
 }
 
-// `view`: rows, start, goal, snapshot (open, closed, path, subgoals, key_points, regions, stage_regions),
+// `view`: rows, start, goal, footprint (cells only the robot's size blocks), snapshot (open, closed, path,
+// subgoals, key_points, regions, stage_regions),
 // pending (the proposal), selected (cells picked for an edit), dragRegion (a reward being painted).
 export function draw(canvas, view) {
   const ctx = canvas.getContext("2d"), rows = view.rows, s = scale(rows);
@@ -26,6 +27,7 @@ export function draw(canvas, view) {
   if (!rows) { ctx.fillStyle = "#000"; ctx.fillText("Pick or make a map.", 20, 20); return; }
   const fill = (cells, colour) => (cells || []).forEach(([i, j]) => { ctx.fillStyle = colour; ctx.fillRect(j * s, i * s, s, s); });
   rows.forEach((row, i) => [...row].forEach((c, j) => { ctx.fillStyle = c === "#" ? COLOURS.obstacle : COLOURS.free; ctx.fillRect(j * s, i * s, s, s); }));
+  fill(view.footprint, COLOURS.footprint);
   const snap = view.snapshot || {};
   fill(snap.closed, COLOURS.closed); fill(snap.open, COLOURS.open); fill(snap.path, COLOURS.path);
   const dot = (cells, colour, r) => (cells || []).forEach(([i, j]) => {

@@ -15,6 +15,7 @@ const state = {
 };
 const running = () => state.session && !state.done;
 const view = () => ({ rows: state.map && state.map.rows, start: state.map && state.map.start, goal: state.map && state.map.goal,
+  footprint: state.map && state.map.footprint,
   snapshot: state.snapshot, pending: state.pending, selected: state.selected,
   dragRegion: state.dragRegion || null, cursor: document.activeElement === $("grid") ? state.cursor : null });
 const redraw = () => {
@@ -93,7 +94,8 @@ function follow(data, replayNote = "") {
   if (state.listener) state.listener.close();
   Object.assign(state, { session: data.id, since: 0, snapshot: null, pending: null, answered: -1, done: false,
     selected: [], editRegions: [], binding: (data.spec || {}).veto === "binding", paused: false, replayNote });
-  state.map = { name: data.map, rows: data.rows, start: data.start, goal: data.goal, edited: false };
+  state.map = { name: data.map, rows: data.rows, start: data.start, goal: data.goal, edited: false,
+    footprint: data.footprint || [] };
   $("result_card").innerHTML = ""; $("pause").textContent = "Pause";
   renderProposal(null, state.binding, []); redraw();
   state.listener = listen(state.session, () => state.since, apply);

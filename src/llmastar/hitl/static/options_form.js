@@ -3,7 +3,7 @@
 // chosen planner reads are shown and sent (the LLM's only while an LLM advises).
 import { $ } from "./api.js";
 
-const GROUPS = { "": "Planner options", motion: "Motion model", sensing: "Unseen terrain", llm: "LLM set-up and prompts" };
+const GROUPS = { "": "Planner options", motion: "Motion model", robot: "Robot size and costs", sensing: "Unseen terrain", llm: "LLM set-up and prompts" };
 export const fieldId = leaf => leaf.replace(/\./g, "_");
 
 export function buildOptions(form, onChange) {
