@@ -244,6 +244,8 @@ def test_a_map_can_be_shown_and_an_upload_previewed_before_a_run(client):
     preview = client.post("/api/map-preview", files={"file": ("room.txt", b"....\n.##.\n....\n", "text/plain")})
     assert preview.json() == {"name": "room.txt", "rows": ["....", ".##.", "...."], "start": None, "goal": None}
     assert "no map named" in client.get("/api/maps/nowhere").json()["error"]
+    said = client.get("/api/maps/%0Aevil").json()["error"]  # a name with a line break (the fuzz test found it)
+    assert "\n" not in said and "'\\nevil'" in said
 
 
 def test_the_set_up_the_llm_will_be_told_is_shown_before_the_run_with_the_persons_rules(client):

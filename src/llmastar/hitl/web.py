@@ -106,7 +106,7 @@ def resolve_map_name(config: ServerConfig, name: str) -> MapSpec:
     offered = "the built-in maps and the files of its map folder" if config.maps_dir else "the built-in maps"
     if "/" in name or "\\" in name:  # never echo a path, even the caller's own
         raise BadRequest(f"a map is named, never given as a path; this server offers {offered} (see /api/maps).")
-    raise BadRequest(f"there is no map named '{name[:60]}' here; this server offers {offered} (see /api/maps).")
+    raise BadRequest(f"there is no map named {name[:60]!r} here; this server offers {offered} (see /api/maps).")
 
 
 def create_app(config: ServerConfig | None = None) -> FastAPI:
