@@ -169,7 +169,10 @@ class DStarLite:
         self.queued_key = (np.zeros(n), np.zeros(n), np.zeros(n, dtype=np.uint8))
         self.heap = np.empty((8 * n + 64, 4))
         self.counters = np.zeros(5, dtype=np.int64)
-        self.seen = (_Marks(n), _Marks(n))
+        #: This plan's stamp marks the cells it touched and those it expanded (listed once each).
+        self.stamp = 0
+        self.seen_touched = np.zeros(n, dtype=np.int64)
+        self.seen_closed = np.zeros(n, dtype=np.int64)
         self.touched = np.empty(n, dtype=np.int64)
         self.closed = np.empty(n, dtype=np.int64)
         self.marks = _Marks(n)
@@ -210,9 +213,7 @@ class DStarLite:
                 self._room(9 * flat.size + 16)
                 rk.dstar_update_block(self.graph, self._state(), self._flat(at), self._flat(goal), self.km, flat)
         at_flat, goal_flat = self._flat(at), self._flat(goal)
-        seen_touched, seen_closed = self.seen
-        stamp = seen_touched.next()
-        seen_closed.stamp = stamp
+        self.stamp += 1
         self.counters[rk.D_EXPANDED] = self.counters[rk.D_TOUCHED] = self.counters[rk.D_CLOSED] = 0
         while True:
             done = rk.dstar_compute(
@@ -221,9 +222,9 @@ class DStarLite:
                 at_flat,
                 goal_flat,
                 self.km,
-                seen_touched.cells,
-                seen_closed.cells,
-                stamp,
+                self.seen_touched,
+                self.seen_closed,
+                self.stamp,
                 self.touched,
                 self.closed,
             )
