@@ -9,7 +9,8 @@ kernels are loaded. Writes BENCHMARKS.md between the replanning markers.
 
 from __future__ import annotations
 
-import datetime
+import os
+import platform
 import sys
 import time
 from pathlib import Path
@@ -96,9 +97,8 @@ def main() -> None:
             "than its Python."
         )
         print(lines[-5:], checks[-1], flush=True)
-    stamp = datetime.date.today().isoformat()
     text = (
-        f"`.venv/bin/python benchmarks/replanning.py` ({stamp}, this machine, 2 cores)\n\n"
+        f"On {os.cpu_count()} cores ({platform.machine()}), Python {platform.python_version()}.\n\n"
         + "\n".join(lines)
         + "\n\n"
         + "\n".join(checks)

@@ -6,7 +6,6 @@ make_ros_example.py) with --json, and what each reported. Writes README.md betwe
 
 from __future__ import annotations
 
-import datetime
 import json
 import shlex
 import subprocess
@@ -64,8 +63,7 @@ def main() -> None:
         )
         (ROOT / "docs" / "robot-walk.png").write_bytes(gif.with_suffix(".png").read_bytes())
     text = (
-        f"`.venv/bin/python benchmarks/robot_example.py` ({datetime.date.today().isoformat()}, this machine): "
-        f"`.venv/bin/llmastar plan {QUERY} OPTIONS --json`; the cost is under the costmap where there is one "
+        f"Each row is `.venv/bin/llmastar plan {QUERY} OPTIONS --json`; the cost is under the costmap where there is one "
         "(else the length in cells), the length is in metres (0.25 m a cell)\n\n" + "\n".join(lines) + "\n"
     )
     write_block("robot-example", text, README)
