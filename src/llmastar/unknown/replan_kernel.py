@@ -199,7 +199,7 @@ def _place(heap, size, pos, k1, k2, count, cell) -> None:
 
 
 @njit(cache=True, nogil=True)
-def _heap_push(heap, counters, k1, k2, cell) -> None:
+def heap_push(heap, counters, k1, k2, cell) -> None:
     """Add a row: parents move down into the hole until the row's place is found."""
     pos = counters[D_SIZE]
     count = float(counters[D_COUNTER])
@@ -233,7 +233,7 @@ def _is_queued(heap, row, qk1, qk2, inq) -> bool:
 
 
 @njit(cache=True, nogil=True)
-def _compact(heap, counters, qk1, qk2, inq) -> None:
+def compact(heap, counters, qk1, qk2, inq) -> None:
     """Drop the stale rows (cells re-keyed or made consistent since) and heapify what is left. Pops follow
     the total order on (k1, k2, counter), so the order is kept, with one exception: a dropped row would, in
     the reference, come back to life if its cell were queued again with exactly its key, and be taken
@@ -278,7 +278,7 @@ def _requeue(graph, dstar, at, km, cell) -> None:
         qk1[cell] = k1
         qk2[cell] = k2
         inq[cell] = 1
-        _heap_push(heap, counters, k1, k2, cell)
+        heap_push(heap, counters, k1, k2, cell)
 
 
 @njit(cache=True, nogil=True)
@@ -339,7 +339,7 @@ def dstar_compute(graph, dstar, at, goal, km, seen_touched, seen_closed, stamp, 
     n_moves = moves.shape[0]
     while True:
         if counters[D_SIZE] + n_moves + 2 > capacity:
-            _compact(heap, counters, qk1, qk2, inq)
+            compact(heap, counters, qk1, qk2, inq)
             if counters[D_SIZE] + n_moves + 2 > capacity:
                 return GROW
         while counters[D_SIZE] > 0 and not _is_queued(heap, 0, qk1, qk2, inq):
@@ -359,7 +359,7 @@ def dstar_compute(graph, dstar, at, goal, km, seen_touched, seen_closed, stamp, 
         if k1 < new_k1 or (k1 == new_k1 and k2 < new_k2):
             qk1[cell] = new_k1
             qk2[cell] = new_k2
-            _heap_push(heap, counters, new_k1, new_k2, cell)
+            heap_push(heap, counters, new_k1, new_k2, cell)
             continue
         inq[cell] = 0
         counters[D_EXPANDED] += 1

@@ -181,7 +181,7 @@ class DStarLite:
         qk1, qk2, inq = self.queued_key
         key = round(self.motion.heuristic(goal, at), rk.KEY_DIGITS)
         qk1[goal_flat], qk2[goal_flat], inq[goal_flat] = key, 0.0, 1
-        rk._heap_push(self.heap, self.counters, key, 0.0, goal_flat)
+        rk.heap_push(self.heap, self.counters, key, 0.0, goal_flat)
         self._started = True
 
     def _flat(self, cell: Cell) -> int:
@@ -195,7 +195,7 @@ class DStarLite:
         """Make room for `rows` more heap rows: drop stale rows, and grow the heap if that is not enough."""
         if self.counters[rk.D_SIZE] + rows <= self.heap.shape[0]:
             return
-        rk._compact(self.heap, self.counters, *self.queued_key)
+        rk.compact(self.heap, self.counters, *self.queued_key)
         while self.counters[rk.D_SIZE] + rows > self.heap.shape[0]:
             grown = np.empty((2 * self.heap.shape[0], 4))
             grown[: self.heap.shape[0]] = self.heap
