@@ -179,6 +179,14 @@ def _copy_row(heap, to, source) -> None:
         heap[to, c] = heap[source, c]
 
 
+@njit(cache=True, nogil=True, inline="always")
+def _write_row(heap, pos, k1, k2, count, cell) -> None:
+    heap[pos, K1] = k1
+    heap[pos, K2] = k2
+    heap[pos, COUNT] = count
+    heap[pos, CELL] = cell
+
+
 @njit(cache=True, nogil=True)
 def _place(heap, size, pos, k1, k2, count, cell) -> None:
     """Sift the row (k1, k2, count, cell) down from the hole at `pos`: children move up, it is written once."""
@@ -192,10 +200,7 @@ def _place(heap, size, pos, k1, k2, count, cell) -> None:
             break
         _copy_row(heap, pos, child)
         pos = child
-    heap[pos, K1] = k1
-    heap[pos, K2] = k2
-    heap[pos, COUNT] = count
-    heap[pos, CELL] = cell
+    _write_row(heap, pos, k1, k2, count, cell)
 
 
 @njit(cache=True, nogil=True)
@@ -211,10 +216,7 @@ def heap_push(heap, counters, k1, k2, cell) -> None:
             break
         _copy_row(heap, pos, up)
         pos = up
-    heap[pos, K1] = k1
-    heap[pos, K2] = k2
-    heap[pos, COUNT] = count
-    heap[pos, CELL] = cell
+    _write_row(heap, pos, k1, k2, count, cell)
 
 
 @njit(cache=True, nogil=True)
