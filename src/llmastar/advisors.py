@@ -13,6 +13,7 @@ from llmastar.search.problem import Problem
 if TYPE_CHECKING:
     from llmastar.advice.advisor import Advisor, AdvisorFactory
     from llmastar.advice.steering import Person
+    from llmastar.planners.memory import PlannerMemory
 
 #: Advisor names; any other string must be an LLM spec (embedded, gguf:PATH, openai:MODEL) or noisy-oracle:P.
 ADVISOR_NAMES = ("llm", "oracle", "person")
@@ -31,10 +32,15 @@ def seeded_advice(advisor: str) -> bool:
 
 
 def advisor_factory(
-    spec: PlanSpec, given: Any = None, person: Person | None = None, legacy_steering: bool = False
+    spec: PlanSpec,
+    given: Any = None,
+    person: Person | None = None,
+    legacy_steering: bool = False,
+    memory: PlannerMemory | None = None,
 ) -> AdvisorFactory:
-    """The advisor the spec names (or `given`, an Advisor or a factory), made per problem."""
-    inner = _inner_factory(spec, given)
+    """The advisor the spec names (or `given`, an Advisor or a factory), made per problem; an LLM's made
+    with a walk's `memory` continues the walk's conversation history."""
+    inner = _inner_factory(spec, given, memory)
     if person is None:
         if inner is None:
             raise InputError("the advisor 'person' needs a person in the loop: add --interactive.")
@@ -46,7 +52,7 @@ def advisor_factory(
     )
 
 
-def _inner_factory(spec: PlanSpec, given: Any) -> AdvisorFactory | None:
+def _inner_factory(spec: PlanSpec, given: Any, memory: PlannerMemory | None = None) -> AdvisorFactory | None:
     if given is not None:
         if isinstance(given, type) or (callable(given) and not hasattr(given, "moves")):
             return cast("AdvisorFactory", given)  # a factory: an Advisor class or a function of the problem
@@ -86,6 +92,7 @@ def _inner_factory(spec: PlanSpec, given: Any) -> AdvisorFactory | None:
             settings.history_window,
             settings.move_advice,
             settings.rules,
+            memory.exchanges if memory is not None else None,
         )
 
     return make

@@ -27,7 +27,7 @@ from llmastar.errors import InputError
 from llmastar.grid.core import Cell, Grid, cell_text
 from llmastar.grid.costmap import length_text, robot_map
 from llmastar.llm.spec import SPEC_HELP, LlmSettings
-from llmastar.planners.env_value import DEFAULT_ENV_VALUE, EnvValueChoice
+from llmastar.planners.env_value import DEFAULT_ENV_VALUE, EnvValueChoice, ValueReward, ValueTerms
 from llmastar.planners.hierarchical import DEFAULT_MAX_STAGES
 from llmastar.rl.train import DEFAULT_EPISODES
 from llmastar.search.motion import MotionModel
@@ -51,6 +51,8 @@ class Sensing:
     prior: str | None = None
     #: astar only: 'backward' (from the goal, the walk D* Lite makes) or 'forward' (textbook A* from the robot).
     replan_search: ReplanSearch = "backward"
+    #: A robot memory file (unknown/memory_file.py): read before the walk when it exists, written after it.
+    memory: Path | None = None
 
 
 @dataclass(frozen=True, config=STRICT)
@@ -83,6 +85,8 @@ class PlanSpec:
     weight: Annotated[float, Field(ge=1.0)] | None = None
     max_stages: Annotated[int, Field(ge=1)] = DEFAULT_MAX_STAGES
     env_value: EnvValueChoice = DEFAULT_ENV_VALUE
+    value_reward: ValueReward = "static"
+    value_terms: ValueTerms = "g"
     max_steps: Annotated[int, Field(ge=1)] | None = None
     seed: int = 0
     model: Path | None = None
@@ -183,6 +187,17 @@ OPTIONS: dict[str, Option] = {
         "For llm-astar: the environment value learned while searching: off, "
         "bonus (pixel change rewarded) or cost (penalised).",
     ),
+    "value_reward": Option(
+        "--value-reward",
+        "For llm-astar with --env-value: the pixel term of the value's reward, 'static' (the occupancy change "
+        "between a cell and its successor) or 'belief' (with --sensing: how much the robot's belief around the "
+        "successor changed since its last plan).",
+    ),
+    "value_terms": Option(
+        "--value-terms",
+        "For llm-astar with --env-value: 'g' (the learned cost enters g only; h stays a lower bound) or 'g+h' "
+        "(equation 3 as written: h is shaped too, so paths may be longer than optimal).",
+    ),
     "max_steps": Option("--max-steps", "For llm-greedy: steps before it stops as stalled (default 4x the perimeter)."),
     "model": Option("--model", "For ppo: a model from `llmastar train-ppo`."),
     "ppo_episodes": Option("--ppo-episodes", "For ppo without --model: train on the fly for this many episodes first."),
@@ -202,6 +217,11 @@ OPTIONS: dict[str, Option] = {
         "--prior",
         "With --sensing: a map of what the robot believed before it started (may "
         "be wrong); without it unseen cells are believed free.",
+    ),
+    "sensing.memory": Option(
+        "--memory",
+        "With --sensing: a robot memory file. Read before the walk when it exists (what earlier walks on this "
+        "map saw, their key points and learned value), written after it.",
     ),
     "sensing.replan_search": Option(
         "--replan-search",
@@ -276,6 +296,7 @@ NO_SENSING = {
     "sensing.model": "square",
     "sensing.prior": None,
     "sensing.replan_search": "backward",
+    "sensing.memory": None,
 }
 
 
@@ -408,6 +429,7 @@ SERVER_ONLY = frozenset(
         "model",
         "ppo_episodes",
         "sensing.prior",
+        "sensing.memory",
         "robot.costmap",
         "llm.spec",
         "llm.base_url",

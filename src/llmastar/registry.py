@@ -27,6 +27,7 @@ from llmastar.search.problem import Problem
 if TYPE_CHECKING:
     from llmastar.advice.advisor import AdvisorFactory
     from llmastar.advice.steering import Person
+    from llmastar.planners.memory import PlannerMemory
     from llmastar.unknown.replanners import Replanner
     from llmastar.usage import LlmBudget
 
@@ -43,11 +44,13 @@ class Attached:
     legacy_steering: bool = False
     #: The robot's prior belief as free cells; it replaces `spec.sensing.prior`.
     prior: np.ndarray | None = None
+    #: A walk's memory, shared by the planners its replans build (set by the walk, not by callers).
+    memory: PlannerMemory | None = None
 
 
 def _advisor(spec: PlanSpec, attached: Attached) -> AdvisorFactory:
     """The advisor the spec names (or the attached one), wrapped for the attached person if there is one."""
-    return advisor_factory(spec, attached.advisor, attached.person, attached.legacy_steering)
+    return advisor_factory(spec, attached.advisor, attached.person, attached.legacy_steering, attached.memory)
 
 
 def any_motion(motion: MotionModel) -> bool:
@@ -87,7 +90,7 @@ class PlannerEntry:
 
 ADVISOR_OPTIONS = frozenset({"advisor", "llm", "seed"})
 #: Every planner but PPO can walk terrain it has not seen; only astar chooses how it replans.
-SENSING_OPTIONS = frozenset({"sensing.radius", "sensing.model", "sensing.prior"})
+SENSING_OPTIONS = frozenset({"sensing.radius", "sensing.model", "sensing.prior", "sensing.memory"})
 #: What a steerable planner reads when a person steers it.
 STEERING_OPTIONS = frozenset({"veto"})
 #: Every planner plans for the robot's footprint (the map it is handed has the inflated cells blocked).
@@ -117,6 +120,9 @@ def _hierarchical(spec: PlanSpec, attached: Attached) -> Planner:
         env_value=spec.env_value,
         seed=spec.seed,
         ranking=spec.ranking,
+        value_reward=spec.value_reward,
+        value_terms=spec.value_terms,
+        memory=attached.memory,
     )
 
 
@@ -223,7 +229,7 @@ REGISTRY: dict[str, PlannerEntry] = {
             | SENSING_OPTIONS
             | STEERING_OPTIONS
             | COST_OPTIONS
-            | {"max_stages", "env_value", "ranking"},
+            | {"max_stages", "env_value", "value_reward", "value_terms", "ranking"},
             needs_advisor=True,
             steerable=True,
             seeded=True,
@@ -335,9 +341,29 @@ def check_spec(spec: PlanSpec, attached: Attached = Attached(), steered: bool = 
         raise InputError("--cost-scaling shapes nav2's inflation costs: add --inflation-radius.")
     if robot.cost_weight != Robot().cost_weight and robot.inflation_radius is None and robot.costmap is None:
         raise InputError("--cost-weight scales a costmap's costs: add --costmap or --inflation-radius.")
+    _check_value_options(spec, entry)
     if spec.sensing is not None and entry.replanner is _repeated_astar and spec.ranking != "textbook":
         raise InputError("--ranking seed has no effect with --sensing: the robot replans with textbook A*.")
     return entry
+
+
+def _check_value_options(spec: PlanSpec, entry: PlannerEntry) -> None:
+    """The environment value's two readings need a value, and the belief reward a robot that senses."""
+    if not entry.reads("value_reward"):
+        return
+    asked = [flag(leaf) for leaf in ("value_reward", "value_terms") if leaf in changed(spec)]
+    if asked and spec.env_value == "off":
+        verb = "shapes" if len(asked) == 1 else "shape"
+        raise InputError(f"{' and '.join(asked)} {verb} the environment value: add --env-value bonus or cost.")
+    if spec.value_reward == "belief" and spec.sensing is None:
+        raise InputError(
+            "--value-reward belief rewards what the robot's belief changed as it sensed: add --sensing R "
+            "(on a known map nothing changes)."
+        )
+    if spec.value_terms == "g+h" and spec.ranking != "textbook":
+        raise InputError(
+            "--value-terms g+h shapes textbook A*'s h; the seed ranking adds the value to its key already."
+        )
 
 
 def fit_spec(planner: str, **values: Any) -> PlanSpec:
@@ -371,13 +397,15 @@ def build_planner(spec: PlanSpec, attached: Attached = Attached()) -> Planner:
         entry.build(spec.replace(sensing=None), dataclasses.replace(attached, prior=None))
     own = entry.replanner
 
-    def replanner(truth: Problem) -> Replanner:
-        return own(spec, truth) if own is not None else _planner_replanner(spec, truth, attached)
+    def replanner(truth: Problem, memory: PlannerMemory) -> Replanner:
+        if own is not None:
+            return own(spec, truth)
+        return _planner_replanner(spec, truth, dataclasses.replace(attached, memory=memory))
 
     prior = attached.prior if attached.prior is not None else spec.sensing.prior
     watcher = attached.person.observe if attached.person is not None else None
     sensing = SensingModel(spec.sensing.radius, spec.sensing.model)
-    return SensingPlanner(entry.name, replanner, sensing, prior, watcher)
+    return SensingPlanner(entry.name, replanner, sensing, prior, watcher, spec.sensing.memory)
 
 
 def _planner_replanner(spec: PlanSpec, truth: Problem, attached: Attached) -> Replanner:

@@ -119,8 +119,8 @@ def test_what_a_stage_learned_is_kept_for_the_next():
 class CostOf:
     """Shaping that makes one cell expensive, to show where the search puts it (a real Shaping, fixed)."""
 
-    def __init__(self, cell, cost):
-        self.cell, self.extra, self.learned = cell, cost, []
+    def __init__(self, cell, cost, shapes_h=False):
+        self.cell, self.extra, self.learned, self.shapes_h = cell, cost, [], shapes_h
 
     def cost(self, cell):
         return self.extra if cell == self.cell else 0.0

@@ -23,6 +23,8 @@ def parse_history(text: str) -> int:
 class Conversation:
     initial: list[Message]
     window: int = 0
+    #: Earlier exchanges, oldest first; a list the caller passes is shared (a walk's memory keeps one
+    #: across the advisors its replans make, so the history is the walk's, not one plan's).
     _exchanges: list[tuple[Message, Message]] = field(default_factory=list)
 
     def messages_for(self, question: str) -> list[Message]:

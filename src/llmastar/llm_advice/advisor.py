@@ -50,6 +50,7 @@ class LlmAdvisor:
         history: int = 0,
         move_advice: str = "list",
         rules: str = "",
+        exchanges: list | None = None,
     ) -> None:
         self.client = client
         self.problem = problem
@@ -57,7 +58,10 @@ class LlmAdvisor:
         if move_advice not in ("list", "scores"):
             raise InputError(f"--move-advice must be 'list' or 'scores', not '{move_advice}'.")
         self.move_advice = move_advice
-        self._conversation = Conversation(prompts.initial_messages(problem, obstacle_style, rules), history)
+        initial = prompts.initial_messages(problem, obstacle_style, rules)
+        self._conversation = (
+            Conversation(initial, history) if exchanges is None else Conversation(initial, history, exchanges)
+        )
         self._remembered: dict[str, list[Cell] | None] = {}
         #: Set when the backend returned no log-probabilities: scores mode then asks in list mode.
         self.scores_unavailable = False

@@ -24,6 +24,19 @@ Our reading, equation by equation (numbers are the paper's):
   "fixed V(s) calculated by the value network" the search uses.
 - The table V, the network and its scaling live for the whole plan: what one stage learned shapes the
   next (self-adaptive). Only the box (the stage's start and sub-goal, plus `margin`) gets a cost.
+
+Two readings beside these, both options (`--value-reward`, `--value-terms`) and measured in BENCHMARKS.md:
+- The reward on the belief (`belief`): in terrain the robot has not seen, the pixel term is the share of
+  the 5x5 patch around s' whose belief changed since the previous plan (what sensing found that the
+  robot did not expect: the paper's "unprecedented" states), instead of the occupancy change between s and s' (`static`,
+  an edge detector on a map that does not change within a plan).
+- Equation (3) as written (`g+h`): the paper puts zeta into h as well as g. Our h for it is the distance
+  heuristic plus l_theta(s) for each move still to make (Chebyshev moves on 8 neighbours, Manhattan on 4):
+  the rest of the way charged at this cell's rate. With l > 0 it can overestimate, so it is not a lower
+  bound and A* may return a longer path; `g` (h left alone) is the default for that reason.
+- With a walk's memory (planners/memory.py) the value lives for the whole walk: `rebase` hands it the
+  next plan's belief, and a learned cell whose patch the robot now believes differently is dropped (it
+  is relearned, not trusted).
 """
 
 from __future__ import annotations
@@ -43,6 +56,11 @@ Sign = Literal["bonus", "cost"]
 #: (pixel change penalised).
 EnvValueChoice = Literal["off", "bonus", "cost"]
 ENV_VALUE_CHOICES: tuple[str, ...] = get_args(EnvValueChoice)
+#: What the pixel term measures: the occupancy change between s and s' ("static") or how much of the
+#: patch around s' the robot's belief changed since the previous plan ("belief"; a walk only).
+ValueReward = Literal["static", "belief"]
+#: Where zeta enters f: g only (h stays a lower bound), or g and h as equation (3) writes it.
+ValueTerms = Literal["g", "g+h"]
 #: Off: neither sign beat no value in the ablation (BENCHMARKS.md, "Environment value").
 DEFAULT_ENV_VALUE: Final = "off"
 
@@ -67,6 +85,25 @@ def occupancy_patches(grid: Grid) -> np.ndarray:
     size = 2 * r + 1
     windows = np.lib.stride_tricks.sliding_window_view(blocked, (size, size))
     return windows.reshape(grid.height, grid.width, size * size)
+
+
+def patch_at(grid: Grid, cell: Cell) -> np.ndarray:
+    """The blocked-cell patch around one cell, as `occupancy_patches` gives it (kept with what was learned there)."""
+    r = PATCH_RADIUS
+    blocked = np.ones((2 * r + 1, 2 * r + 1))
+    top, left = cell[0] - r, cell[1] - r
+    rows = slice(max(top, 0), min(cell[0] + r, grid.height - 1) + 1)
+    cols = slice(max(left, 0), min(cell[1] + r, grid.width - 1) + 1)
+    blocked[rows.start - top : rows.stop - top, cols.start - left : cols.stop - left] = ~grid.free[rows, cols]
+    return blocked.ravel()
+
+
+def patch_share(mask: np.ndarray) -> np.ndarray:
+    """Per cell, the share of its 5x5 patch where `mask` is set (off the map counts as unset)."""
+    r = PATCH_RADIUS
+    padded = np.pad(mask.astype(np.float64), r)
+    size = 2 * r + 1
+    return np.lib.stride_tricks.sliding_window_view(padded, (size, size)).mean(axis=(2, 3))
 
 
 def layout_values(grid: Grid, regions: Sequence[Region]) -> np.ndarray:
@@ -122,16 +159,44 @@ class ValueNetwork:
             self.b1 -= learning_rate * grad_hidden.mean(axis=0)
 
 
+@dataclass(frozen=True)
+class ValueState:
+    """What a memory file keeps of a value: each learned cell with its value and the features it had when
+    learned (the belief it was learned on), and the network as fitted."""
+
+    sign: Sign
+    cells: list[Cell]
+    values: list[float]
+    features: np.ndarray
+    w1: np.ndarray
+    b1: np.ndarray
+    w2: np.ndarray
+    b2: float
+    fitted: bool
+    refits: int
+
+
 class EnvironmentValue:
     """The value for one plan: call `begin_stage` before each stage's search, which then calls `cost` when
     it relaxes a move and `learn` after each expansion."""
 
-    def __init__(self, grid: Grid, sign: Sign, settings: ValueSettings = ValueSettings(), seed: int = 0) -> None:
+    def __init__(
+        self,
+        grid: Grid,
+        sign: Sign,
+        settings: ValueSettings = ValueSettings(),
+        seed: int = 0,
+        reward: ValueReward = "static",
+        terms: ValueTerms = "g",
+    ) -> None:
         if sign not in ("bonus", "cost"):
             raise ValueError(f"the environment value's sign is 'bonus' or 'cost', not {sign!r}")
         self.grid, self.settings = grid, settings
+        self.sign, self.reward_kind, self.terms = sign, reward, terms
         self.pixel_sign = 1.0 if sign == "bonus" else -1.0
         self.patches = occupancy_patches(grid)
+        #: Per cell, the share of its patch whose belief changed since the previous plan (the belief reward).
+        self.news = np.zeros(grid.shape)
         self.network = ValueNetwork(self.patches.shape[2] + 1, settings.hidden, np.random.default_rng(seed))
         #: The TD table V(s), and the features each cell had when it was learned (the network's data).
         self.table: dict[Cell, float] = {}
@@ -143,6 +208,48 @@ class EnvironmentValue:
         self.box: tuple[slice, slice] = (slice(0, 0), slice(0, 0))
         self.terminal: Cell | None = None
         self._since_refit = 0
+
+    @property
+    def shapes_h(self) -> bool:
+        """Whether h is shaped too (equation 3 as written)."""
+        return self.terms == "g+h"
+
+    def rebase(self, grid: Grid, changed: np.ndarray) -> int:
+        """The next plan's map (the robot's belief now) and where it changed since the last plan: cells
+        learned where the robot now believes a different patch are dropped, to be relearned. Returns how many."""
+        self.grid = grid
+        self.patches = occupancy_patches(grid)
+        self.news = patch_share(changed)
+        stale = [c for c, f in self.features.items() if not np.array_equal(f[:-1], self.patches[c])]
+        for cell in stale:
+            del self.table[cell], self.features[cell]
+        return len(stale)
+
+    def state(self) -> ValueState:
+        cells = list(self.table)
+        n = self.patches.shape[2] + 1
+        features = np.stack([self.features[c] for c in cells]) if cells else np.empty((0, n))
+        net = self.network
+        return ValueState(
+            self.sign,
+            cells,
+            [self.table[c] for c in cells],
+            features,
+            net.w1.copy(),
+            net.b1.copy(),
+            net.w2.copy(),
+            net.b2,
+            self.fitted,
+            self.refits,
+        )
+
+    def restore(self, state: ValueState) -> None:
+        """Take up what an earlier walk learned (its sign and network shape checked by the caller)."""
+        self.table = {c: float(v) for c, v in zip(state.cells, state.values, strict=True)}
+        self.features = {c: np.asarray(f, dtype=np.float64) for c, f in zip(state.cells, state.features, strict=True)}
+        net = self.network
+        net.w1, net.b1, net.w2, net.b2 = state.w1.copy(), state.b1.copy(), state.w2.copy(), float(state.b2)
+        self.fitted, self.refits = state.fitted, state.refits
 
     def begin_stage(self, start: Cell, subgoal: Cell, regions: Sequence[Region]) -> None:
         """A new box, a new terminal and the advisor's layout; what was learned stays."""
@@ -160,7 +267,10 @@ class EnvironmentValue:
         return float(self.costs[cell])
 
     def reward(self, cell: Cell, successor: Cell) -> float:
-        pixel = float(np.abs(self.patches[cell] - self.patches[successor]).mean())
+        if self.reward_kind == "belief":
+            pixel = float(self.news[successor])
+        else:
+            pixel = float(np.abs(self.patches[cell] - self.patches[successor]).mean())
         return self.pixel_sign * pixel + float(self.layout[successor])
 
     def bootstrap(self, cell: Cell) -> float:

@@ -2,7 +2,8 @@
 history, A* reaches each one, key points are remembered for the next stage, and an optional environment
 value, learned online from the transitions the stages make and kept from one stage to the next, shapes
 each stage's cost (env_value.py). The last allowed stage always targets the goal, so the
-planner is complete whatever the advisor says."""
+planner is complete whatever the advisor says. Given a memory (a walk's, planners/memory.py), the value and
+the key points carry from this plan to the next."""
 
 from __future__ import annotations
 
@@ -12,8 +13,16 @@ from llmastar.advice.advisor import Advisor, Region, RewardQuestion, StageDone, 
 from llmastar.advice.steering import vetoes_of
 from llmastar.grid.core import Cell, cell_text
 from llmastar.planners.base import AdvisedPlanner, Run
-from llmastar.planners.env_value import DEFAULT_ENV_VALUE, EnvironmentValue, EnvValueChoice, ValueSettings
+from llmastar.planners.env_value import (
+    DEFAULT_ENV_VALUE,
+    EnvironmentValue,
+    EnvValueChoice,
+    ValueReward,
+    ValueSettings,
+    ValueTerms,
+)
 from llmastar.planners.hooked_search import SearchRecord, all_valid, hooked_astar
+from llmastar.planners.memory import PlannerMemory
 from llmastar.search.budget import Budget
 from llmastar.search.problem import Problem
 from llmastar.search.result import Status
@@ -68,6 +77,11 @@ class HierarchicalLlmAStar(AdvisedPlanner):
     seed: int = 0
     #: "textbook" (f = g + h) or "seed" (the authors' ranking) for every stage's search.
     ranking: str = "textbook"
+    #: The pixel term of the value's reward, and whether zeta shapes h too (env_value.py).
+    value_reward: ValueReward = "static"
+    value_terms: ValueTerms = "g"
+    #: A walk's memory, shared by its plans (None: this plan starts from nothing, as a plan on a known map does).
+    memory: PlannerMemory | None = field(default=None, compare=False)
     name: str = "llm-astar"
 
     def search(self, problem: Problem, advisor: Advisor, budget: Budget, run: Run, started: float) -> None:
@@ -77,11 +91,14 @@ class HierarchicalLlmAStar(AdvisedPlanner):
         # sum over stages says how much search the stages repeated.
         run.extras["search_summed_over_stages"] = 0
         subgoals: list[Cell] = []
-        history = History()
+        memory = self.memory
+        history = History(key_points=memory.key_points_on(problem.grid) if memory is not None else [])
         stages: list[dict] = []
         try:
             run.status = self._stages(problem, advisor, run, budget, started, subgoals, history, stages)
         finally:
+            if memory is not None:
+                memory.end_plan(problem.grid, history.key_points)
             run.extras.update(
                 stages=len(stages),
                 subgoals=[list(c) for c in subgoals],
@@ -136,11 +153,7 @@ class HierarchicalLlmAStar(AdvisedPlanner):
         stages: list[dict],
     ) -> Status:
         current = problem.start
-        value = (
-            EnvironmentValue(problem.grid, self.env_value, self.value_settings, seed=self.seed)
-            if self.env_value != "off"
-            else None
-        )
+        value = self._value(problem)
         regions: list[Region] = []
         for stage in range(self.max_stages):
             if current == problem.goal:
@@ -205,6 +218,15 @@ class HierarchicalLlmAStar(AdvisedPlanner):
                     )
                 )
         return Status.FOUND if current == problem.goal else Status.NO_PATH
+
+    def _value(self, problem: Problem) -> EnvironmentValue | None:
+        """The walk's value where there is a memory, else a new one for this plan; None when it is off."""
+        if self.env_value == "off":
+            return None
+        settings = (self.value_settings, self.seed, self.value_reward, self.value_terms)
+        if self.memory is not None:
+            return self.memory.value_for(problem.grid, self.env_value, *settings)
+        return EnvironmentValue(problem.grid, self.env_value, self.value_settings, self.seed, *settings[2:])
 
     @staticmethod
     def _search(

@@ -39,6 +39,17 @@ class Shaping(Protocol):
         """Told each expansion and the successors it generated."""
         ...
 
+    @property
+    def shapes_h(self) -> bool:
+        """Whether h is shaped too: h + cost(cell) for each move still to make (equation 3 as written)."""
+        ...
+
+
+def moves_between(connectivity: int, a: Cell, b: Cell) -> int:
+    """The fewest moves from a to b on an open map: Chebyshev with 8 neighbours, Manhattan with 4."""
+    di, dj = abs(a[0] - b[0]), abs(a[1] - b[1])
+    return max(di, dj) if connectivity == 8 else di + dj
+
 
 @dataclass
 class SearchRecord:
@@ -87,8 +98,9 @@ def hooked_astar(
     first out on ties, and a cell keeps the g it was first reached with. With `shaping` a move into a cell
     costs its distance plus `shaping.cost(cell)` (so g sums the paper's zeta = d + l; under the seed
     ranking, which ignores g, l is added to the key instead), `shaping.learn` is told every expansion, and
-    the record's cost is the path's distance. With `h_weight` w open cells are ranked by g + w*h, ties by h,
-    as the kernel's weighted A* ranks them (so with nothing pruned it is the same search as `wastar`).
+    the record's cost is the path's distance; when `shaping.shapes_h`, h is shaped by the same l. With
+    `h_weight` w open cells are ranked by g + w*h, ties by h, as the kernel's weighted A* ranks them (so
+    with nothing pruned it is the same search as `wastar`).
     """
     grid, motion = problem.grid, problem.motion
     record = record if record is not None else SearchRecord()
@@ -113,6 +125,8 @@ def hooked_astar(
             heapq.heappush(heap, ((abs(manhattan(start) - h_seed) + h_seed + extra, 0.0, next(counter)), g[cell], cell))
             return
         h = motion.heuristic(cell, targets[target_index])
+        if shaping is not None and shaping.shapes_h:
+            h += shaping.cost(cell) * moves_between(motion.connectivity, cell, targets[target_index])
         f = g[cell] + h_weight * h
         if h_weight == 1.0 and f <= f_now + TIE_EPSILON:
             stack.append((g[cell], cell))

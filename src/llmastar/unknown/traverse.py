@@ -91,6 +91,8 @@ class Traversal:
     prior_name: str = ""
     #: Told after each step (a person watching the walk); None when nobody watches.
     observe: Callable[[Progress], None] | None = None
+    #: What the robot believed at the end of its walk (set by `run`; a memory keeps it).
+    belief: Belief | None = field(default=None, init=False)
 
     def run(self, problem: Problem, budget: Budget = Budget(), trace: bool = False) -> Result:
         started = time.perf_counter()
@@ -102,6 +104,7 @@ class Traversal:
         if not truth.is_free(problem.start):
             return Result(name, Status.START_BLOCKED, stats=SearchStats(wall_s=time.perf_counter() - started))
         belief = Belief(truth, self.prior) if self.prior is not None else Belief.free_space(truth)
+        self.belief = belief
         belief.free[problem.start] = True  # the robot stands there
         effort = Effort(truth.height * truth.width)
         planned_on = belief.free.copy()
