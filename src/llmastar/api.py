@@ -16,14 +16,15 @@ from llmastar.registry import Attached, build_planner, planner_entry
 from llmastar.search.planners import Planner
 
 #: get_planner's keywords beyond the spec's own fields: live objects and the sensing leaves by name.
-_EXTRA_OPTIONS = ("person", "sensing_model", "prior", "replan_search")
+_EXTRA_OPTIONS = ("person", "sensing_model", "prior", "replan_search", "memory")
 _SPEC_FIELDS = tuple(f.name for f in dataclasses.fields(PlanSpec) if f.name != "planner")
 
 
 def get_planner(name: str, **options: Any) -> Planner:
     """Build any registered planner by name. Options are the PlanSpec's fields (`llm` may be a spec string,
     `sensing` a radius, `advisor` an Advisor or a factory), `person`, and the sensing leaves `sensing_model`,
-    `prior` (a path or free cells) and `replan_search`. An option the planner does not read is refused."""
+    `prior` (a path or free cells), `replan_search` and `memory` (a memory file's path, or a RobotMemory
+    kept in-process and updated by each walk). An option the planner does not read is refused."""
     entry = planner_entry(name)
     allowed = (*_SPEC_FIELDS, *_EXTRA_OPTIONS)
     unknown = sorted(set(options) - set(allowed))
@@ -35,6 +36,7 @@ def get_planner(name: str, **options: Any) -> Planner:
             "sensing_model": "sensing.model",
             "prior": "sensing.prior",
             "replan_search": "sensing.replan_search",
+            "memory": "sensing.memory",
             "person": "advisor",
         }.get(option, option)
         if leaf == "advisor" and option == "person" and not entry.steerable:
@@ -48,7 +50,8 @@ def get_planner(name: str, **options: Any) -> Planner:
     attached = Attached(advisor=None if isinstance(advisor, str) else advisor, person=options.pop("person", None))
     if isinstance(options.get("llm"), str):
         options["llm"] = LlmSettings(spec=options["llm"])
-    sensing = {k: options.pop(k) for k in ("sensing_model", "prior", "replan_search") if k in options}
+    sensing = {k: options.pop(k) for k in ("sensing_model", "prior", "replan_search", "memory") if k in options}
+    held = sensing.pop("memory") if not isinstance(sensing.get("memory", ""), str | Path) else None
     prior = sensing.get("prior")
     if isinstance(prior, np.ndarray):
         attached = dataclasses.replace(attached, prior=prior)
@@ -63,8 +66,20 @@ def get_planner(name: str, **options: Any) -> Planner:
         options["sensing"] = validated(lambda: Sensing(radius=radius, **chosen), "sensing.")
     elif sensing:
         raise InputError(
-            "--prior, --sensing-model and --replan-search are for a robot that senses as it moves: add --sensing R."
+            "--prior, --sensing-model, --replan-search and --memory are for a robot that senses as it moves: "
+            "add --sensing R."
         )
+    elif held is not None:
+        raise InputError("memory is for a robot that senses as it moves: add sensing=R.")
     named = advisor if isinstance(advisor, str) else "llm"
     spec: PlanSpec = validated(lambda: PlanSpec(planner=name, advisor=named, **options))
-    return build_planner(spec, attached)
+    planner = build_planner(spec, attached)
+    if held is not None:
+        from llmastar.unknown.memory_file import RobotMemory
+        from llmastar.unknown.planner import SensingPlanner
+
+        if not isinstance(held, RobotMemory):
+            raise InputError("memory must be a memory file's path or a RobotMemory.")
+        assert isinstance(planner, SensingPlanner)
+        planner = dataclasses.replace(planner, memory=held)
+    return planner

@@ -2,7 +2,8 @@
 
 Exit codes (a stable contract): 0 a path was found; 2 bad input (bad flag, bad map, start or goal off
 the map or blocked); 3 no path exists; 4 the run ended early (a budget ran out, a walk stalled, a person
-stopped it); 5 the LLM could not be used (server down, model missing, replay miss).
+stopped it); 5 the LLM could not be used (server down, model missing, replay miss); 6 the plan was made and
+printed but what it learned could not be kept (a `--memory` file that could not be written).
 """
 
 from __future__ import annotations
@@ -17,7 +18,7 @@ from llmastar.errors import LlmastarError, LlmError
 from llmastar.search.problem import Problem
 from llmastar.search.result import Status
 
-EXIT_FOUND, EXIT_BAD_INPUT, EXIT_NO_PATH, EXIT_ENDED_EARLY, EXIT_LLM = 0, 2, 3, 4, 5
+EXIT_FOUND, EXIT_BAD_INPUT, EXIT_NO_PATH, EXIT_ENDED_EARLY, EXIT_LLM, EXIT_NOT_KEPT = 0, 2, 3, 4, 5, 6
 
 
 def fail(message: str, code: int = EXIT_BAD_INPUT) -> NoReturn:

@@ -11,7 +11,7 @@ from typing import Annotated, Any, Optional
 
 import typer
 
-from llmastar.cli.errors import exit_code, fail, status_sentence, user_errors
+from llmastar.cli.errors import EXIT_NOT_KEPT, exit_code, fail, status_sentence, user_errors
 from llmastar.cli.llm_options import llm_options
 from llmastar.cli.spec_options import spec_options
 from llmastar.errors import InputError, LlmastarError
@@ -132,6 +132,8 @@ def plan_command(
         _write_animation(problem, result, map_label, animation)
     if not result.found:
         fail(status_sentence(result.status, problem, result.extras), exit_code(result.status))
+    if "memory_error" in result.extras:
+        fail(result.extras["memory_error"], EXIT_NOT_KEPT)
 
 
 def _refuse_session_flags(spec: PlanSpec, interactive: bool, mode: str, transcript: Path | None) -> None:
@@ -212,6 +214,17 @@ def _print_summary(record: dict) -> None:
             f"{record['replans']} replans, {record['plans']} plans searching {record['search_effort']} "
             f"cells in all, {record['cells_known']} cells seen"
         )
+        memory = record.get("memory")
+        if memory and memory["file"]:
+            read = f"took up {memory['file']}" if memory["remembered"] else f"started {memory['file']}"
+            walks = f"{memory['walks']} walk{'s' if memory['walks'] != 1 else ''} now"
+            learned = (
+                f"; value cells {memory['value_cells']} ({memory['value_cells_relearned']} relearned), key points "
+                f"{memory['key_points']} ({memory['key_points_forgotten']} forgotten)"
+                if memory["value_cells"] or memory["key_points"] or memory["key_points_forgotten"]
+                else ""
+            )
+            typer.echo(f"  memory: {read} ({walks}){learned}")
     if entry is not None and entry.walker and not walked:
         searched = f"{record['search_complexity']} cells accessed"
     else:
