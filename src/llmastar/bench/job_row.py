@@ -9,9 +9,11 @@ from typing import Any
 
 from llmastar.bench.jobs import Job
 from llmastar.errors import InputError, LlmError
+from llmastar.grid.core import Grid
 from llmastar.grid.map_spec import resolve
 from llmastar.registry import build_planner
 from llmastar.report import result_record
+from llmastar.search.planners import Planner
 from llmastar.search.result import Status
 
 COLUMNS = (
@@ -63,7 +65,22 @@ EXTRA_KEYS = (
     "expanded_summed",
     "cells_known",
     "travelled_cost",
+    "memory",
 )
+
+
+def _after_earlier_walk(job: Job, planner: Planner, grid: Grid) -> Planner:
+    """The walk's planner holding the memory of the job's earlier walk on the same map (walked first)."""
+    import dataclasses
+
+    from llmastar.unknown.memory_file import RobotMemory
+    from llmastar.unknown.planner import SensingPlanner
+
+    if not isinstance(planner, SensingPlanner) or job.earlier is None:
+        raise InputError("an earlier walk's memory is for a robot that senses as it moves: add sensing.")
+    remembering = dataclasses.replace(planner, memory=RobotMemory.blank(grid))
+    remembering.plan(job.spec.problem(grid, *job.earlier))
+    return remembering
 
 
 def row_slug(label: str) -> str:
@@ -83,7 +100,10 @@ def run_job(job: Job, figure_dir: str | None = None) -> dict[str, Any]:
     if start is None or goal is None:
         raise InputError(f"the benchmark map {job.map} has no start and goal.")
     problem = job.spec.problem(grid, start, goal)
-    result = build_planner(job.spec).plan(problem, trace=figure_dir is not None)
+    planner = build_planner(job.spec)
+    if job.earlier is not None:
+        planner = _after_earlier_walk(job, planner, grid)
+    result = planner.plan(problem, trace=figure_dir is not None)
     if result.status is Status.LLM_FAILED:
         # Not a row: the suite stops here, and a rerun (the server back, the record complete) does this job again.
         raise LlmError(str(result.extras.get("llm_error", "the LLM failed.")))

@@ -28,6 +28,8 @@ class Job:
     query: int = 0
     #: The known optimal cost (MovingAI scen files carry it), for cost relative to optimal.
     optimum: float | None = None
+    #: With sensing: an earlier walk (start, goal) on the same map whose memory this walk starts from.
+    earlier: tuple[tuple[int, int], tuple[int, int]] | None = None
 
     @property
     def planner(self) -> str:
@@ -63,4 +65,6 @@ class Job:
             "optimum": self.optimum,
             "spec": spec,
         }
+        if self.earlier is not None:  # only then, so the keys of jobs without one stay as they were
+            fields["earlier"] = self.earlier
         return hashlib.sha1(json.dumps(fields, sort_keys=True, default=str).encode()).hexdigest()[:16]

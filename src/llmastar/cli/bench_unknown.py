@@ -61,6 +61,21 @@ def unknown_command(
             "true map, an upper bound), 'llm' or 'noisy-oracle:P'."
         ),
     ] = None,
+    values: Annotated[
+        str,
+        typer.Option(
+            help="For llm-astar: comma-separated environment values to walk with, each 'off' or bonus|cost "
+            "with '/belief' (the belief reward) and '/g+h' (h shaped too) added, e.g. off,bonus,cost/belief/g+h."
+        ),
+    ] = "off",
+    memory: Annotated[
+        str,
+        typer.Option(
+            help="'none' (every walk starts blind), 'earlier' (each walk starts from the memory of one earlier "
+            "walk of another query on the same map: the reverse query on a paper map, the next query of the "
+            "bucket on a MovingAI map) or 'none,earlier'."
+        ),
+    ] = "none",
     executor: Executor = "local",
     address: Address = None,
     workers: Workers = None,
@@ -69,7 +84,7 @@ def unknown_command(
     """Terrain the robot has not seen: it senses within a radius, moves and replans. Travelled cost against
     the optimal cost with full knowledge, search effort summed over the plans, replans and LLM calls, for
     repeated A*, D* Lite and the advised planners (an oracle advisor knows the true map)."""
-    from llmastar.bench.suites.unknown import unknown_jobs, unknown_table
+    from llmastar.bench.suites.unknown import unknown_jobs, unknown_table, value_options
     from llmastar.grid.builtin import PAPER_MAPS
     from llmastar.registry import planner_entry
     from llmastar.unknown.sensing import SensingModel, sensing_kind
@@ -109,6 +124,14 @@ def unknown_command(
             raise InputError(
                 f"--buckets must be 'auto' or whole numbers separated by commas, not '{buckets}'."
             ) from None
+        value_list = [v.strip() for v in values.split(",") if v.strip()] or ["off"]
+        for value in value_list:
+            value_options(value)
+        if value_list != ["off"] and "llm-astar" not in names:
+            raise InputError("--values is for llm-astar: add it to --planners.")
+        memories = [m.strip() for m in memory.split(",") if m.strip()]
+        if not memories or set(memories) - {"none", "earlier"}:
+            raise InputError(f"--memory takes 'none', 'earlier' or both, not '{memory}'.")
         jobs = unknown_jobs(
             names,
             chosen,
@@ -119,6 +142,8 @@ def unknown_command(
             movingai,
             kind,
             chosen_buckets,
+            value_list,
+            [m == "earlier" for m in memories],
         )
     run_into_folder(
         "unknown",
@@ -134,6 +159,8 @@ def unknown_command(
             "movingai": str(movingai) if movingai else None,
             "buckets": buckets,
             "advisor": advisor,
+            "values": value_list,
+            "memory": memories,
             "llm": settings,
         },
         executor,

@@ -4,12 +4,14 @@ fully known map; search effort is summed over every plan of a walk."""
 
 from __future__ import annotations
 
+import itertools
 import statistics
 from collections.abc import Sequence
 from pathlib import Path
 
 from llmastar.bench.jobs import Job
 from llmastar.bench.tables import is_found, number
+from llmastar.errors import InputError
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.core import Grid
 from llmastar.grid.movingai import load_movingai, load_scen
@@ -35,14 +37,36 @@ def default_buckets(grid: Grid, scenarios: Sequence) -> tuple[int, ...]:
 FORWARD_ASTAR = "astar-forward"
 
 
-def _label(planner: str, advisor: str, radius: int, prior: bool) -> str:
+#: The memory a walk starts from: nothing, or that of one earlier walk of another query on the same map.
+EARLIER = "earlier walk"
+
+
+def value_options(text: str) -> dict[str, str]:
+    """A value configuration of the ablation, 'off' or SIGN[/belief][/g+h] (SIGN bonus or cost), as spec
+    fields; one sentence for anything else."""
+    sign, *rest = text.split("/")
+    if sign == "off" and not rest:
+        return {"env_value": "off"}
+    if sign not in ("bonus", "cost") or len(set(rest)) != len(rest) or set(rest) - {"belief", "g+h"}:
+        raise InputError(f"--values takes 'off' or bonus|cost with '/belief' and '/g+h' added, not '{text}'.")
+    return {
+        "env_value": sign,
+        "value_reward": "belief" if "belief" in rest else "static",
+        "value_terms": "g+h" if "g+h" in rest else "g",
+    }
+
+
+def _label(planner: str, advisor: str, radius: int, prior: bool, value: str = "off", earlier: bool = False) -> str:
     from llmastar.registry import planner_entry
 
     if planner == FORWARD_ASTAR:
         name = "astar (forward)"
     else:
         name = f"{planner} [{advisor}]" if planner_entry(planner).needs_advisor else planner
-    return f"{name} | R={radius} | {'stale prior' if prior else 'no prior'}"
+    if value != "off":
+        name += f" value {value}"
+    memory = f" | {EARLIER}" if earlier else ""
+    return f"{name} | R={radius} | {'stale prior' if prior else 'no prior'}{memory}"
 
 
 def _optimum(grid: Grid, start, goal) -> float:
@@ -61,12 +85,18 @@ def unknown_jobs(
     movingai: Path | None,
     sensing_model: SensingKind = "square",
     buckets: Sequence[int] | None = None,
+    values: Sequence[str] = ("off",),
+    memories: Sequence[bool] = (False,),
 ) -> list[Job]:
-    """`buckets`: the scen buckets whose first query each MovingAI map walks (None: `default_buckets`)."""
-    queries: list[tuple[str, tuple[int, int], tuple[int, int], float, int]] = []
+    """`buckets`: the scen buckets whose first query each MovingAI map walks (None: `default_buckets`).
+    `values`: the value configurations llm-astar walks with (see `value_options`; the other planners walk
+    once). `memories`: False walks blind; True starts from the memory of one earlier walk on the same map,
+    of another query: the reverse query on a paper map, the next query of the same bucket on a MovingAI map."""
+    Query = tuple[str, tuple[int, int], tuple[int, int], float, int, tuple[tuple[int, int], tuple[int, int]]]
+    queries: list[Query] = []
     for name in maps:
         m = PAPER_MAPS[name]
-        queries.append((name, m.start, m.goal, _optimum(m.grid(), m.start, m.goal), 0))
+        queries.append((name, m.start, m.goal, _optimum(m.grid(), m.start, m.goal), 0, (m.goal, m.start)))
     for map_path in sorted(movingai.glob("*.map")) if movingai is not None else []:
         scen = map_path.with_name(map_path.name + ".scen")
         if not scen.is_file():
@@ -77,28 +107,34 @@ def unknown_jobs(
             index = next((k for k, s in enumerate(scenarios) if s.bucket == bucket), None)
             if index is not None:
                 s = scenarios[index]
-                queries.append((f"file:{map_path.resolve()}", s.start, s.goal, _optimum(grid, s.start, s.goal), index))
+                following = scenarios[index + 1] if index + 1 < len(scenarios) else None
+                other = (
+                    (following.start, following.goal) if following and following.bucket == bucket else (s.goal, s.start)
+                )
+                where = f"file:{map_path.resolve()}"
+                queries.append((where, s.start, s.goal, _optimum(grid, s.start, s.goal), index, other))
     jobs = []
-    for spec, start, goal, optimum, query in queries:
-        for radius in radii:
-            for prior in priors:
-                for planner in planners:
-                    forward = planner == FORWARD_ASTAR
-                    sensing = Sensing(
-                        radius, sensing_model, "stale:0" if prior else None, "forward" if forward else "backward"
+    for spec, start, goal, optimum, query, other in queries:
+        for radius, prior, earlier, planner in itertools.product(radii, priors, memories, planners):
+            forward = planner == FORWARD_ASTAR
+            sensing = Sensing(radius, sensing_model, "stale:0" if prior else None, "forward" if forward else "backward")
+            for value in values if planner == "llm-astar" else ("off",):
+                options = value_options(value)
+                jobs.append(
+                    Job(
+                        suite="unknown",
+                        map=spec,
+                        row=_label(planner, advisor, radius, prior, value, earlier),
+                        spec=fit_spec(
+                            "astar" if forward else planner, advisor=advisor, llm=llm, sensing=sensing, **options
+                        ),
+                        query=query,
+                        start=start,
+                        goal=goal,
+                        optimum=optimum,
+                        earlier=other if earlier else None,
                     )
-                    jobs.append(
-                        Job(
-                            suite="unknown",
-                            map=spec,
-                            row=_label(planner, advisor, radius, prior),
-                            spec=fit_spec("astar" if forward else planner, advisor=advisor, llm=llm, sensing=sensing),
-                            query=query,
-                            start=start,
-                            goal=goal,
-                            optimum=optimum,
-                        )
-                    )
+                )
     return jobs
 
 
@@ -113,21 +149,25 @@ def _mean(values: list[float], digits: int) -> str:
 
 
 def unknown_table(rows: list[dict]) -> str:
-    """Per row (planner, radius, prior), pooled over the maps: walks that reached the goal, travelled cost
-    over the optimal cost on the known map, search effort and expansions summed over a walk's plans
-    (relative to repeated A*'s on the same walk), replans and LLM calls."""
+    """Per row (planner, radius, prior, and memory when some walks had one), pooled over the maps: walks that
+    reached the goal, travelled cost over the optimal cost on the known map, search effort and expansions
+    summed over a walk's plans (relative to repeated A*'s on the same walk), replans and LLM calls."""
     reference = {(r["map"], r["query"], r["row"].split(" | ", 1)[1]): r for r in rows if r["row"].startswith("astar |")}
+    remembering = any(r["row"].endswith(f" | {EARLIER}") for r in rows)
     groups: dict[str, list[dict]] = {}
     for row in rows:
         groups.setdefault(row["row"], []).append(row)
     lines = [
-        "| planner | R | prior | found | travelled / optimal | search effort | / repeated A* | expanded "
-        "| / repeated A* | replans | LLM calls |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "| planner | R | prior | "
+        + ("memory | " if remembering else "")
+        + "found | travelled / optimal | search effort | / repeated A* | expanded | / repeated A* | replans "
+        "| LLM calls |",
+        "|---|---|---|" + ("---|" if remembering else "") + "---|---|---|---|---|---|---|---|",
     ]
     for label in sorted(groups):
         members = groups[label]
-        planner, radius, prior = label.split(" | ")
+        planner, radius, prior, *memory = label.split(" | ")
+        conditions = " | ".join([radius, prior, *memory])
         found = [r for r in members if is_found(r)]
         travelled = [c / o for r in found if (c := number(r["cost"])) is not None and (o := number(r["optimum"]))]
         effort = [e for r in members if (e := _extra(r, "search_effort")) is not None]
@@ -136,7 +176,7 @@ def unknown_table(rows: list[dict]) -> str:
         def relative(key: str, row_value) -> list[float]:
             out = []
             for r in members:
-                base = reference.get((r["map"], r["query"], f"{radius} | {prior}"))
+                base = reference.get((r["map"], r["query"], conditions))
                 value, ref = row_value(r), (row_value(base) if base is not None else None)
                 if value is not None and ref:
                     out.append(value / ref)
@@ -147,8 +187,9 @@ def unknown_table(rows: list[dict]) -> str:
         replans = [e for r in members if (e := _extra(r, "replans")) is not None]
         calls = [c for r in members if (c := number(r["llm_calls"])) is not None]
         llm = _mean(calls, 1) if any(calls) else "-"
+        remembered = f"{memory[0] if memory else 'none'} | " if remembering else ""
         lines.append(
-            f"| {planner} | {radius.removeprefix('R=')} | {prior} | {len(found)}/{len(members)} | "
+            f"| {planner} | {radius.removeprefix('R=')} | {prior} | {remembered}{len(found)}/{len(members)} | "
             f"{_mean(travelled, 3)} | {_mean(effort, 0)} | {_mean(effort_ratio, 3)} | {_mean(expanded, 0)} | "
             f"{_mean(expanded_ratio, 3)} | {_mean(replans, 1)} | {llm} |"
         )
@@ -157,6 +198,12 @@ def unknown_table(rows: list[dict]) -> str:
             *lines,
             "",
             "Means over the walks of each row (maps and queries pooled); the ratios are to "
-            "repeated A* on the same map, query, radius and prior.",
+            "repeated A* on the same map, query, radius, prior"
+            + (
+                " and memory ('earlier walk': each planner first walked another query on the map itself and kept "
+                "its memory)."
+                if remembering
+                else "."
+            ),
         ]
     )
