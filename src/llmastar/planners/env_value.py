@@ -20,8 +20,9 @@ Our reading, equation by equation (numbers are the paper's):
   (Section III-C): +1 in regions to prefer, -1 in regions to avoid.
 - (6) J(theta) = 1/2 (V(s) - V_theta(s))^2: every `refit_every` expansions the network (one tanh hidden
   layer, numpy; features: the cell's patch and its layout value) takes `fit_steps` gradient steps on the
-  cells learned so far, and the box's costs are recomputed from it; between refits theta is fixed, the
-  "fixed V(s) calculated by the value network" the search uses.
+  cells learned so far (the latest `fit_cells` of them), and the box's costs follow from it (each computed
+  when the search first enters the cell); between refits theta is fixed, the "fixed V(s) calculated by the
+  value network" the search uses.
 - The table V, the network and its scaling live for the whole plan: what one stage learned shapes the
   next (self-adaptive). Only the box (the stage's start and sub-goal, plus `margin`) gets a cost.
 
@@ -51,6 +52,7 @@ from llmastar.advice.advisor import Region
 from llmastar.grid.core import Cell, Grid
 
 PATCH_RADIUS = 2
+PATCH_CELLS = (2 * PATCH_RADIUS + 1) ** 2
 Sign = Literal["bonus", "cost"]
 #: The choice a plan makes: "off" (no value), "bonus" (pixel change rewarded, the paper's wording) or "cost"
 #: (pixel change penalised).
@@ -76,19 +78,22 @@ class ValueSettings:
     #: The most a cell's cost can move away from its distance; below 1 so that every move's zeta stays positive.
     weight: float = 0.5
     margin: int = 3
+    #: A refit trains on the cells learned most recently, at most this many (a replay buffer), so a refit's
+    #: cost stays bounded when a walk's memory keeps the table growing (the paper maps' tables stay below it).
+    fit_cells: int = 2048
 
 
-def occupancy_patches(grid: Grid) -> np.ndarray:
-    """(H, W, k*k) blocked-cell patches around every cell; off the map counts as blocked."""
+def occupancy_windows(grid: Grid) -> np.ndarray:
+    """(H, W, k, k) blocked-cell patches around every cell, a view (nothing copied: a 512x512 map's patches
+    would be 50 MB); off the map counts as blocked. `[cell].ravel()` is one cell's patch."""
     r = PATCH_RADIUS
     blocked = np.pad(~grid.free, r, constant_values=True).astype(np.float64)
     size = 2 * r + 1
-    windows = np.lib.stride_tricks.sliding_window_view(blocked, (size, size))
-    return windows.reshape(grid.height, grid.width, size * size)
+    return np.lib.stride_tricks.sliding_window_view(blocked, (size, size))
 
 
 def patch_at(grid: Grid, cell: Cell) -> np.ndarray:
-    """The blocked-cell patch around one cell, as `occupancy_patches` gives it (kept with what was learned there)."""
+    """The blocked-cell patch around one cell, as `occupancy_windows` gives it (kept with what was learned there)."""
     r = PATCH_RADIUS
     blocked = np.ones((2 * r + 1, 2 * r + 1))
     top, left = cell[0] - r, cell[1] - r
@@ -194,17 +199,21 @@ class EnvironmentValue:
         self.grid, self.settings = grid, settings
         self.sign, self.reward_kind, self.terms = sign, reward, terms
         self.pixel_sign = 1.0 if sign == "bonus" else -1.0
-        self.patches = occupancy_patches(grid)
+        self.windows = occupancy_windows(grid)
         #: Per cell, the share of its patch whose belief changed since the previous plan (the belief reward).
         self.news = np.zeros(grid.shape)
-        self.network = ValueNetwork(self.patches.shape[2] + 1, settings.hidden, np.random.default_rng(seed))
+        self.network = ValueNetwork(PATCH_CELLS + 1, settings.hidden, np.random.default_rng(seed))
         #: The TD table V(s), and the features each cell had when it was learned (the network's data).
         self.table: dict[Cell, float] = {}
         self.features: dict[Cell, np.ndarray] = {}
         self.fitted = False
         self.refits = 0
         self.layout = np.zeros(grid.shape)
-        self.costs = np.zeros(grid.shape)
+        #: The learned values' mean and spread at the last refit (None: every cell is neutral), and the costs
+        #: computed since, per cell: a cell's cost is computed when the search first asks for it, since a
+        #: stage's box on a large map has far more cells than the search enters.
+        self._scale: tuple[float, float] | None = None
+        self._costs: dict[Cell, float] = {}
         self.box: tuple[slice, slice] = (slice(0, 0), slice(0, 0))
         self.terminal: Cell | None = None
         self._since_refit = 0
@@ -218,16 +227,21 @@ class EnvironmentValue:
         """The next plan's map (the robot's belief now) and where it changed since the last plan: cells
         learned where the robot now believes a different patch are dropped, to be relearned. Returns how many."""
         self.grid = grid
-        self.patches = occupancy_patches(grid)
+        self.windows = occupancy_windows(grid)
         self.news = patch_share(changed)
-        stale = [c for c, f in self.features.items() if not np.array_equal(f[:-1], self.patches[c])]
+        stale = [c for c, f in self.features.items() if not np.array_equal(f[:-1], self.patch(c))]
         for cell in stale:
             del self.table[cell], self.features[cell]
+        self._refresh_costs()
         return len(stale)
+
+    def patch(self, cell: Cell) -> np.ndarray:
+        """The cell's blocked-cell patch on the map this value plans on now."""
+        return self.windows[cell].ravel()
 
     def state(self) -> ValueState:
         cells = list(self.table)
-        n = self.patches.shape[2] + 1
+        n = PATCH_CELLS + 1
         features = np.stack([self.features[c] for c in cells]) if cells else np.empty((0, n))
         net = self.network
         return ValueState(
@@ -263,14 +277,36 @@ class EnvironmentValue:
         return float(np.mean(list(self.table.values()))) if self.table else 0.0
 
     def cost(self, cell: Cell) -> float:
-        """l_theta(cell), added to the move's distance: zeta = d + l (equation 4)."""
-        return float(self.costs[cell])
+        """l_theta(cell), added to the move's distance: zeta = d + l (equation 4); zero (neutral) outside the
+        stage's box, on blocked cells and before any fit."""
+        rows, cols = self.box
+        if self._scale is None or not (rows.start <= cell[0] < rows.stop and cols.start <= cell[1] < cols.stop):
+            return 0.0
+        known = self._costs.get(cell)
+        if known is None:
+            if not self.grid.free[cell]:
+                known = 0.0
+            else:
+                predicted = self.network(self._features(cell)[None, :])
+                known = float(value_to_cost(predicted, *self._scale, self.settings.weight)[0])
+            self._costs[cell] = known
+        return known
+
+    @property
+    def costs(self) -> np.ndarray:
+        """l over the whole map as the search would read it now (for inspection)."""
+        out = np.zeros(self.grid.shape)
+        rows, cols = self.box
+        for i in range(rows.start, rows.stop):
+            for j in range(cols.start, cols.stop):
+                out[i, j] = self.cost((i, j))
+        return out
 
     def reward(self, cell: Cell, successor: Cell) -> float:
         if self.reward_kind == "belief":
             pixel = float(self.news[successor])
         else:
-            pixel = float(np.abs(self.patches[cell] - self.patches[successor]).mean())
+            pixel = float(np.abs(self.patch(cell) - self.patch(successor)).mean())
         return self.pixel_sign * pixel + float(self.layout[successor])
 
     def bootstrap(self, cell: Cell) -> float:
@@ -303,7 +339,7 @@ class EnvironmentValue:
         self._since_refit = 0
         if not self.table:
             return
-        cells = list(self.table)
+        cells = list(self.table)[-self.settings.fit_cells :]
         targets = np.array([self.table[c] for c in cells])
         if not self.fitted:
             self.network.b2 = float(targets.mean())
@@ -315,19 +351,16 @@ class EnvironmentValue:
         self._refresh_costs()
 
     def _features(self, cell: Cell) -> np.ndarray:
-        return np.append(self.patches[cell], self.layout[cell])
+        return np.append(self.patch(cell), self.layout[cell])
 
     def _refresh_costs(self) -> None:
-        """l over the box from the network as it is now; zero (neutral) outside the box and before any fit."""
-        self.costs = np.zeros(self.grid.shape)
+        """The network changed (or the box, the layout, the map): costs are computed afresh as they are asked."""
+        self._costs = {}
+        self._scale = None
         rows, cols = self.box
         if not self.fitted or rows.stop <= rows.start or cols.stop <= cols.start:
             return
-        features = np.concatenate([self.patches[rows, cols], self.layout[rows, cols][..., None]], axis=2)
-        predicted = self.network(features.reshape(-1, features.shape[2])).reshape(features.shape[:2])
         learned = np.array(list(self.table.values()))
         spread = float(learned.std())
-        if spread < 1e-9:
-            return
-        box_costs = value_to_cost(predicted, float(learned.mean()), spread, self.settings.weight)
-        self.costs[rows, cols] = np.where(self.grid.free[rows, cols], box_costs, 0.0)
+        if spread >= 1e-9:
+            self._scale = (float(learned.mean()), spread)
