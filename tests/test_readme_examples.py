@@ -89,3 +89,16 @@ def test_every_robot_command_runs_on_the_ros_example_and_says_what_the_robot_is(
         assert done.returncode == 0, f"{command}: {done.stderr[-500:]}"
         assert "robot: " in done.stdout, done.stdout
     assert (tmp_path / "robot.png").exists() and (tmp_path / "walk.gif").exists() and (tmp_path / "walk.png").exists()
+
+
+def test_the_memory_commands_walk_as_the_readme_says(tmp_path):
+    """The two walks of "What the robot remembers": the second, with the first's memory, as README states it."""
+    first, second = section_commands("What the robot remembers")
+    told = (ROOT / "README.md").read_text(encoding="utf-8").split("## What the robot remembers", 1)[1]
+    walked = [run_in(tmp_path, command) for command in (first, second)]
+    assert all(done.returncode == 0 for done in walked), walked[-1].stderr
+    assert "path length 35 cells" in walked[0].stdout and "13 replans" in walked[0].stdout
+    assert "1052 cells in all" in walked[0].stdout and "memory: started dd24.json (1 walk now)" in walked[0].stdout
+    assert "path length 32 cells" in walked[1].stdout and "0 replans" in walked[1].stdout
+    assert "191 cells in all" in walked[1].stdout and "prior memory" in walked[1].stdout
+    assert "walks 35 cells" in told and "13 replans and 1,052 cells" in told and "0 replans and 191 cells" in told

@@ -443,6 +443,21 @@ SERVER_ONLY = frozenset(
         "llm.budget.max_seconds",
     }
 )
+#: Leaves that name a file on the disk of the machine that plans (the memory file is also written).
+FILE_LEAVES = ("sensing.prior", "sensing.memory", "robot.costmap", "model", "llm.cache")
+
+
+def server_files(spec: PlanSpec) -> list[str]:
+    """The flags of the file-naming leaves this spec sets (a stale prior names no file): what a spec that
+    came from elsewhere, such as a transcript a page uploads, may not make a server read or write."""
+    values = leaves(spec)
+    return [
+        flag(leaf)
+        for leaf in FILE_LEAVES
+        if values.get(leaf) is not None and not str(values[leaf]).startswith("stale:")
+    ]
+
+
 #: Choices a page offers for leaves that take free text.
 PAGE_CHOICES: dict[str, tuple[str, ...]] = {
     "advisor": ("llm", "oracle", "person", "noisy-oracle:0.5"),

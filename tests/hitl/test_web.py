@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import time
+from pathlib import Path
 
 import pytest
 from fastapi.testclient import TestClient
@@ -290,6 +291,22 @@ def test_the_conversation_the_result_card_and_a_replay_of_the_downloaded_transcr
     assert again["done"] and again["finished"]["path"] == client.get(f"/api/sessions/{sid}").json()["finished"]["path"]
     bad = client.post("/api/replays", files={"file": ("t.json", b"{not json", "application/json")})
     assert bad.status_code == 400 and bad.json()["error"] == "that file is not a JSON transcript."
+
+
+
+@pytest.mark.parametrize("leaf,value", [(("sensing", "memory"), "/tmp/overwritten.json"),
+                                        (("sensing", "prior"), "/etc/hostname"), (("robot", "costmap"), "/etc/x.png")])
+def test_a_replayed_transcript_may_not_make_the_server_read_or_write_its_files(client, tmp_path, leaf, value):
+    sid = start(client, {"sensing.radius": 3})["id"]
+    finish_accepting(client, sid)
+    transcript = client.get(f"/api/sessions/{sid}/transcript").json()
+    group, name = leaf
+    transcript["spec"].setdefault(group, {})[name] = value
+    if group == "sensing":
+        transcript["spec"]["sensing"].setdefault("radius", 3)
+    refused = client.post("/api/replays", files={"file": ("t.json", json.dumps(transcript), "application/json")})
+    assert refused.status_code == 400 and "may not name files on the server" in refused.json()["error"]
+    assert not Path("/tmp/overwritten.json").exists()
 
 
 def test_watching_the_search_pause_resume_and_pace(client):

@@ -39,11 +39,11 @@ from llmastar.hitl.baselines import baseline_rows, card_row
 from llmastar.hitl.decisions import parse_decision
 from llmastar.hitl.guard import COOKIE, guard, presented_token, token_matches
 from llmastar.hitl.page_spec import page_spec
-from llmastar.hitl.replay import READABLE, outcome, replay
+from llmastar.hitl.replay import READABLE, outcome, replay, transcript_spec
 from llmastar.hitl.server_config import ServerConfig
 from llmastar.hitl.session import MODES, Session
 from llmastar.hitl.session_store import SessionStore, StoreFull
-from llmastar.plan_spec import PlanSpec, form_schema
+from llmastar.plan_spec import PlanSpec, form_schema, server_files
 from llmastar.registry import REGISTRY, steerable_planners
 from llmastar.search.problem import Problem
 
@@ -308,6 +308,12 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
         rows = transcript.get("map", {}).get("rows") if isinstance(transcript.get("map"), dict) else None
         if not isinstance(rows, list) or len(rows) > MAX_SIDE or any(len(str(r)) > MAX_SIDE for r in rows):
             raise BadRequest(f"the transcript's map must be up to {MAX_SIDE}x{MAX_SIDE}.")
+        named = server_files(transcript_spec(transcript))
+        if named:
+            raise BadRequest(
+                f"a transcript replayed here may not name files on the server ({', '.join(named)}); "
+                "replay it with `llmastar replay` where those files are."
+            )
         store.reserve()
         session = await asyncio.to_thread(replay, transcript)
         session_id = secrets.token_urlsafe(12)
