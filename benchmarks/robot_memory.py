@@ -8,8 +8,8 @@ the robot-memory markers.
 The walks: llm-astar with nine value configurations (off; bonus and cost, each with the static or the
 belief reward and with zeta in g or in g and h) beside repeated A* and D* Lite, radii 1, 3 and 5, blind or
 starting from the memory of one earlier walk of another query on the same map, with the noisy oracle at
-P = 0.5 and P = 0.9 on the nine paper maps and the two smaller shared MovingAI maps (arena 49x49 and the
-128x128 maze, bucket 5). The embedded model walks the three 24x24 maps at radius 3 with the value off and
+P = 0.5 and P = 0.9 on the nine paper maps and the smallest shared MovingAI map (arena, 49x49, its first
+bucket-5 query). The embedded model walks the three 24x24 maps at radius 3 with the value off and
 as a bonus on the belief reward (a walk is tens of LLM calls).
 """
 
@@ -35,9 +35,10 @@ from markers import write_block
 
 ROOT = Path(__file__).resolve().parents[1]
 MOVINGAI = ROOT.parent / "shared" / "benchmarks" / "movingai"
-#: The MovingAI maps small enough for noisy-oracle llm-astar walks (on the 512x512 maps one walk at R=1 is
-#: hundreds of replans and millions of expansions: minutes each), with their scen files.
-SMALL_MOVINGAI = {"arena.map": "arena.map.scen", "maze-128-128-2.map": "maze-128-128-2-random-1.scen"}
+#: The MovingAI map small enough for noisy-oracle llm-astar walks, with its scen file: one such walk at R=1
+#: took over 2 minutes on the 128x128 maze (the random sub-goals send every replan's stages across the
+#: map), and 196 s on random512-10-0 with the value off (752 replans, 2.7 million expansions).
+SMALL_MOVINGAI = {"arena.map": "arena.map.scen"}
 VALUES = "off,bonus,cost,bonus/belief,cost/belief,bonus/g+h,cost/g+h,bonus/belief/g+h,cost/belief/g+h"
 COMMON = ["--planners", "astar,dstar-lite,llm-astar", "--priors", "none", "--memory", "none,earlier"]
 
@@ -88,6 +89,31 @@ def shaped_h_table() -> str:
     return "\n".join(lines)
 
 
+def same_query_table() -> str:
+    """The same query walked twice, the second time with the first walk's memory (radius 3, no prior)."""
+    from llmastar import get_planner
+    from llmastar.unknown.memory_file import RobotMemory
+
+    rows = {"astar": {}, "dstar-lite": {}, "llm-astar": {"advisor": "noisy-oracle:0.9", "env_value": "bonus"}}
+    lines = ["| planner | replans, first walk | second walk | travelled / optimal, first | second | more replans "
+             "the second time |", "|---|---|---|---|---|---|"]
+    for planner, options in rows.items():
+        replans, travelled, worse = ([], []), ([], []), 0
+        for m in PAPER_MAPS.values():
+            problem = Problem(m.grid(), m.start, m.goal)
+            optimum = build_planner(PlanSpec(planner="astar")).plan(problem).cost
+            memory = RobotMemory.blank(problem.grid)
+            walks = [get_planner(planner, sensing=3, memory=memory, **options).plan(problem) for _ in range(2)]
+            for k, walk in enumerate(walks):
+                replans[k].append(walk.extras["replans"])
+                travelled[k].append(walk.cost / optimum)
+            worse += walks[1].extras["replans"] > walks[0].extras["replans"]
+        name = planner + (f" [{options['advisor']}] value {options['env_value']}" if options else "")
+        lines.append(f"| {name} | {statistics.mean(replans[0]):.1f} | {statistics.mean(replans[1]):.1f} | "
+                     f"{statistics.mean(travelled[0]):.3f} | {statistics.mean(travelled[1]):.3f} | {worse}/9 |")
+    return "\n".join(lines)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--skip-embedded", action="store_true")
@@ -108,9 +134,14 @@ def main() -> None:
             shown = " ".join(o if not o.startswith(folder) else "FOLDER" for o in options)
             out = ROOT / options[options.index("--out") + 1]
             parts.append(f"### {name}\n\n`.venv/bin/llmastar bench unknown {shown}` ({seconds:.0f} s here, resumed "
-                         f"if the folder had rows; FOLDER holds arena and the 128x128 maze with their scen files)\n\n"
+                         f"if the folder had rows; FOLDER holds arena.map and its scen file)\n\n"
                          f"{pooled_table(out / 'results.csv').strip()}\n")
             print(name, f"{seconds:.0f} s", flush=True)
+    started = time.perf_counter()
+    again = same_query_table()
+    parts.append(f"### The same query twice\n\nEach paper map's query walked twice at radius 3, the second walk "
+                 f"with the memory of the first (means over the nine maps), {time.perf_counter() - started:.0f} s:"
+                 f"\n\n{again}\n")
     started = time.perf_counter()
     shaped = shaped_h_table()
     parts.append(f"### Equation (3): zeta in g, or in g and h, on the known maps\n\n`llm-astar` on the nine paper "
