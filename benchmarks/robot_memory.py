@@ -133,9 +133,9 @@ def main() -> None:
             seconds = time.perf_counter() - started
             shown = " ".join(o if not o.startswith(folder) else "FOLDER" for o in options)
             out = ROOT / options[options.index("--out") + 1]
+            folder_note = "; FOLDER holds arena.map and its scen file" if "--movingai" in options else ""
             parts.append(f"### {name}\n\n`.venv/bin/llmastar bench unknown {shown}` ({seconds:.0f} s here, resumed "
-                         f"if the folder had rows; FOLDER holds arena.map and its scen file)\n\n"
-                         f"{pooled_table(out / 'results.csv').strip()}\n")
+                         f"if the folder had rows{folder_note})\n\n{pooled_table(out / 'results.csv').strip()}\n")
             print(name, f"{seconds:.0f} s", flush=True)
     started = time.perf_counter()
     again = same_query_table()
