@@ -255,3 +255,10 @@ def test_the_llms_history_carries_from_one_plans_advisor_to_the_next():
     fresh = advisor_factory(spec)(later)._conversation.messages_for("next question")
     assert [m["role"] for m in carried[-3:]] == ["user", "assistant", "user"]
     assert carried[-3]["content"] == memory.exchanges[0][0]["content"] and "assistant" not in [m["role"] for m in fresh]
+
+
+def test_a_new_walk_from_a_memory_keeps_what_was_learned_and_starts_a_new_conversation():
+    memory = PlannerMemory(exchanges=[({"role": "user", "content": "q"}, {"role": "assistant", "content": "a"})])
+    memory.end_plan(OPEN_5X5, [(3, 3)])
+    memory.begin_walk(OPEN_5X5.free)
+    assert memory.exchanges == [] and memory.plans == 0 and list(memory.key_points) == [(3, 3)]

@@ -50,6 +50,13 @@ class PlannerMemory:
     relearned: int = 0
     forgotten: int = 0
 
+    def begin_walk(self, believed: np.ndarray) -> None:
+        """A new walk from this memory: what the robot believes before it senses, and no conversation (the
+        earlier walk's questions were about another start and goal); the counts start again."""
+        self.believed = believed.copy()
+        self.exchanges.clear()
+        self.plans = self.relearned = self.forgotten = 0
+
     def changes(self, grid: Grid) -> np.ndarray:
         """Where `grid` differs from what the last plan believed (nothing, before the first plan)."""
         if self.believed is None or self.believed.shape != grid.shape:

@@ -62,7 +62,7 @@ class SensingPlanner:
         prior = memory.prior_over(prior)
         if remembered:
             prior_name = f"{prior_name} + memory" if prior_name else "memory"
-        memory.planner.believed = prior.copy() if prior is not None else np.ones(problem.grid.shape, dtype=bool)
+        memory.planner.begin_walk(prior if prior is not None else np.ones(problem.grid.shape, dtype=bool))
         traversal = Traversal(self.replanner(problem, memory.planner), self.sensing, prior, prior_name, self.observe)
         result = traversal.run(problem, budget, trace)
         if traversal.belief is not None:
