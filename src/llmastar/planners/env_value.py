@@ -94,13 +94,7 @@ def occupancy_windows(grid: Grid) -> np.ndarray:
 
 def patch_at(grid: Grid, cell: Cell) -> np.ndarray:
     """The blocked-cell patch around one cell, as `occupancy_windows` gives it (kept with what was learned there)."""
-    r = PATCH_RADIUS
-    blocked = np.ones((2 * r + 1, 2 * r + 1))
-    top, left = cell[0] - r, cell[1] - r
-    rows = slice(max(top, 0), min(cell[0] + r, grid.height - 1) + 1)
-    cols = slice(max(left, 0), min(cell[1] + r, grid.width - 1) + 1)
-    blocked[rows.start - top : rows.stop - top, cols.start - left : cols.stop - left] = ~grid.free[rows, cols]
-    return blocked.ravel()
+    return occupancy_windows(grid)[cell].ravel()
 
 
 def patch_share(mask: np.ndarray) -> np.ndarray:

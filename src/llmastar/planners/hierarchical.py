@@ -223,10 +223,13 @@ class HierarchicalLlmAStar(AdvisedPlanner):
         """The walk's value where there is a memory, else a new one for this plan; None when it is off."""
         if self.env_value == "off":
             return None
-        settings = (self.value_settings, self.seed, self.value_reward, self.value_terms)
         if self.memory is not None:
-            return self.memory.value_for(problem.grid, self.env_value, *settings)
-        return EnvironmentValue(problem.grid, self.env_value, self.value_settings, self.seed, *settings[2:])
+            return self.memory.value_for(
+                problem.grid, self.env_value, self.value_settings, self.seed, self.value_reward, self.value_terms
+            )
+        return EnvironmentValue(
+            problem.grid, self.env_value, self.value_settings, self.seed, self.value_reward, self.value_terms
+        )
 
     @staticmethod
     def _search(
