@@ -93,6 +93,7 @@ def _inner_factory(spec: PlanSpec, given: Any, memory: PlannerMemory | None = No
             settings.move_advice,
             settings.rules,
             memory.exchanges if memory is not None else None,
+            settings.concurrency,
         )
 
     return make

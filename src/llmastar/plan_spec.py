@@ -281,6 +281,11 @@ OPTIONS: dict[str, Option] = {
         "--llm-history",
         "'reset' (initial messages only, each step: the paper's choice) or 'window:N' (also the last N exchanges).",
     ),
+    "llm.concurrency": Option(
+        "--llm-concurrency",
+        "llm-astar-step against a server: move questions in flight at once, the next open cells' asked ahead "
+        "(1: none). The search and its result are those of 1; questions asked and never used are reported.",
+    ),
     "llm.move_advice": Option(
         "--move-advice",
         "How move questions are asked: 'list' (the model writes a JSON list "
@@ -436,6 +441,7 @@ SERVER_ONLY = frozenset(
         "llm.cache",
         "llm.replay",
         "llm.timeout_s",
+        "llm.concurrency",
         "llm.max_tokens",
         "llm.temperature",
         "llm.budget.max_calls",

@@ -73,6 +73,8 @@ class PlannerEntry:
     seeded: bool = False
     #: Asks move questions (so `--move-advice` changes how it is advised).
     asks_moves: bool = False
+    #: Knows the cells it will expand next, so `--llm-concurrency` can ask their move questions ahead.
+    asks_ahead: bool = False
     #: Learns a policy before it plans (PPO): tables keep it in a group of its own.
     learned: bool = False
     motions: Callable[[MotionModel], bool] = any_motion
@@ -210,6 +212,7 @@ REGISTRY: dict[str, PlannerEntry] = {
             needs_advisor=True,
             steerable=True,
             asks_moves=True,
+            asks_ahead=True,
         ),
         PlannerEntry(
             "llm-greedy",
@@ -320,6 +323,8 @@ def check_spec(spec: PlanSpec, attached: Attached = Attached(), steered: bool = 
                     f"--move-advice has no effect on {entry.name}; only {' and '.join(move_askers())} "
                     "ask move questions."
                 )
+            if leaf == "llm.concurrency":
+                _check_concurrency(entry, steered or attached.person is not None)
         elif leaf in COST_OPTIONS and not entry.reads(leaf):
             raise InputError(
                 f"{entry.name} assumes every move costs its length and takes no costmap ({flag(leaf)}); "
@@ -345,6 +350,21 @@ def check_spec(spec: PlanSpec, attached: Attached = Attached(), steered: bool = 
     if spec.sensing is not None and entry.replanner is _repeated_astar and spec.ranking != "textbook":
         raise InputError("--ranking seed has no effect with --sensing: the robot replans with textbook A*.")
     return entry
+
+
+def _check_concurrency(entry: PlannerEntry, steered: bool) -> None:
+    """Questions are asked ahead only where the search knows its next cells and nobody reviews them."""
+    if not entry.asks_ahead:
+        askers = " and ".join(e.name for e in REGISTRY.values() if e.asks_ahead)
+        raise InputError(
+            f"--llm-concurrency has no effect on {entry.name}: each of its questions waits on the answer "
+            f"before it; only {askers} knows its next questions ahead."
+        )
+    if steered:
+        raise InputError(
+            "--llm-concurrency asks questions before their cell is reached, and a person reviews each "
+            "one as it comes: leave it at 1 with a person in the loop."
+        )
 
 
 def _check_value_options(spec: PlanSpec, entry: PlannerEntry) -> None:
@@ -381,7 +401,10 @@ def fit_spec(planner: str, **values: Any) -> PlanSpec:
         or (name == "advisor" and entry.needs_advisor)
         or (name not in ("llm", "seed", "advisor") and entry.reads(name))
     }
-    return PlanSpec(planner=planner, **kept)
+    spec = PlanSpec(planner=planner, **kept)
+    if not entry.asks_ahead and spec.llm.concurrency != 1:  # the suite's rows that ask ahead take it
+        spec = spec.replace(llm=dataclasses.replace(spec.llm, concurrency=1))
+    return spec
 
 
 def build_planner(spec: PlanSpec, attached: Attached = Attached()) -> Planner:

@@ -20,6 +20,9 @@ class Usage:
     def __add__(self, other: Usage) -> Usage:
         return Usage(*(getattr(self, f.name) + getattr(other, f.name) for f in fields(Usage)))
 
+    def __sub__(self, other: Usage) -> Usage:
+        return Usage(*(getattr(self, f.name) - getattr(other, f.name) for f in fields(Usage)))
+
     @property
     def tokens(self) -> int:
         return self.prompt_tokens + self.completion_tokens
@@ -43,9 +46,10 @@ class LlmBudget:
     max_tokens: int | None = None
     max_seconds: float | None = None
 
-    def spent_by(self, usage: Usage) -> str | None:
-        """Why `usage` leaves nothing of this budget, or None while some is left."""
-        if self.max_calls is not None and usage.calls >= self.max_calls:
+    def spent_by(self, usage: Usage, in_flight: int = 0) -> str | None:
+        """Why `usage` leaves nothing of this budget, or None while some is left; `in_flight` calls already
+        asked and not yet answered count against the call budget."""
+        if self.max_calls is not None and usage.calls + in_flight >= self.max_calls:
             return f"the LLM call budget of {self.max_calls} calls is used up."
         if self.max_tokens is not None and usage.tokens >= self.max_tokens:
             return f"the LLM token budget of {self.max_tokens} tokens is used up."

@@ -140,6 +140,18 @@ def test_bench_paper_reproduces_the_authors_astar_row_and_writes_table_results_a
     assert summary["groups"] == ["classical", "oracle"] and summary["jobs"] == 99
 
 
+def test_bench_paper_runs_only_the_maps_and_rows_named(tmp_path):
+    result = run("bench", "paper", "--out", str(tmp_path), "--only", "classical", "--maps", "canyon-16,aisle-24",
+                 "--rows", "A* (authors' ranking),greedy best-first", "--no-progress", "--no-figures")
+    assert result.exit_code == 0, result.output
+    lines = (tmp_path / "results.csv").read_text().splitlines()
+    assert len(lines) == 1 + 2 * 2
+    assert "| A* (authors' ranking) | 1/1 | 27 | 0 | 372 |" in result.output
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["maps"] == ["canyon-16", "aisle-24"] and summary["rows"] == ["A* (authors' ranking)",
+                                                                               "greedy best-first"]
+
+
 def test_bench_paper_refuses_an_unknown_group(tmp_path):
     result = run("bench", "paper", "--out", str(tmp_path), "--only", "classical,gpt")
     assert result.exit_code == 2 and "--only takes groups from" in result.stderr

@@ -175,6 +175,11 @@ def test_a_replay_names_no_temporary_file_and_says_what_differed(tmp_path):
     (("meng", "--planners", "astar", "--llm-timeout", "5"), "--llm-timeout has no effect: none of astar"),
     (("scale", "--planners", "llm-waypoints", "--advisor", "oracle", "--llm-temperature", "0.5"),
      "--llm-temperature has no effect with --advisor oracle"),
+    (("meng", "--planners", "llm-astar", "--llm", "openai:m", "--llm-concurrency", "4"),
+     "--llm-concurrency has no effect on llm-astar; only llm-astar-step asks ahead."),
+    (("paper", "--maps", "aisle-24,moon-1"), "--maps takes paper maps from aisle-16"),
+    (("paper", "--rows", "A* (textbook),A* (best)"), "--rows takes row labels from the paper table"),
+    (("paper", "--only", "classical", "--rows", "llm-greedy"), "--rows llm-greedy names no row of the groups"),
 ])
 def test_a_benchmark_refuses_options_nothing_in_it_would_use(args, says, tmp_path):
     done = llmastar("bench", *args, "--out", str(tmp_path / "out"))

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import json
-import threading
 import time
 from collections import deque
 from dataclasses import dataclass, field
-from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+from http.server import BaseHTTPRequestHandler
+
+from tests.llm.local_server import LocalServer
 
 
 @dataclass
@@ -28,7 +29,7 @@ def completion(content: str | None, prompt_tokens: int = 11, completion_tokens: 
     }).encode()
 
 
-class FaultServer:
+class FaultServer(LocalServer):
     """Each request takes the next scripted answer; when the script runs out the last one repeats."""
 
     def __init__(self) -> None:
@@ -59,18 +60,7 @@ class FaultServer:
                 except (BrokenPipeError, ConnectionResetError):
                     pass
 
-        self._httpd = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
-        self._httpd.daemon_threads = True
-        self.url = f"http://127.0.0.1:{self._httpd.server_address[1]}/v1"
-        self._thread = threading.Thread(target=self._httpd.serve_forever, daemon=True)
-
-    def __enter__(self) -> FaultServer:
-        self._thread.start()
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self._httpd.shutdown()
-        self._httpd.server_close()
+        self._serve(Handler)
 
     def answer(self, *scripted: Scripted) -> None:
         self.script.clear()

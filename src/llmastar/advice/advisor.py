@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from collections.abc import Set as AbstractSet
 from dataclasses import dataclass, replace
-from typing import Protocol, TypeVar
+from typing import Any, Protocol, TypeVar, runtime_checkable
 
 from llmastar.grid.core import Cell, Grid
 from llmastar.search.problem import Problem
@@ -227,6 +227,20 @@ class Advisor(Protocol):
         ...
 
     def usage(self) -> Usage: ...
+
+
+@runtime_checkable
+class AsksAhead(Protocol):
+    """An advisor that can be asked the next open cells' move questions before the search reaches them."""
+
+    #: How many questions it asks ahead at most (0: none).
+    lookahead: int
+
+    def ask_ahead(self, questions: Sequence[MoveQuestion]) -> None: ...
+
+    def settle(self) -> dict[str, Any] | None:
+        """At the end of a plan: wait for what is under way and report what asking ahead cost."""
+        ...
 
 
 class QuietAdvisor:

@@ -12,7 +12,7 @@ from llmastar.plan_spec import PlanSpec
 #: Bumped when what identifies a job changes (2: the job is a plan spec), so no old row is taken for a new job.
 KEY_VERSION = 2
 #: LLM settings that say how a reply is fetched, not which reply: left out of the key.
-TRANSPORT = ("timeout_s", "cache", "replay")
+TRANSPORT = ("timeout_s", "cache", "replay", "concurrency")
 
 
 @dataclass(frozen=True)

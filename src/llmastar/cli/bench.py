@@ -91,6 +91,11 @@ def paper_command(
     only: Annotated[
         str, typer.Option(help="Row groups to run, comma-separated: classical, llm, oracle, ppo.")
     ] = "classical,llm,oracle,ppo",
+    maps: Annotated[Optional[str], typer.Option(help="Paper maps to run, comma-separated (default: all nine).")] = None,
+    rows: Annotated[
+        Optional[str],
+        typer.Option(help="Rows to run, comma-separated labels as the table names them (default: every row)."),
+    ] = None,
     executor: Executor = "local",
     address: Address = None,
     workers: Workers = None,
@@ -114,13 +119,25 @@ def paper_command(
             ppo_maps=QUICK_MAPS if quick else None,
             groups=_groups(only),
             skip_slow=quick,
+            maps=_paper_maps(maps),
+            rows=_paper_rows(rows),
         )
+        if not jobs:
+            raise InputError(f"--rows {rows} names no row of the groups --only {only} runs.")
     run_into_folder(
         "paper",
         jobs,
         out,
         paper_tables,
-        {"llm": settings, "runs": runs, "quick": quick, "ppo_episodes": ppo_episodes, "groups": _groups(only)},
+        {
+            "llm": settings,
+            "runs": runs,
+            "quick": quick,
+            "ppo_episodes": ppo_episodes,
+            "groups": _groups(only),
+            "maps": _paper_maps(maps),
+            "rows": _paper_rows(rows),
+        },
         executor,
         address,
         workers,
@@ -279,13 +296,42 @@ def chosen_planners(text: str, advisor: str, llm: LlmSettings) -> list[str]:
         raise InputError(f"{flag} has no effect: none of {', '.join(names)} asks an advisor.")
     if advisor != "llm" and changed:
         raise InputError(f"{changed[0]} has no effect with --advisor {advisor}: no LLM is asked.")
-    from llmastar.registry import move_askers
+    from llmastar.registry import REGISTRY, move_askers, planner_entry
 
     if llm.move_advice != LlmSettings().move_advice and not set(advised) & set(move_askers()):
         raise InputError(
             f"--move-advice has no effect on {', '.join(names)}; only {' and '.join(move_askers())} ask move questions."
         )
+    if llm.concurrency != LlmSettings().concurrency and not any(planner_entry(n).asks_ahead for n in advised):
+        askers = " and ".join(n for n, e in REGISTRY.items() if e.asks_ahead)
+        raise InputError(f"--llm-concurrency has no effect on {', '.join(names)}; only {askers} asks ahead.")
     return names
+
+
+def _paper_maps(text: str | None) -> list[str] | None:
+    from llmastar.grid.builtin import PAPER_MAPS
+
+    if text is None:
+        return None
+    chosen = [m.strip() for m in text.split(",") if m.strip()]
+    unknown = [m for m in chosen if m not in PAPER_MAPS]
+    if unknown or not chosen:
+        raise InputError(f"--maps takes paper maps from {', '.join(PAPER_MAPS)}, not '{text}'.")
+    return chosen
+
+
+def _paper_rows(text: str | None) -> list[str] | None:
+    from llmastar.bench.suites.paper import ROWS
+
+    if text is None:
+        return None
+    labels = [r.label for r in ROWS]
+    chosen = [r.strip() for r in text.split(",") if r.strip()]
+    unknown = [r for r in chosen if r not in labels]
+    if unknown or not chosen:
+        named = unknown[0] if unknown else text
+        raise InputError(f"--rows takes row labels from the paper table ({'; '.join(labels)}), not '{named}'.")
+    return chosen
 
 
 def _groups(text: str) -> list[str]:

@@ -32,6 +32,7 @@ _PARAMETERS: dict[str, tuple[str, Any]] = {
     "llm_history": ("history", str),
     "move_advice": ("move_advice", str),
     "rules": ("rules", str),
+    "llm_concurrency": ("concurrency", int),
 }
 #: Options that only mean something while planning (budgets per plan, how the prompts are written).
 PLANNING_ONLY = (
@@ -42,6 +43,7 @@ PLANNING_ONLY = (
     "llm_history",
     "move_advice",
     "rules",
+    "llm_concurrency",
 )
 _NON_NEGATIVE = ("max_llm_calls", "max_llm_tokens", "max_llm_seconds")
 

@@ -247,6 +247,13 @@ def _print_summary(record: dict) -> None:
             f"{record['completion_tokens']} completion tokens{evaluated}, {record['llm_seconds']:.2f} s, "
             f"{record['fallbacks']} fallbacks{mode}"
         )
+    ahead = record.get("asked_ahead")
+    if ahead:
+        typer.echo(
+            f"  asked ahead ({ahead['concurrency']} questions at once): {ahead['asked_ahead']} questions, "
+            f"{ahead['used']} used; never used: {ahead['unused_calls']} calls, {ahead['unused_prompt_tokens']} "
+            f"prompt + {ahead['unused_completion_tokens']} completion tokens (counted in the totals above)"
+        )
 
 
 def _write_animation(problem: Problem, result: Result, map_name: str, animation: Path) -> None:

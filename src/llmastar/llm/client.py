@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import re
+import threading
 import time
 from dataclasses import dataclass, field
 from typing import Any, Generic, TypeVar
@@ -41,10 +42,12 @@ class CallLedger:
     log: list[CallRecord] = field(default_factory=list)
 
     def add(self, reply: ChatReply, mode: str = "list") -> None:
-        evaluated = reply.prompt_tokens if reply.evaluated_tokens is None else reply.evaluated_tokens
-        self.total += Usage(1, reply.prompt_tokens, reply.completion_tokens, reply.seconds, evaluated)
+        usage = reply_usage(reply)
+        self.total += usage
         self.log.append(
-            CallRecord(mode, reply.prompt_tokens, evaluated, reply.completion_tokens, reply.seconds, reply.cached)
+            CallRecord(
+                mode, reply.prompt_tokens, usage.evaluated_tokens, reply.completion_tokens, reply.seconds, reply.cached
+            )
         )
 
 
@@ -55,6 +58,8 @@ class Answer(Generic[R]):
     value: R | None
     error: str = ""
     attempts: int = 0
+    #: What its calls cost, every attempt included.
+    usage: Usage = Usage()
 
 
 @dataclass(frozen=True)
@@ -85,27 +90,33 @@ def extract_json(text: str) -> object:
 
 
 class LlmClient:
+    """Safe to call from several threads at once (questions asked ahead): the budget is checked and the
+    ledger written under one lock, and a call under way counts against the call budget."""
+
     def __init__(self, backend: Backend, options: LlmOptions = LlmOptions(), budget: LlmBudget = LlmBudget()) -> None:
         self.backend = backend
         self.options = options
         self.budget = budget
         self.ledger = CallLedger()
+        self._lock = threading.Lock()
+        self._in_flight = 0
 
     @property
     def usage(self) -> Usage:
         return self.ledger.total
 
-    def _check_budget(self) -> None:
-        spent = self.budget.spent_by(self.usage)
-        if spent is not None:
-            raise LlmBudgetSpent(spent)
+    def _start_call(self) -> None:
+        with self._lock:
+            spent = self.budget.spent_by(self.usage, self._in_flight)
+            if spent is not None:
+                raise LlmBudgetSpent(spent)
+            self._in_flight += 1
 
     def complete(
         self, messages: list[dict[str, str]], reply_type: type[BaseModel] | None, top_logprobs: int | None = None
     ) -> ChatReply:
         """One counted call; raises LlmBudgetSpent before a call the budget does not allow. With
         `top_logprobs`, one token is asked for and its alternatives come back in the reply."""
-        self._check_budget()
         request = ChatRequest(
             messages=tuple(messages),
             schema=json_schema(reply_type) if reply_type else None,
@@ -114,11 +125,19 @@ class LlmClient:
             max_tokens=1 if top_logprobs else max(self.options.max_tokens, reply_tokens(reply_type)),
             top_logprobs=top_logprobs,
         )
+        self._start_call()
         started = time.perf_counter()
-        reply = self.backend.complete(request)
+        try:
+            reply = self.backend.complete(request)
+        except BaseException:
+            with self._lock:
+                self._in_flight -= 1
+            raise
         if reply.seconds <= 0.0 and not reply.cached:
             reply = ChatReply(**{**reply.__dict__, "seconds": time.perf_counter() - started})
-        self.ledger.add(reply, "scores" if top_logprobs else "list")
+        with self._lock:
+            self._in_flight -= 1
+            self.ledger.add(reply, "scores" if top_logprobs else "list")
         return reply
 
     def ask(self, messages: list[dict[str, str]], reply_type: type[R]) -> Answer[R]:
@@ -126,12 +145,15 @@ class LlmClient:
         conversation = list(messages)
         error = ""
         attempts = 0
+        spent = Usage()
         for attempts in range(1, self.options.reasks + 2):
             reply = self.complete(conversation, reply_type)
+            spent += reply_usage(reply)
             try:
-                return Answer(reply_type.model_validate(extract_json(reply.text)), attempts=attempts)
+                return Answer(reply_type.model_validate(extract_json(reply.text)), attempts=attempts, usage=spent)
             except (ValueError, ValidationError, RecursionError) as problem:
-                self.ledger.invalid_replies += 1
+                with self._lock:
+                    self.ledger.invalid_replies += 1
                 error = _short_error(problem)
             conversation = [
                 *messages,
@@ -141,7 +163,13 @@ class LlmClient:
                     "content": f"That reply was not valid: {error}. Answer again with only the JSON object.",
                 },
             ]
-        return Answer(None, error=error, attempts=attempts)
+        return Answer(None, error=error, attempts=attempts, usage=spent)
+
+
+def reply_usage(reply: ChatReply) -> Usage:
+    """One reply's cost, as the ledger counts it."""
+    evaluated = reply.prompt_tokens if reply.evaluated_tokens is None else reply.evaluated_tokens
+    return Usage(1, reply.prompt_tokens, reply.completion_tokens, reply.seconds, evaluated)
 
 
 def json_schema(model: type[BaseModel]) -> dict[str, Any]:

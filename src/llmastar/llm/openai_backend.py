@@ -61,15 +61,15 @@ class OpenAIBackend:
     def model(self) -> str:
         return f"openai:{self._model}"
 
-    def _response_format(self, schema: dict[str, Any] | None) -> dict[str, Any] | None:
-        mode = JSON_MODES[self._json_mode]
+    def _response_format(self, schema: dict[str, Any] | None, json_mode: int) -> dict[str, Any] | None:
+        mode = JSON_MODES[json_mode]
         if schema is None or mode == "none":
             return None
         if mode == "json_schema":
             return {"type": "json_schema", "json_schema": {"name": "reply", "schema": schema}}
         return {"type": "json_object", "schema": schema}
 
-    def _call(self, request: ChatRequest) -> Any:
+    def _call(self, request: ChatRequest, json_mode: int) -> Any:
         options: dict[str, Any] = {
             "model": self._model,
             "messages": list(request.messages),
@@ -79,22 +79,24 @@ class OpenAIBackend:
         }
         if request.top_logprobs:
             options.update(logprobs=True, top_logprobs=min(int(request.top_logprobs), MAX_TOP_LOGPROBS))
-        response_format = self._response_format(request.schema)
+        response_format = self._response_format(request.schema, json_mode)
         if response_format is not None:
             options["response_format"] = response_format
         return self._client.chat.completions.create(**options)
 
     def _call_with_format_fallback(self, request: ChatRequest) -> Any:
         while True:
+            json_mode = self._json_mode
             try:
-                return self._call(request)
+                return self._call(request, json_mode)
             except openai.APIStatusError as error:
                 if request.top_logprobs and _refuses_logprobs(error):
                     self._no_logprobs = True
                     return None
-                if not _refuses_format(error) or request.schema is None or self._json_mode == len(JSON_MODES) - 1:
+                if not _refuses_format(error) or request.schema is None or json_mode == len(JSON_MODES) - 1:
                     raise
-                self._json_mode += 1
+                # max: calls under way at once that are refused together step down one format, not several
+                self._json_mode = max(self._json_mode, json_mode + 1)
 
     def complete(self, request: ChatRequest) -> ChatReply:
         if request.top_logprobs and self._no_logprobs:

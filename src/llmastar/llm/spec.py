@@ -22,6 +22,8 @@ SPEC_HELP = (
 EMBEDDED_LABEL = "embedded:SmolLM2-135M-Instruct-Q4_1"
 #: Longest rules text a person may add to the system prompt.
 MAX_RULES = 1000
+#: Most move questions `--llm-concurrency` keeps in flight at once.
+MAX_CONCURRENCY = 32
 
 
 MoveAdvice = Literal["list", "scores"]
@@ -50,6 +52,9 @@ class LlmSettings:
     history: str = "reset"
     #: The person's own rules, added to the system prompt (the paper's initialisation stage).
     rules: Annotated[str, Field(max_length=MAX_RULES)] = ""
+    #: Move questions in flight at once: the one the search waits on and the next open cells' (1: none
+    #: asked ahead). Only for a server, with history 'reset' and list-mode advice (see llm_advice/prefetch).
+    concurrency: Annotated[int, Field(ge=1, le=MAX_CONCURRENCY)] = 1
 
     def __post_init__(self) -> None:
         check_settings(self)
@@ -84,6 +89,24 @@ def check_settings(settings: LlmSettings) -> None:
     if settings.replay and settings.cache is None:
         raise InputError("--llm-replay needs --llm-cache FILE to replay from.")
     parse_history(settings.history)
+    if settings.concurrency > 1:
+        _check_concurrency(settings, kind)
+
+
+def _check_concurrency(settings: LlmSettings, kind: str) -> None:
+    """Questions asked ahead answer the same as asked in turn only when a reply depends on its question alone."""
+    if kind != "openai":
+        raise InputError(
+            "--llm-concurrency above 1 is for a server (openai:MODEL): an in-process model answers one "
+            "question at a time, so questions asked ahead would only wait in line and cost tokens."
+        )
+    if settings.history != "reset":
+        raise InputError(
+            "--llm-concurrency above 1 needs --llm-history reset: with a window each question carries the "
+            "replies before it, so it cannot be asked ahead."
+        )
+    if settings.move_advice != "list":
+        raise InputError("--llm-concurrency above 1 asks list-mode move questions ahead: use --move-advice list.")
 
 
 def build_backend(settings: LlmSettings) -> Backend:

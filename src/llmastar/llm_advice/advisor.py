@@ -8,8 +8,11 @@ remembered within a plan, keyed by the whole request, so a state asked about twi
 
 from __future__ import annotations
 
+import time
 from collections.abc import Sequence
-from typing import TypeVar
+from dataclasses import replace
+from functools import partial
+from typing import Any, TypeVar
 
 from llmastar.advice.advisor import (
     MoveQuestion,
@@ -22,10 +25,11 @@ from llmastar.advice.advisor import (
 )
 from llmastar.errors import InputError
 from llmastar.grid.core import Cell
-from llmastar.llm.client import LlmClient
+from llmastar.llm.client import LlmClient, reply_usage
 from llmastar.llm.history import Conversation
 from llmastar.llm_advice import prompts
 from llmastar.llm_advice.move_scores import TOP_ALTERNATIVES, chosen_moves, label_shares
+from llmastar.llm_advice.prefetch import Ahead, Prefetcher
 from llmastar.llm_advice.schemas import (
     DIRECTION_DELTAS,
     MoveChoice,
@@ -51,6 +55,7 @@ class LlmAdvisor:
         move_advice: str = "list",
         rules: str = "",
         exchanges: list | None = None,
+        concurrency: int = 1,
     ) -> None:
         self.client = client
         self.problem = problem
@@ -69,9 +74,18 @@ class LlmAdvisor:
         self._letter_bias: dict[str, dict[str, float]] = {}
         #: Whether any move question was asked: outputs name the move-advice mode only then.
         self.moves_asked = False
+        #: Move questions asked ahead on other threads (`--llm-concurrency`); the search waits on one more.
+        self.lookahead = concurrency - 1
+        self._ahead = Prefetcher(self.lookahead) if self.lookahead > 0 else None
+        #: What the answers the search used cost (all but the questions asked ahead and never used).
+        self._used = Usage()
+        #: Seconds the search waited on move answers while questions were asked ahead: the plan's LLM time
+        #: (the calls' own seconds overlap, so their sum is more than the plan took).
+        self._waited = 0.0
 
     def _ask(self, question: str, kind: type[AnyReply]) -> AnyReply | None:
         answer = self.client.ask(self._conversation.messages_for(question), kind)
+        self._used += answer.usage
         if answer.value is not None:
             self._conversation.remember(question, answer.value.model_dump_json())
         return answer.value
@@ -86,16 +100,26 @@ class LlmAdvisor:
             if not self.scores_unavailable:
                 return self._remembered[key]
         text = prompts.move_question(question)
-        key = f"list|{self._conversation.key_for(text)}"
+        key = self._list_key(text)
         if key not in self._remembered:
-            self._remembered[key] = self._listed_moves(question, text)
+            self._remembered[key] = self._listed_moves(question, text, key)
         return self._remembered[key]
 
-    def _listed_moves(self, question: MoveQuestion, text: str) -> list[Cell] | None:
-        reply = self._ask(text, MoveChoice)
+    def _list_key(self, text: str) -> str:
+        """What decides a list-mode reply: the question and the exchanges that go with it."""
+        return f"list|{self._conversation.key_for(text)}"
+
+    def _listed_moves(self, question: MoveQuestion, text: str, key: str) -> list[Cell] | None:
+        started = time.perf_counter()
+        answer = self._ahead.take(key) if self._ahead is not None else None
+        if answer is None:
+            answer = self.client.ask(self._conversation.messages_for(text), MoveChoice)
+        self._waited += time.perf_counter() - started
+        self._used += answer.usage
+        reply = answer.value
         if reply is None:
             return None
-        assert isinstance(reply, MoveChoice)
+        self._conversation.remember(text, reply.model_dump_json())
         cell = question.cell
         return [(cell[0] + DIRECTION_DELTAS[name][0], cell[1] + DIRECTION_DELTAS[name][1]) for name in reply.moves]
 
@@ -106,6 +130,7 @@ class LlmAdvisor:
         free = prompts.move_options_question(question, content_free=True)
         if free not in self._letter_bias:
             reply = self.client.complete(self._conversation.messages_for(free), None, top_logprobs=TOP_ALTERNATIVES)
+            self._used += reply_usage(reply)
             if reply.top_logprobs is None:
                 return None
             self._letter_bias[free] = label_shares(reply.top_logprobs, list(prompts.OPTION_LETTERS.values()))
@@ -118,6 +143,8 @@ class LlmAdvisor:
             if bias is None
             else self.client.complete(self._conversation.messages_for(text), None, top_logprobs=TOP_ALTERNATIVES)
         )
+        if reply is not None:
+            self._used += reply_usage(reply)
         if reply is None or reply.top_logprobs is None:
             self.scores_unavailable = True
             return None
@@ -125,6 +152,37 @@ class LlmAdvisor:
         if cells is not None:
             self._conversation.remember(text, reply.text)
         return cells
+
+    def ask_ahead(self, questions: Sequence[MoveQuestion]) -> None:
+        """Ask these move questions (the next open cells') on other threads, as far as `lookahead` goes;
+        a question already answered in this plan is not asked again."""
+        if self._ahead is None:
+            return
+        ahead: list[Ahead] = []
+        for question in questions:
+            text = prompts.move_question(question)
+            key = self._list_key(text)
+            if key not in self._remembered:
+                ahead.append((key, partial(self.client.ask, self._conversation.messages_for(text), MoveChoice)))
+        self._ahead.ask(ahead)
+
+    def settle(self) -> dict[str, Any] | None:
+        """At the end of a plan: wait for the questions asked ahead that are under way, and say what asking
+        ahead did and what the questions never used cost (None when nothing is asked ahead)."""
+        if self._ahead is None:
+            return None
+        report = self._ahead.finish()
+        unused = self.client.usage - self._used
+        return {
+            "concurrency": self.lookahead + 1,
+            "call_seconds": self.client.usage.seconds,
+            "asked_ahead": report.asked,
+            "used": report.used,
+            "failed": report.failed,
+            "unused_calls": unused.calls,
+            "unused_prompt_tokens": unused.prompt_tokens,
+            "unused_completion_tokens": unused.completion_tokens,
+        }
 
     def subgoal(self, question: SubgoalQuestion) -> Cell | None:
         reply = self._ask(prompts.subgoal_question(question), SubgoalChoice)
@@ -149,7 +207,10 @@ class LlmAdvisor:
         return None  # the exploration history reaches the LLM inside the sub-goal question
 
     def usage(self) -> Usage:
-        return self.client.usage
+        """Every call's tokens; asking ahead, the seconds the plan waited rather than the calls' overlapping sum."""
+        if self._ahead is None:
+            return self.client.usage
+        return replace(self.client.usage, seconds=self._waited)
 
     @property
     def advice_mode(self) -> str | None:

@@ -14,7 +14,7 @@ from typing import Any, Generic, TypeVar
 
 import numpy as np
 
-from llmastar.advice.advisor import Advisor, AdvisorFactory
+from llmastar.advice.advisor import Advisor, AdvisorFactory, AsksAhead
 from llmastar.advice.steering import StopPlanning, Vetoed, steering_record
 from llmastar.errors import LlmBudgetSpent, LlmError
 from llmastar.grid.core import Cell, Grid
@@ -75,7 +75,7 @@ class PlannerBase(ABC, Generic[Consulted]):
         advisor = self.make_advisor(problem)
         run = Run()
         try:
-            self.search(problem, advisor, budget, run, started)
+            self._search_settled(problem, advisor, budget, run, started)
         except LlmBudgetSpent:
             run.status = Status.BUDGET_LLM
         except StopPlanning:
@@ -87,6 +87,17 @@ class PlannerBase(ABC, Generic[Consulted]):
             run.status = Status.LLM_FAILED
             run.extras["llm_error"] = str(error)
         return _result(self.name, problem, advisor, run, started, trace)
+
+    def _search_settled(self, problem: Problem, advisor: Consulted, budget: Budget, run: Run, started: float) -> None:
+        """The search, and then, however it ended, the questions the advisor asked ahead waited for and
+        what they cost reported."""
+        try:
+            self.search(problem, advisor, budget, run, started)
+        finally:
+            if isinstance(advisor, AsksAhead):
+                asked_ahead = advisor.settle()
+                if asked_ahead is not None:
+                    run.extras["asked_ahead"] = asked_ahead
 
 
 @dataclass(frozen=True)

@@ -26,6 +26,12 @@ from llmastar.search.result import Status
 Successors = Callable[[Cell, Cell | None, float], Sequence[Cell]]
 #: When the open list runs dry: the (cell, neighbour) moves a hook held back, to admit after all.
 Reserve = Callable[[], Sequence[tuple[Cell, Cell]]]
+#: An open cell as the search would expand it: the cell, its parent and its g.
+Upcoming = tuple[Cell, Cell | None, float]
+
+
+def _nothing_upcoming(count: int) -> list[Upcoming]:
+    return []
 
 
 class Shaping(Protocol):
@@ -66,6 +72,9 @@ class SearchRecord:
     #: The tips of the branches it jumped away from and never took up again, off the path (the paper's
     #: key points: where the search abandoned a direction).
     key_points: list[Cell] = field(default_factory=list)
+    #: The next `count` open cells in the order the search would pop them now (a live view while it runs;
+    #: cells opened by the expansion under way come later): where questions can be asked ahead.
+    upcoming: Callable[[int], list[Upcoming]] = _nothing_upcoming
 
 
 def all_valid(problem: Problem) -> Successors:
@@ -148,6 +157,29 @@ def hooked_astar(
             record.open_cells.add(neighbour)
             push(neighbour)
 
+    def upcoming(count: int) -> list[Upcoming]:
+        """The stack pops first (last in first), then the heap in key order; stale entries are skipped."""
+        found: dict[Cell, Upcoming] = {}
+
+        def take(g_pushed: float, cell: Cell) -> None:
+            if cell not in found and cell not in record.closed_cells and g_pushed <= g[cell]:
+                found[cell] = (cell, parent[cell], g[cell])
+
+        for g_pushed, cell in reversed(stack):
+            if len(found) >= count:
+                break
+            take(g_pushed, cell)
+        wanted = 2 * count
+        while len(found) < count:
+            entries = heapq.nsmallest(wanted, heap)
+            for _, g_pushed, cell in entries:
+                take(g_pushed, cell)
+            if len(entries) < wanted:
+                break
+            wanted *= 2
+        return list(found.values())[:count]
+
+    record.upcoming = upcoming
     #: Cells the search jumped away from, in order: candidate key points.
     left_behind: list[Cell] = []
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from llmastar.advice.advisor import Advisor, Expanded, move_question
+from llmastar.advice.advisor import Advisor, AsksAhead, Expanded, move_question
 from llmastar.advice.steering import vetoes_of
 from llmastar.grid.core import Cell
 from llmastar.planners.base import AdvisedPlanner, Run
@@ -35,6 +35,9 @@ class PruningHook:
         self.advisor.observe(
             Expanded(cell, self.record.open_cells, self.record.closed_cells, lambda: self._path_to(cell))
         )
+        if isinstance(self.advisor, AsksAhead) and self.advisor.lookahead:
+            upcoming = self.record.upcoming(self.advisor.lookahead)
+            self.advisor.ask_ahead([move_question(self.problem, c, p, g) for c, p, g in upcoming])
         proposed = set(self.advisor.moves(question) or [])
         vetoes = vetoes_of(self.advisor)  # read after the question: the answer may have vetoed moves
         allowed = [n for n in question.valid if vetoes.allows(cell, n)]

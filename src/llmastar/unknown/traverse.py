@@ -41,6 +41,8 @@ class Effort:
     llm: Usage = Usage()
     fallbacks: int = 0
     subgoals: list[list[int]] = field(default_factory=list)
+    #: What asking ahead did over every plan of the walk (`--llm-concurrency`), summed; empty when off.
+    asked_ahead: dict[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         self.closed = np.zeros(self.n_cells, dtype=bool)
@@ -61,6 +63,8 @@ class Effort:
             self.llm += s.llm
             self.fallbacks += s.fallbacks
             self.subgoals.extend(replan.result.extras.get("subgoals", []))
+            for key, value in replan.result.extras.get("asked_ahead", {}).items():
+                self.asked_ahead[key] = value if key == "concurrency" else self.asked_ahead.get(key, 0) + value
 
 
 def plan_still_good(motion: MotionModel, free: np.ndarray, plan: list[Cell]) -> bool:
@@ -200,6 +204,8 @@ class Traversal:
         }
         if effort.subgoals:
             extras["subgoals"] = effort.subgoals
+        if effort.asked_ahead:
+            extras["asked_ahead"] = effort.asked_ahead
         if made.result is not None:
             extras.update({k: made.result.extras[k] for k in ("advisor", "llm_error") if k in made.result.extras})
         search_trace = None

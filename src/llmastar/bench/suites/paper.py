@@ -71,12 +71,19 @@ def paper_jobs(
     ppo_maps: Sequence[str] | None = None,
     groups: Sequence[str] = GROUPS,
     skip_slow: bool = False,
+    maps: Sequence[str] | None = None,
+    rows: Sequence[str] | None = None,
 ) -> list[Job]:
+    """Every (map, row, seed) job; `maps` and `rows` (labels) narrow it to those named."""
     jobs = []
     for name in PAPER_MAPS:
+        if maps is not None and name not in maps:
+            continue
         for paper_row in ROWS:
             spec = paper_row.spec
             if paper_row.group not in groups or (skip_slow and paper_row.slow):
+                continue
+            if rows is not None and paper_row.label not in rows:
                 continue
             if paper_row.group == "llm" and llm_maps is not None and name not in llm_maps:
                 continue
