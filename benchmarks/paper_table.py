@@ -28,15 +28,20 @@ ALL_GROUPS = ["classical", "llm", "oracle", "ppo"]
 BLOCKS = ("paper-suite", "paper-scores", "paper-temperature")
 
 
-def bench_command(folder: Path, summary: dict) -> str:
-    """The `bench paper` command line that made the run, its options as the summary records them."""
+def bench_command(folder: Path, summary: dict, rows: list[dict]) -> str:
+    """The one `bench paper` command line that fills the folder as it is, its options as the summary records
+    them; where runs were narrowed with --maps or --rows, the maps and rows of every run into the folder (the
+    suite resumes, so that one command gives the same results)."""
     llm = summary["llm"]
     parts = ["llmastar", "bench", "paper", "--runs", str(summary["runs"])]
     if summary.get("groups", ALL_GROUPS) != ALL_GROUPS:
         parts += ["--only", ",".join(summary["groups"])]
+    in_results = {"maps": {row["map"] for row in rows}, "rows": {row["row"] for row in rows}}
+    order = {"maps": list(PAPER_MAPS), "rows": [paper_row.label for paper_row in ROWS]}
     for flag, key in (("--maps", "maps"), ("--rows", "rows")):
         if summary.get(key):
-            parts += [flag, '"' + ",".join(summary[key]) + '"']
+            named = set(summary[key]) | in_results[key]
+            parts += [flag, '"' + ",".join(name for name in order[key] if name in named) + '"']
     if llm.get("temperature", 0.0) != 0.0:
         parts += ["--llm-temperature", f"{llm['temperature']:g}"]
     if llm.get("move_advice", "list") != "list":
@@ -52,7 +57,7 @@ def main() -> None:
     args = parser.parse_args()
     summary = json.loads((args.folder / "summary.json").read_text())
     rows = read_rows(args.folder / "results.csv")
-    header = (f"`{bench_command(args.folder, summary)}` on {summary['cpus']} cores "
+    header = (f"`{bench_command(args.folder, summary, rows)}` on {summary['cpus']} cores "
               f"({summary['machine']}), LLM `{summary['llm']['spec']}` at temperature "
               f"{summary['llm']['temperature']}, PPO {summary['ppo_episodes']} episodes, "
               f"{summary['seconds_this_run']} s for its last run.{not_run(rows, summary)}\n\n")

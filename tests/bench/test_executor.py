@@ -129,3 +129,4 @@ def test_the_paper_tables_put_ppos_training_coverage_and_llm_astars_stage_sum_be
     text = paper_tables(rows)
     assert "| PPO | cells visited in training (what the paper's PPO column counts) | 373 | - | - |" in text
     assert "| llm-astar [oracle bound] | open + closed summed over the stages" in text and "| 135 | - | - |" in text
+    assert "### 24x24 maps" in text and "16x16" not in text and "32x32" not in text  # no table without results

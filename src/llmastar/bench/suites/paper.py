@@ -168,6 +168,8 @@ def paper_tables(rows: list[dict]) -> str:
     parts = []
     for size in SIZES:
         maps = [m for m in PAPER_MAPS if m.endswith(f"-{size}")]
+        if not any(row["map"] in maps for row in rows):  # a run narrowed with --maps: no empty tables
+            continue
         title = "Table I" if size == 24 else "ablation (Fig. 4)"
         parts.append(f"### {size}x{size} maps, {title}: {' / '.join(maps)}\n")
         parts.append(size_table(rows, maps, labels, paper=TABLE_I_COLUMNS if size == 24 else None))
