@@ -272,6 +272,10 @@ def move_askers() -> list[str]:
     return [e.name for e in REGISTRY.values() if e.asks_moves]
 
 
+def ahead_askers() -> list[str]:
+    return [e.name for e in REGISTRY.values() if e.asks_ahead]
+
+
 def steerable_planners() -> list[str]:
     return [e.name for e in REGISTRY.values() if e.steerable]
 
@@ -355,10 +359,9 @@ def check_spec(spec: PlanSpec, attached: Attached = Attached(), steered: bool = 
 def _check_concurrency(entry: PlannerEntry, steered: bool) -> None:
     """Questions are asked ahead only where the search knows its next cells and nobody reviews them."""
     if not entry.asks_ahead:
-        askers = " and ".join(e.name for e in REGISTRY.values() if e.asks_ahead)
         raise InputError(
             f"--llm-concurrency has no effect on {entry.name}: each of its questions waits on the answer "
-            f"before it; only {askers} knows its next questions ahead."
+            f"before it; only {' and '.join(ahead_askers())} knows its next questions ahead."
         )
     if steered:
         raise InputError(

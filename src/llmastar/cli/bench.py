@@ -296,15 +296,16 @@ def chosen_planners(text: str, advisor: str, llm: LlmSettings) -> list[str]:
         raise InputError(f"{flag} has no effect: none of {', '.join(names)} asks an advisor.")
     if advisor != "llm" and changed:
         raise InputError(f"{changed[0]} has no effect with --advisor {advisor}: no LLM is asked.")
-    from llmastar.registry import REGISTRY, move_askers, planner_entry
+    from llmastar.registry import ahead_askers, move_askers
 
     if llm.move_advice != LlmSettings().move_advice and not set(advised) & set(move_askers()):
         raise InputError(
             f"--move-advice has no effect on {', '.join(names)}; only {' and '.join(move_askers())} ask move questions."
         )
-    if llm.concurrency != LlmSettings().concurrency and not any(planner_entry(n).asks_ahead for n in advised):
-        askers = " and ".join(n for n, e in REGISTRY.items() if e.asks_ahead)
-        raise InputError(f"--llm-concurrency has no effect on {', '.join(names)}; only {askers} asks ahead.")
+    if llm.concurrency != LlmSettings().concurrency and not set(advised) & set(ahead_askers()):
+        raise InputError(
+            f"--llm-concurrency has no effect on {', '.join(names)}; only {' and '.join(ahead_askers())} asks ahead."
+        )
     return names
 
 
