@@ -7,6 +7,7 @@ runs is one table.
     .venv/bin/llmastar bench paper --runs 1 --out results/paper-full
     .venv/bin/python benchmarks/paper_table.py results/paper-full
     .venv/bin/python benchmarks/paper_table.py results/paper-t07 paper-temperature
+    .venv/bin/python benchmarks/paper_table.py results/paper-lfl32 paper-like-for-like-32
 """
 
 from __future__ import annotations
@@ -24,8 +25,9 @@ from llmastar.grid.builtin import PAPER_MAPS
 from markers import write_block
 
 ALL_GROUPS = ["classical", "llm", "oracle", "ppo"]
-#: The blocks it writes: the whole suite, the like-for-like rows in scores mode, three runs at temperature 0.7.
-BLOCKS = ("paper-suite", "paper-scores", "paper-temperature")
+#: The blocks it writes: the whole suite, the like-for-like rows in scores mode, three runs at temperature 0.7,
+#: and the like-for-like row in list mode on the 32x32 maps (the one row the suite's folder lacks).
+BLOCKS = ("paper-suite", "paper-scores", "paper-temperature", "paper-like-for-like-32")
 
 
 def bench_command(folder: Path, summary: dict, rows: list[dict]) -> str:
