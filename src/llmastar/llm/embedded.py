@@ -66,6 +66,8 @@ class LlamaBackend:
     def complete(self, request: ChatRequest) -> ChatReply:
         if request.top_logprobs:
             return self._score(request)
+        if request.schema is not None and request.temperature == 0.0 and self._formatter is not None:
+            return self._greedy(request, request.schema)
         options: dict[str, Any] = {
             "temperature": request.temperature,
             "seed": request.seed,
@@ -103,20 +105,46 @@ class LlamaBackend:
         tokens = prompt_tokens(self._llama, self._formatter, messages)
         return len(tokens) - min(cached_prefix(self._llama, tokens), len(tokens) - 1)
 
+    def _prompt(self, request: ChatRequest) -> list[int]:
+        """The request's chat prompt as tokens, refused in one sentence when it cannot fit the context."""
+        from llmastar.llm.llama_prompt import prompt_tokens
+
+        tokens = prompt_tokens(self._llama, self._formatter, list(request.messages))
+        if len(tokens) >= CONTEXT_TOKENS:
+            raise LlmError(
+                f"the embedded model refused the request (a prompt of {len(tokens)} tokens is "
+                f"longer than its context of {CONTEXT_TOKENS})."
+            )
+        return tokens
+
+    def _greedy(self, request: ChatRequest, schema: dict[str, Any]) -> ChatReply:
+        """A schema-bound reply at temperature 0, the grammar asked about one token a step where it can:
+        the reply create_chat_completion gives, in less time (llama_greedy.py)."""
+        from llmastar.llm.llama_greedy import greedy_reply
+
+        started = time.perf_counter()
+        with self._lock:
+            tokens = self._prompt(request)
+            reply, evaluated = greedy_reply(self._llama, tokens, schema, request.max_tokens)
+            text = self._llama.detokenize(reply).decode("utf-8", errors="replace")
+        return ChatReply(
+            text=text,
+            prompt_tokens=len(tokens),
+            completion_tokens=len(reply),
+            seconds=time.perf_counter() - started,
+            model=self._label,
+            evaluated_tokens=evaluated,
+        )
+
     def _score(self, request: ChatRequest) -> ChatReply:
         """One forward pass; the next token's most likely alternatives instead of a generated reply."""
-        from llmastar.llm.llama_prompt import next_token_logprobs, prompt_tokens
+        from llmastar.llm.llama_prompt import next_token_logprobs
 
         if self._formatter is None:  # a chat format this path cannot reproduce: no scores, the caller falls back
             return ChatReply(text="", model=self._label)
         started = time.perf_counter()
         with self._lock:
-            tokens = prompt_tokens(self._llama, self._formatter, list(request.messages))
-            if len(tokens) >= CONTEXT_TOKENS:
-                raise LlmError(
-                    f"the embedded model refused the request (a prompt of {len(tokens)} tokens is "
-                    f"longer than its context of {CONTEXT_TOKENS})."
-                )
+            tokens = self._prompt(request)
             alternatives, evaluated = next_token_logprobs(self._llama, tokens, int(request.top_logprobs or 1))
         best = max(alternatives, key=alternatives.__getitem__) if alternatives else ""
         return ChatReply(

@@ -47,13 +47,19 @@ def cached_prefix(llama: Any, tokens: list[int]) -> int:
     return count
 
 
-def next_token_logprobs(llama: Any, tokens: list[int], top: int) -> tuple[dict[str, float], int]:
-    """Evaluate `tokens` (reusing the cached prefix) and return the `top` most likely next tokens with
-    their log-probabilities, and how many tokens were evaluated."""
-    # At least one token is evaluated, so the logits are those of this prompt's last position.
+def evaluate_prompt(llama: Any, tokens: list[int]) -> int:
+    """Evaluate `tokens`, reusing the prefix the context holds, and return how many were evaluated. At
+    least one is, so the logits are those of this prompt's last position."""
     keep = min(cached_prefix(llama, tokens), len(tokens) - 1)
     llama.n_tokens = keep
     llama.eval(tokens[keep:])
+    return len(tokens) - keep
+
+
+def next_token_logprobs(llama: Any, tokens: list[int], top: int) -> tuple[dict[str, float], int]:
+    """Evaluate `tokens` (reusing the cached prefix) and return the `top` most likely next tokens with
+    their log-probabilities, and how many tokens were evaluated."""
+    evaluated = evaluate_prompt(llama, tokens)
     logits = np.ctypeslib.as_array(llama._ctx.get_logits(), shape=(llama.n_vocab(),)).astype(np.float64)
     shifted = logits - logits.max()
     logprobs = shifted - np.log(np.exp(shifted).sum())
@@ -62,4 +68,4 @@ def next_token_logprobs(llama: Any, tokens: list[int], top: int) -> tuple[dict[s
     for token in best:
         text = llama.detokenize([int(token)], special=True).decode("utf-8", errors="replace")
         found[text] = max(found.get(text, -np.inf), float(logprobs[token]))
-    return found, len(tokens) - keep
+    return found, evaluated
