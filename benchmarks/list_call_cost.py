@@ -1,9 +1,11 @@
 """Where the time of one list-mode move question goes, with the embedded model in-process, against a
 scores-mode question asked at the same kind of cell: the prompt tokens the call evaluates (the map
 description is held by llama.cpp from the call before), the reply it generates, and what the JSON-schema
-grammar costs. Then the same questions on the same weights stored another way (F16, Q8_0 and F32, made
-here by llama.cpp's own requantiser) and with flash attention, each counted by how many replies are the
-shipped model's reply, because a faster model that answers differently is another model.
+grammar costs, applied by llama-cpp-python (to the whole vocabulary at each step) and by llmastar's own
+greedy decoding (to the favourite token, the vocabulary only where the grammar rules it out). Then the
+same questions on the same weights stored another way (F16, Q8_0 and F32, made here by llama.cpp's own
+requantiser) and with flash attention, each counted by how many replies are the shipped model's reply,
+because a faster model that answers differently is another model.
 
 The questions are those of a real plan: `llmastar plan --planner llm-astar-step --max-llm-calls N
 --llm-cache FILE` in each mode, read back from the record file. The first question of each plan (which
@@ -101,6 +103,8 @@ class ListCalls:
     """Means over the list questions, and the shipped model's replies to compare other set-ups with."""
 
     whole_s: float
+    theirs_s: float
+    same_as_theirs: int
     evaluated: float
     prompt_s: float
     generated: float
@@ -111,6 +115,10 @@ class ListCalls:
     def generation_s(self) -> float:
         return self.whole_s - self.prompt_s
 
+    @property
+    def their_generation_s(self) -> float:
+        return self.theirs_s - self.prompt_s
+
 
 def warm_up(messages: tuple[dict[str, str], ...]) -> ChatRequest:
     """A question of one token that leaves the map description (the system prompt) in the context."""
@@ -118,8 +126,10 @@ def warm_up(messages: tuple[dict[str, str], ...]) -> ChatRequest:
 
 
 def list_calls(requests: list[ChatRequest]) -> ListCalls:
-    """Each list question asked through the embedded backend, then again in parts on a second copy of the
-    model: its new prompt tokens evaluated alone, and its reply's length generated without the grammar."""
+    """Each list question asked through the embedded backend (llmastar's greedy decoding under the grammar),
+    then again on a second copy of the model: through llama-cpp-python's create_chat_completion with the
+    schema as its grammar, its new prompt tokens evaluated alone, and its reply's length generated without
+    the grammar."""
     import llama_cpp
 
     backend = LlamaBackend(embedded_model_path(), "shipped")
@@ -127,7 +137,8 @@ def list_calls(requests: list[ChatRequest]) -> ListCalls:
     formatter = chat_formatter(raw)
     backend.complete(warm_up(requests[0].messages))
     raw.create_chat_completion(messages=list(warm_up(requests[0].messages).messages), max_tokens=1)
-    whole, evaluated, prompt_s, generated, free_s, replies = [], [], [], [], [], []
+    whole, theirs_s, evaluated, prompt_s, generated, free_s, replies = [], [], [], [], [], [], []
+    same = 0
     for request in requests:
         reply = backend.complete(request)
         whole.append(reply.seconds)
@@ -143,10 +154,18 @@ def list_calls(requests: list[ChatRequest]) -> ListCalls:
         options = {**chat_options(request, grammar=False), "max_tokens": reply.completion_tokens}
         _, seconds = timed(lambda: raw.create_chat_completion(messages=list(request.messages), **options))
         free_s.append(seconds)
+        raw.n_tokens = held
+        theirs, seconds = timed(
+            lambda: raw.create_chat_completion(messages=list(request.messages), **chat_options(request))
+        )
+        theirs_s.append(seconds)
+        same += theirs["choices"][0]["message"]["content"] == reply.text
     raw.close()
     mean = statistics.fmean
     return ListCalls(
         whole_s=mean(whole),
+        theirs_s=mean(theirs_s),
+        same_as_theirs=same,
         evaluated=mean(evaluated),
         prompt_s=mean(prompt_s),
         generated=mean(generated),
@@ -220,7 +239,7 @@ def main() -> None:
         scored = recorded_requests(args.map, "scores", args.questions, folder)
         parts = list_calls(listed)
         scores_s, scores_evaluated = scores_calls(scored)
-        rows: list[tuple[str, float, int]] = [("shipped Q4_1 (as planned)", parts.whole_s, len(listed))]
+        rows: list[tuple[str, float, int]] = [("shipped Q4_1", parts.theirs_s, parts.same_as_theirs)]
         rows.append(
             ("shipped Q4_1, flash attention", *variant(embedded_model_path(), listed, parts.replies, flash_attn=True))
         )
@@ -230,17 +249,19 @@ def main() -> None:
     text = (
         f"The first {n} questions after the first of an `llm-astar-step` plan on {args.map} in each mode, the "
         f"embedded model in-process on {THREADS} cores ({platform.platform()}).\n\n"
-        "| a move question | list mode | scores mode |\n|---|---|---|\n"
-        f"| new prompt tokens evaluated | {parts.evaluated:.1f} | {scores_evaluated:.1f} |\n"
-        f"| reply tokens generated | {parts.generated:.1f} | 0 (one forward pass) |\n"
-        f"| whole call, s | {parts.whole_s:.3f} | {scores_s:.3f} |\n"
-        f"| of which evaluating the prompt, s | {parts.prompt_s:.3f} | {scores_s:.3f} |\n"
-        f"| of which generating the reply, s | {parts.generation_s:.3f} | 0 |\n"
-        f"| the same reply's length generated without the JSON-schema grammar, s | {parts.without_grammar_s:.3f} | |"
-        "\n\n"
-        f"A list call took {parts.whole_s / scores_s:.1f} times a scores call; evaluating its prompt alone "
-        f"{parts.prompt_s / scores_s:.1f} times, at {parts.prompt_s / parts.evaluated * 1000:.2f} ms a new token, "
-        f"and generating its reply {parts.generation_s / scores_s:.1f} times.\n\n"
+        "| a move question | list mode, llama-cpp-python's grammar | list mode, llmastar's decoding (used) "
+        "| scores mode |\n|---|---|---|---|\n"
+        f"| new prompt tokens evaluated | {parts.evaluated:.1f} | {parts.evaluated:.1f} | {scores_evaluated:.1f} |\n"
+        f"| reply tokens generated | {parts.generated:.1f} | {parts.generated:.1f} | 0 (one forward pass) |\n"
+        f"| whole call, s | {parts.theirs_s:.3f} | {parts.whole_s:.3f} | {scores_s:.3f} |\n"
+        f"| of which evaluating the prompt, s | {parts.prompt_s:.3f} | {parts.prompt_s:.3f} | {scores_s:.3f} |\n"
+        f"| of which generating the reply, s | {parts.their_generation_s:.3f} | {parts.generation_s:.3f} | 0 |\n"
+        f"| replies the same as llama-cpp-python's | {n} of {n} | {parts.same_as_theirs} of {n} | |\n\n"
+        f"Without any grammar the same replies' lengths take {parts.without_grammar_s:.3f} s to generate. A list "
+        f"call took {parts.whole_s / scores_s:.1f} times a scores call ({parts.theirs_s / scores_s:.1f} times "
+        f"with llama-cpp-python's grammar); evaluating its prompt alone {parts.prompt_s / scores_s:.1f} times, at "
+        f"{parts.prompt_s / parts.evaluated * 1000:.2f} ms a new token.\n\n"
+        "The same list questions through llama-cpp-python's grammar on other set-ups of the same weights:\n\n"
         "| the list questions on | s a call | replies the shipped model's |\n|---|---|---|\n"
         + "".join(f"| {name} | {seconds:.3f} | {same} of {n} |\n" for name, seconds, same in rows)
     )

@@ -51,6 +51,8 @@ def greedy_reply(llama: Any, tokens: list[int], schema: dict[str, Any], max_toke
                 view["id"], view["logit"], view["p"] = np.arange(n_vocab), logits, 0.0
                 _apply(sampler, every, n_vocab)
                 token = int(np.argmax(view["logit"]))
+                if not np.isfinite(view["logit"][token]):  # accepting a token the grammar forbids aborts llama.cpp
+                    raise LlmError("the embedded model's reply reached a point its JSON schema allows nothing after.")
             if llama_cpp.llama_vocab_is_eog(vocab, token):
                 break
             llama_cpp.llama_sampler_accept(sampler, token)
