@@ -88,8 +88,8 @@ def test_a_sampled_reply_keeps_llama_cpp_pythons_sampler(backend):
     request = move_requests()[1]
     sampled = ChatRequest(messages=request.messages, schema=request.schema, temperature=0.7, seed=3,
                           max_tokens=request.max_tokens)
-    assert (backend.complete(sampled).text, backend.complete(sampled).completion_tokens) == their_reply(
-        backend, sampled)
+    ours = backend.complete(sampled)
+    assert (ours.text, ours.completion_tokens) == their_reply(backend, sampled)
 
 
 def test_a_prompt_longer_than_the_context_is_one_sentence(backend):

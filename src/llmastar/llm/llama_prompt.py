@@ -4,6 +4,7 @@ already holds, and the next token's log-probabilities after one forward pass.
 This is what scores-mode move advice needs from the embedded model: no token is generated, the options'
 probabilities are read off the logits, and the map description at the start of every prompt is
 evaluated once and reused (llama.cpp keeps the evaluated tokens; only the new question is evaluated).
+The greedy decoding under a grammar (llama_greedy.py) starts from the same evaluated prompt.
 """
 
 from __future__ import annotations
