@@ -61,7 +61,9 @@ def recorded_requests(map_name: str, mode: str, questions: int, folder: Path) ->
         "--llm-cache",
         str(record),
     ]
-    subprocess.run(command, cwd=ROOT, capture_output=True, check=False)
+    ran = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, check=False)
+    if not record.exists():  # the plan asked nothing: say what the CLI said, in its own sentence
+        raise SystemExit(f"list_call_cost.py: {ran.stderr.strip().splitlines()[-1] if ran.stderr.strip() else 'no plan ran.'}")
     requests = []
     for line in record.read_text().splitlines()[1:]:
         asked = json.loads(line)["request"]

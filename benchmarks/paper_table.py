@@ -57,6 +57,8 @@ def main() -> None:
     parser.add_argument("folder", nargs="?", default="results/paper-full", type=Path)
     parser.add_argument("block", nargs="?", default=BLOCKS[0], choices=BLOCKS)
     args = parser.parse_args()
+    if not (args.folder / "summary.json").is_file() or not (args.folder / "results.csv").is_file():
+        parser.exit(2, f"paper_table.py: {args.folder} is not a `bench paper` results folder (no summary.json and results.csv).\n")
     summary = json.loads((args.folder / "summary.json").read_text())
     rows = read_rows(args.folder / "results.csv")
     header = (f"`{bench_command(args.folder, summary, rows)}` on {summary['cpus']} cores "
