@@ -261,3 +261,34 @@ def test_a_planner_that_cannot_be_steered_is_refused():
 
     with pytest.raises(InputError, match="cannot be steered"):
         session(planner="astar", start=False)
+
+
+@pytest.mark.parametrize("mode", ["auto", "approve-each"])
+def test_a_session_seen_done_already_holds_its_last_event(mode):
+    """A front end stops reading when the session is done; it must not stop one event short. A watcher
+    samples `done` as fast as the interpreter lets it switch threads, over several runs, and each time it
+    first sees the run done the finished event must be in the stream already."""
+    import sys
+    import threading
+
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(1e-6)  # switch threads as often as possible, so a narrow window is hit
+    try:
+        for _ in range(5):
+            s = session("aisle-24", mode=mode, start=False)
+            seen: list[str] = []
+
+            def watch(s: Session = s, seen: list[str] = seen) -> None:
+                while not s.done:
+                    pass
+                seen.append(s.events[-1]["type"] if s.events else "none")
+
+            watcher = threading.Thread(target=watch, daemon=True)
+            watcher.start()
+            s.start()
+            if mode == "approve-each":
+                finish(s)
+            watcher.join(timeout=WAIT_S)
+            assert seen == ["finished"]
+    finally:
+        sys.setswitchinterval(interval)

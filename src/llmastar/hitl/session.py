@@ -356,16 +356,17 @@ class Session:
                     "completion_tokens": record["completion_tokens"],
                     "proposal": None,
                 }
-                self.result = result
+                # The event first: whoever sees the session done must find its last event in the stream.
                 self._emit_locked(finished_event(record))
+                self.result = result
         except Exception as error:
             if not isinstance(error, LlmastarError):
                 log.exception("the planner failed in a session")
             with self._lock:
                 if not self._current_locked():
                     return
+                self._emit_locked({"type": "error", "message": self._sentence(error)})
                 self.failure = error
-                self._emit_locked({"type": "error", "message": self.error})
 
     # ----- the person's side -----
     def start(self) -> Session:
@@ -380,10 +381,11 @@ class Session:
     @property
     def error(self) -> str | None:
         """The failure as one sentence for the person."""
-        if self.failure is None:
-            return None
-        if isinstance(self.failure, LlmastarError):
-            return self._private(str(self.failure))
+        return None if self.failure is None else self._sentence(self.failure)
+
+    def _sentence(self, error: BaseException) -> str:
+        if isinstance(error, LlmastarError):
+            return self._private(str(error))
         return "the planner failed unexpectedly; the details are in the log."
 
     def _private(self, message: str) -> str:

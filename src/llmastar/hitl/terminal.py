@@ -142,7 +142,10 @@ def run_terminal(session: Session, lines: IO[str], say: Callable[[str], None], c
                 _take(session, line)
         if not session.done:
             if session.mode == "approve-each":
-                session.note("end of input: nobody is left to approve, so the run stops here.")
+                session.note(
+                    "end of input: nobody is left to approve, so the run stops at the first proposal that waits "
+                    "for an answer."
+                )
             else:
                 session.note("end of input: the run goes on alone, and stops if it needs an answer.")
         session.close_input()
