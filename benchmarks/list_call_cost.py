@@ -36,7 +36,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from llmastar.llm.embedded import CONTEXT_TOKENS, LlamaBackend, embedded_model_path  # noqa: E402
+from llmastar.llm.embedded import CONTEXT_TOKENS, LlamaBackend, chat_options, embedded_model_path  # noqa: E402
 from llmastar.llm.llama_prompt import cached_prefix, chat_formatter, prompt_tokens  # noqa: E402
 from llmastar.llm.types import ChatRequest  # noqa: E402
 from markers import write_block  # noqa: E402
@@ -86,18 +86,6 @@ def timed(call: Callable[[], Any]) -> tuple[Any, float]:
     started = time.perf_counter()
     value = call()
     return value, time.perf_counter() - started
-
-
-def chat_options(request: ChatRequest, grammar: bool = True) -> dict[str, Any]:
-    """The options the embedded backend gives llama.cpp for this request."""
-    options: dict[str, Any] = {
-        "temperature": request.temperature,
-        "seed": request.seed,
-        "max_tokens": request.max_tokens,
-    }
-    if grammar and request.schema is not None:
-        options["response_format"] = {"type": "json_object", "schema": request.schema}
-    return options
 
 
 @dataclass
@@ -153,7 +141,8 @@ def list_calls(requests: list[ChatRequest]) -> ListCalls:
         evaluated.append(len(tokens) - held)
         prompt_s.append(seconds)
         raw.n_tokens = held
-        options = {**chat_options(request, grammar=False), "max_tokens": reply.completion_tokens}
+        options = {**chat_options(request), "max_tokens": reply.completion_tokens}
+        options.pop("response_format", None)  # the reply's length, generated without the grammar
         _, seconds = timed(lambda: raw.create_chat_completion(messages=list(request.messages), **options))
         free_s.append(seconds)
         raw.n_tokens = held

@@ -8,7 +8,7 @@ import pytest
 from llmastar.advice.advisor import move_question
 from llmastar.errors import LlmError
 from llmastar.llm.client import json_schema, reply_tokens
-from llmastar.llm.embedded import CONTEXT_TOKENS, embedded_model_path, load_gguf
+from llmastar.llm.embedded import CONTEXT_TOKENS, chat_options, embedded_model_path, load_gguf
 from llmastar.llm.types import ChatRequest
 from llmastar.llm_advice import prompts, schemas
 from tests.llm.questions import paper_problem, questions
@@ -23,13 +23,7 @@ def backend():
 
 def their_reply(backend, request: ChatRequest) -> tuple[str, int]:
     """The same request through llama-cpp-python's create_chat_completion with the schema as response_format."""
-    reply = backend._llama.create_chat_completion(
-        messages=list(request.messages),
-        temperature=request.temperature,
-        seed=request.seed,
-        max_tokens=request.max_tokens,
-        response_format={"type": "json_object", "schema": request.schema},
-    )
+    reply = backend._llama.create_chat_completion(messages=list(request.messages), **chat_options(request))
     return reply["choices"][0]["message"]["content"], reply["usage"]["completion_tokens"]
 
 

@@ -28,6 +28,18 @@ def embedded_model_path() -> Path:
     return Path(next(iter(spec.submodule_search_locations))) / EMBEDDED_FILE
 
 
+def chat_options(request: ChatRequest) -> dict[str, Any]:
+    """What create_chat_completion is given for `request` (benchmarks/list_call_cost.py measures this path)."""
+    options: dict[str, Any] = {
+        "temperature": request.temperature,
+        "seed": request.seed,
+        "max_tokens": request.max_tokens,
+    }
+    if request.schema is not None:
+        options["response_format"] = {"type": "json_object", "schema": request.schema}
+    return options
+
+
 class LlamaBackend:
     """One llama.cpp model per process; calls are serialised because a context is not thread-safe."""
 
@@ -68,13 +80,7 @@ class LlamaBackend:
             return self._score(request)
         if request.schema is not None and request.temperature == 0.0 and self._formatter is not None:
             return self._greedy(request, request.schema)
-        options: dict[str, Any] = {
-            "temperature": request.temperature,
-            "seed": request.seed,
-            "max_tokens": request.max_tokens,
-        }
-        if request.schema is not None:
-            options["response_format"] = {"type": "json_object", "schema": request.schema}
+        options = chat_options(request)
         started = time.perf_counter()
         with self._lock:
             evaluated = self._evaluated(list(request.messages))
