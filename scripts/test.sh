@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Set up what the tests need if not done yet (the main job's parts plus the test-only parts), check the code
-# (ruff's lint and format check, mypy, the import layers), then run the tests.
+# (ruff's lint and format check, mypy, the import layers), then run the tests on every core (pytest-xdist; tests
+# that share a server, a browser or a loaded model run on one worker) and print the 15 slowest, so growth shows.
+# Arguments go to pytest: `bash scripts/test.sh -m "not slow"` is the quick loop, `-n 0` runs in one process.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh test
@@ -9,4 +11,4 @@ echo "checks: ruff, mypy, import layers"
 .venv/bin/ruff format --check src
 .venv/bin/mypy
 .venv/bin/lint-imports --no-cache >/dev/null || .venv/bin/lint-imports --no-cache
-.venv/bin/python -m pytest -q "$@"
+.venv/bin/python -m pytest -q -n auto --dist loadgroup --durations=15 "$@"

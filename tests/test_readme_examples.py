@@ -69,15 +69,51 @@ def run_in(folder: Path, command: str) -> subprocess.CompletedProcess:
                           timeout=900)
 
 
-def test_every_using_it_command_runs_and_exits_zero(tmp_path):
-    """In a fresh folder, in order (a later command reads what an earlier one wrote), each exits 0."""
-    shutil.copy(OWN_MAP, tmp_path / "my.map")
+#: The flags whose value is a file the command writes.
+WRITES = ("--figure", "--out", "--llm-cache")
+
+
+def files_named(command: str) -> set[str]:
+    """The files a command names: the values with a dot or a slash (a map file, a figure, a record, a model)."""
+    return {word for word in shlex.split(command)[1:] if not word.startswith("-") and ("." in word or "/" in word)}
+
+
+def command_chains(commands: list[str]) -> list[list[str]]:
+    """The commands in chains that run in order, each independent of the others: a command that names a file an
+    earlier command named (it reads what that one wrote) joins that one's chain."""
+    chains: list[list[str]] = []
+    for command in commands:
+        joined = next((chain for chain in chains if any(files_named(command) & files_named(c) for c in chain)), None)
+        if joined is None:
+            chains.append([command])
+        else:
+            joined.append(command)
+    return chains
+
+
+def test_the_using_it_block_has_its_commands_and_its_chains():
     commands = using_it_commands()
     assert len(commands) >= 10 and all(c.startswith(".venv/bin/llmastar ") for c in commands)
-    for command in commands:
+    chains = command_chains(commands)
+    assert sorted(c for chain in chains for c in chain) == sorted(commands)  # each command runs, once
+    assert any("--llm-replay" in chain[-1] and len(chain) == 2 for chain in chains)  # replay reads the record
+    assert any("--model ppo/" in chain[-1] and "train-ppo" in chain[0] for chain in chains)  # plans with the model
+
+
+@pytest.mark.parametrize("chain", command_chains(using_it_commands()),
+                         ids=lambda chain: " then ".join(c.removeprefix(".venv/bin/llmastar ")[:40] for c in chain))
+def test_every_using_it_command_runs_and_exits_zero(chain, tmp_path):
+    """In a fresh folder, in order (a later command reads what an earlier one wrote), each exits 0 and writes the
+    files it is told to."""
+    shutil.copy(OWN_MAP, tmp_path / "my.map")
+    for command in chain:
         done = run_in(tmp_path, command)
         assert done.returncode == 0, f"{command}: {done.stderr[-500:]}"
-    assert (tmp_path / "out.png").exists() and (tmp_path / "ppo" / "aisle-16.zip").exists()
+        words = shlex.split(command)
+        for flag in WRITES:
+            if flag in words:
+                written = words[words.index(flag) + 1]
+                assert (tmp_path / written).exists(), f"{command} did not write {written}"
 
 
 def test_every_robot_command_runs_on_the_ros_example_and_says_what_the_robot_is(tmp_path):

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import pytest
 import schemathesis
-from hypothesis import HealthCheck, settings
+from hypothesis import HealthCheck, given, settings
 
 from llmastar.hitl.server_config import ServerConfig
 from llmastar.hitl.web import create_app
@@ -29,9 +29,26 @@ def one_sentence(text: str) -> bool:
     return bool(text) and "\n" not in text and text.rstrip().endswith((".", "?", ")")) and "Traceback" not in text
 
 
-@SCHEMA.parametrize()
-@settings(max_examples=12, deadline=None, suppress_health_check=list(HealthCheck))
-def test_no_request_makes_a_500_and_every_error_is_one_sentence(case, served):
+#: One test per operation, each with its own id: schemathesis's own `parametrize` gives all of them one node
+#: id, and pytest-xdist, which hands out tests by id, would then run one operation in twenty.
+OPERATIONS = [result.ok() for result in SCHEMA.get_all_operations()]
+
+
+@pytest.mark.parametrize("operation", OPERATIONS, ids=lambda operation: operation.label)
+def test_no_request_makes_a_500_and_every_error_is_one_sentence(operation, served):
+    @given(case=operation.as_strategy())
+    @settings(max_examples=12, deadline=None, suppress_health_check=list(HealthCheck))
+    def check(case):
+        request_is_answered_in_one_sentence(case, served)
+
+    check()
+
+
+def test_every_operation_of_the_api_is_fuzzed():
+    assert len(OPERATIONS) >= 20 and len({operation.label for operation in OPERATIONS}) == len(OPERATIONS)
+
+
+def request_is_answered_in_one_sentence(case, served) -> None:
     if case.path.endswith("/events"):
         case.query = {**(case.query or {}), "since": 0}
     response = case.call(base_url=served.base, headers={"authorization": f"Bearer {served.token}"}, timeout=30)

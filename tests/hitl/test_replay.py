@@ -50,14 +50,14 @@ LLM_OPTIONS = {
 }
 
 
-def check_faithful(options: dict) -> None:
+def check_faithful(options: dict, name: str = "canyon-24") -> None:
     spec = PlanSpec(**options)
-    original, transcript = recorded(spec)
+    original, transcript = recorded(spec, name)
     assert transcript_spec(transcript) == spec
     again = replay(transcript)
     assert again.spec == spec and again.problem.motion == spec.motion
     assert outcome_of(again) == outcome_of(original) == outcome(transcript["result"])
-    default, _ = recorded(PlanSpec(planner=spec.planner, advisor=spec.advisor))
+    default, _ = recorded(PlanSpec(planner=spec.planner, advisor=spec.advisor), name)
     assert outcome_of(default) != outcome_of(original), "the option changed nothing, so this test proves nothing"
 
 
@@ -69,7 +69,8 @@ def test_a_session_replays_to_the_same_result_with_each_option(name):
 @pytest.mark.slow
 @pytest.mark.parametrize("name", list(LLM_OPTIONS))
 def test_a_session_with_the_embedded_llm_replays_with_each_llm_option(name):
-    check_faithful(LLM_OPTIONS[name])
+    """On a 16x16 map: each question to the embedded model costs about a second, and the option still shows."""
+    check_faithful(LLM_OPTIONS[name], "canyon-16")
 
 
 def test_a_version_3_transcript_replays_with_the_default_motion_model():

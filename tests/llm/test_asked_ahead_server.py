@@ -6,10 +6,8 @@ from __future__ import annotations
 import json
 
 from llmastar import get_planner
-from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.llm.spec import LlmSettings
-from llmastar.search.motion import MotionModel
-from llmastar.search.problem import Problem
+from tests.small_maps import wall_problem
 
 from .conftest import SERVER_MODEL
 
@@ -19,8 +17,7 @@ def replies(path) -> dict[str, str]:
 
 
 def test_asking_ahead_of_llama_cpp_server_plans_and_answers_as_one_at_a_time(llama_server, tmp_path):
-    paper = PAPER_MAPS["canyon-16"]
-    problem = Problem(paper.grid(), paper.start, paper.goal, MotionModel())
+    problem = wall_problem()
     results, records = {}, {}
     for k in (1, 4):
         record = tmp_path / f"k{k}.jsonl"

@@ -25,6 +25,7 @@ from llmastar.llm_advice.move_scores import MOVE_SHARE, chosen_moves, label_shar
 from llmastar.search.problem import Problem
 from tests.llm.conftest import SERVER_MODEL
 from tests.llm.fault_server import FaultServer, Scripted, completion
+from tests.small_maps import WALL_QUERY, write_wall_map
 
 runner = CliRunner()
 LOADED = load_map("aisle-24")
@@ -130,8 +131,10 @@ def test_the_embedded_model_scores_the_moves_in_one_pass_reusing_the_map_descrip
     assert advisor.moves(question((8, 15))) == first and client.usage.calls == 3
 
 
-def plan(*more: str) -> dict:
-    result = runner.invoke(app, ["plan", "--map", "canyon-16", "--planner", "llm-astar-step", "--json", *more])
+def plan(folder, *more: str) -> dict:
+    """llm-astar-step on the wall map (tests/small_maps.py) from the command line, its JSON record."""
+    wall = str(write_wall_map(folder))
+    result = runner.invoke(app, ["plan", "--map", wall, *WALL_QUERY, "--planner", "llm-astar-step", "--json", *more])
     assert result.exit_code == 0, result.output
     return json.loads(result.stdout)
 
@@ -141,19 +144,20 @@ def test_scores_mode_through_a_server_with_log_probabilities_then_replayed(llama
     record = tmp_path / "llm.jsonl"
     server = ["--llm", f"openai:{SERVER_MODEL}", "--llm-base-url", llama_server["url"],
               "--move-advice", "scores"]
-    live = plan(*server, "--llm-cache", str(record))
+    live = plan(tmp_path, *server, "--llm-cache", str(record))
     assert live["found"] and live["llm_calls"] > 0
     entries = [json.loads(line) for line in record.read_text().splitlines()]
     assert entries and all(e["reply"]["top_logprobs"] for e in entries)
-    replayed = plan("--llm", f"openai:{SERVER_MODEL}", "--llm-base-url", "http://127.0.0.1:9/v1", "--move-advice",
+    replayed = plan(tmp_path, "--llm", f"openai:{SERVER_MODEL}", "--llm-base-url", "http://127.0.0.1:9/v1", "--move-advice",
                     "scores", "--llm-cache", str(record), "--llm-replay")
     assert (replayed["path"], replayed["search_complexity"], replayed["llm_calls"]) == (
         live["path"], live["search_complexity"], live["llm_calls"])
 
 
 @pytest.mark.slow
-def test_scores_mode_with_a_server_that_gives_no_log_probabilities_plans_in_list_mode(llama_server_without_logprobs):
-    result = plan("--llm", f"openai:{SERVER_MODEL}", "--llm-base-url", llama_server_without_logprobs["url"],
+def test_scores_mode_with_a_server_that_gives_no_log_probabilities_plans_in_list_mode(llama_server_without_logprobs,
+                                                                                      tmp_path):
+    result = plan(tmp_path, "--llm", f"openai:{SERVER_MODEL}", "--llm-base-url", llama_server_without_logprobs["url"],
                   "--move-advice", "scores")
     assert result["found"] and result["llm_calls"] > 0
     assert result["move_advice"].startswith("scores, asked as list")

@@ -1,5 +1,6 @@
-"""Every LLM planner with the real embedded model on the 24x24 paper maps, then replayed from the
-record of that run with no model at all: the same Result, bit for bit."""
+"""Every LLM planner with the real embedded model on the 16x16 paper maps (the smallest of the paper's three
+sizes: each map's kind of obstacle, at a third of the 24x24 maps' questions), then replayed from the record of
+that run with no model at all: the same Result, bit for bit."""
 
 from __future__ import annotations
 
@@ -14,17 +15,21 @@ from llmastar.registry import build_planner
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result, Status
 from llmastar.search.validate import path_violation
+from tests.small_maps import wall_problem
 
 #: Every test here plans with the embedded model.
 pytestmark = pytest.mark.slow
 
-#: llm-astar-step asks once per expansion (about 0.9 s each here), so it runs live on one map only.
-RUNS = [("canyon-24", "llm-astar-step")] + [(m, p) for m in ("aisle-24", "canyon-24", "double-door-24")
+#: llm-astar-step asks once per expansion (about 1.3 s each here), so it runs live on the wall map only
+#: (tests/small_maps.py: 12 questions, where canyon-16 asks 36).
+RUNS = [("wall", "llm-astar-step")] + [(m, p) for m in ("aisle-16", "canyon-16", "double-door-16")
                                             for p in ("llm-greedy", "llm-astar", "llm-waypoints")] + [
-    ("aisle-24", "llm-direct")]
+    ("aisle-16", "llm-direct")]
 
 
 def problem(name: str) -> Problem:
+    if name == "wall":
+        return wall_problem()
     return Problem(PAPER_MAPS[name].grid(), PAPER_MAPS[name].start, PAPER_MAPS[name].goal)
 
 

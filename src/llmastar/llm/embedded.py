@@ -40,6 +40,14 @@ def chat_options(request: ChatRequest) -> dict[str, Any]:
     return options
 
 
+def usable_cores() -> int:
+    """The cores this process may run on (its affinity, as a container or `taskset` sets it), not the
+    machine's: more llama.cpp threads than cores spin against each other and slow every reply."""
+    if hasattr(os, "sched_getaffinity"):
+        return max(1, len(os.sched_getaffinity(0)))
+    return max(1, os.cpu_count() or 1)
+
+
 class LlamaBackend:
     """One llama.cpp model per process; calls are serialised because a context is not thread-safe."""
 
@@ -58,7 +66,7 @@ class LlamaBackend:
                 n_ctx=CONTEXT_TOKENS,
                 seed=0,
                 verbose=False,
-                n_threads=threads or max(1, (os.cpu_count() or 2)),
+                n_threads=threads or usable_cores(),
             )
         except (ValueError, RuntimeError) as error:
             raise LlmError(f"llama.cpp could not load {model_path} ({error}).") from error
