@@ -5,7 +5,8 @@ from llmastar.errors import LlmastarError, MapFormatError
 from llmastar.grid import Grid, MapSpec, load_map
 from llmastar.llm.spec import LlmSettings
 from llmastar.plan_spec import PlanSpec, Sensing
-from llmastar.registry import Attached, build_planner
+from llmastar.plugins import PlannerPlugin
+from llmastar.registry import Attached, advisor_for, build_planner, planners
 from llmastar.search import Budget, MotionModel, Problem, Result, Status
 from llmastar.usage import LlmBudget, Usage
 
@@ -20,13 +21,16 @@ __all__ = [
     "MapSpec",
     "MotionModel",
     "PlanSpec",
+    "PlannerPlugin",
     "Problem",
     "Result",
     "Sensing",
     "Status",
     "Usage",
+    "advisor_for",
     "build_planner",
     "get_planner",
     "load_map",
+    "planners",
 ]
 __version__ = "0.1.0"

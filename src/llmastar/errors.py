@@ -19,3 +19,7 @@ class LlmError(LlmastarError):
 
 class LlmBudgetSpent(LlmastarError):
     """A per-plan LLM budget (calls, tokens or seconds) is used up; planners turn it into a status."""
+
+
+class PluginError(LlmastarError):
+    """A planner from another package failed or returned something that is not a valid Result."""

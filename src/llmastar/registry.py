@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
@@ -19,6 +20,7 @@ import numpy as np
 from llmastar.advisors import advisor_factory, is_llm_advisor, seeded_advice, true_map_advisor
 from llmastar.errors import InputError
 from llmastar.plan_spec import PlanSpec, Robot, changed, flag
+from llmastar.plugins import PlannerPlugin, PluginPlanner, load_planner_plugins
 from llmastar.search.jps import JPS_MOTION
 from llmastar.search.motion import MotionModel
 from llmastar.search.planners import CLASSICAL, PLANNER_HELP, Planner, classical_planner
@@ -48,8 +50,9 @@ class Attached:
     memory: PlannerMemory | None = None
 
 
-def _advisor(spec: PlanSpec, attached: Attached) -> AdvisorFactory:
-    """The advisor the spec names (or the attached one), wrapped for the attached person if there is one."""
+def advisor_for(spec: PlanSpec, attached: Attached) -> AdvisorFactory:
+    """The advisor the spec names (or the attached one), wrapped for the attached person if there is one:
+    what every advised planner's builder consults, a plugin's included."""
     return advisor_factory(spec, attached.advisor, attached.person, attached.legacy_steering, attached.memory)
 
 
@@ -82,6 +85,8 @@ class PlannerEntry:
     motion_note: str = "any motion model"
     #: With --sensing, how the robot replans (None: the planner itself, from scratch on the belief).
     replanner: Callable[[PlanSpec, Problem], Replanner] | None = None
+    #: The package it came from: llmastar, or the distribution whose `llmastar.planners` entry point added it.
+    origin: str = "llmastar"
 
     def reads(self, leaf: str) -> bool:
         """Whether it reads this leaf (or, for a field like 'sensing', any leaf under it)."""
@@ -104,20 +109,20 @@ COST_OPTIONS = frozenset({"robot.inflation_radius", "robot.cost_scaling", "robot
 def _llm_step(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.llm_step import LlmStepAStar
 
-    return LlmStepAStar(_advisor(spec, attached), ranking=spec.ranking, weight=spec.weight_or(1.0))
+    return LlmStepAStar(advisor_for(spec, attached), ranking=spec.ranking, weight=spec.weight_or(1.0))
 
 
 def _llm_greedy(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.llm_greedy import LlmGreedy
 
-    return LlmGreedy(_advisor(spec, attached), max_steps=spec.max_steps)
+    return LlmGreedy(advisor_for(spec, attached), max_steps=spec.max_steps)
 
 
 def _hierarchical(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.hierarchical import HierarchicalLlmAStar
 
     return HierarchicalLlmAStar(
-        _advisor(spec, attached),
+        advisor_for(spec, attached),
         max_stages=spec.max_stages,
         env_value=spec.env_value,
         seed=spec.seed,
@@ -131,13 +136,13 @@ def _hierarchical(spec: PlanSpec, attached: Attached) -> Planner:
 def _waypoints(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.waypoints import LlmWaypoints
 
-    return LlmWaypoints(_advisor(spec, attached), ranking=spec.ranking)
+    return LlmWaypoints(advisor_for(spec, attached), ranking=spec.ranking)
 
 
 def _direct(spec: PlanSpec, attached: Attached) -> Planner:
     from llmastar.planners.llm_direct import LlmDirect
 
-    return LlmDirect(_advisor(spec, attached))
+    return LlmDirect(advisor_for(spec, attached))
 
 
 def _ppo(spec: PlanSpec, attached: Attached) -> Planner:
@@ -215,16 +220,6 @@ REGISTRY: dict[str, PlannerEntry] = {
             asks_ahead=True,
         ),
         PlannerEntry(
-            "llm-greedy",
-            "the paper's LLM Greedy: step to the proposed neighbour nearest the goal, no backtracking",
-            _llm_greedy,
-            ADVISOR_OPTIONS | SENSING_OPTIONS | STEERING_OPTIONS | {"max_steps"},
-            needs_advisor=True,
-            steerable=True,
-            walker=True,
-            asks_moves=True,
-        ),
-        PlannerEntry(
             "llm-astar",
             "the paper's hierarchical planner: advisor sub-goals, A* stages, jump points, learned value",
             _hierarchical,
@@ -236,6 +231,16 @@ REGISTRY: dict[str, PlannerEntry] = {
             needs_advisor=True,
             steerable=True,
             seeded=True,
+        ),
+        PlannerEntry(
+            "llm-greedy",
+            "the paper's LLM Greedy: step to the proposed neighbour nearest the goal, no backtracking",
+            _llm_greedy,
+            ADVISOR_OPTIONS | SENSING_OPTIONS | STEERING_OPTIONS | {"max_steps"},
+            needs_advisor=True,
+            steerable=True,
+            walker=True,
+            asks_moves=True,
         ),
         PlannerEntry(
             "llm-waypoints",
@@ -268,30 +273,69 @@ REGISTRY: dict[str, PlannerEntry] = {
 assert set(CLASSICAL) <= set(REGISTRY)
 
 
+def _plugin_entry(plugin: PlannerPlugin, origin: str) -> PlannerEntry:
+    """A plugin as an entry: it plans on any motion model and on terrain it has not seen (rebuilt on the
+    belief at each replan), and reads the advisor's options when it consults one."""
+    reads = SENSING_OPTIONS | (ADVISOR_OPTIONS if plugin.needs_advisor else frozenset())
+    return PlannerEntry(
+        plugin.name,
+        plugin.summary,
+        lambda spec, attached: PluginPlanner(plugin.name, origin, plugin.build(spec, attached)),
+        reads | ({"seed"} if plugin.seeded else frozenset()),
+        needs_advisor=plugin.needs_advisor,
+        seeded=plugin.seeded,
+        walker=plugin.walker,
+        origin=origin,
+    )
+
+
+@functools.cache
+def _loaded() -> tuple[dict[str, PlannerEntry], dict[str, str]]:
+    """The built-in planners and the plugins' (loaded once, on first use, so a plugin may import llmastar);
+    and the sentence of each plugin that failed, by its entry point's name."""
+    found = load_planner_plugins(REGISTRY)
+    entries = dict(REGISTRY) | {plugin.name: _plugin_entry(plugin, origin) for plugin, origin in found.plugins}
+    return entries, dict(found.failures)
+
+
+def planners() -> dict[str, PlannerEntry]:
+    """Every planner by name: the built-in ones in their tables' order, then the plugins'."""
+    return _loaded()[0]
+
+
+def plugin_failures() -> list[str]:
+    """One sentence per planner plugin that could not be loaded (the others load all the same)."""
+    return list(_loaded()[1].values())
+
+
 def move_askers() -> list[str]:
-    return [e.name for e in REGISTRY.values() if e.asks_moves]
+    return [e.name for e in planners().values() if e.asks_moves]
 
 
 def ahead_askers() -> list[str]:
-    return [e.name for e in REGISTRY.values() if e.asks_ahead]
+    return [e.name for e in planners().values() if e.asks_ahead]
 
 
 def steerable_planners() -> list[str]:
-    return [e.name for e in REGISTRY.values() if e.steerable]
+    return [e.name for e in planners().values() if e.steerable]
 
 
 def planner_entry(name: str) -> PlannerEntry:
-    """The entry for a name; unknown names get a 'did you mean' hint."""
-    entry = REGISTRY.get(name)
+    """The entry for a name; unknown names get a 'did you mean' hint, and a plugin that failed to load its
+    reason."""
+    entry = planners().get(name)
     if entry is None:
-        close = difflib.get_close_matches(name, list(REGISTRY), n=1)
-        hint = f"did you mean '{close[0]}'?" if close else f"choose one of {', '.join(REGISTRY)}."
+        failed = _loaded()[1].get(name)
+        if failed is not None:
+            raise InputError(failed)
+        close = difflib.get_close_matches(name, list(planners()), n=1)
+        hint = f"did you mean '{close[0]}'?" if close else f"choose one of {', '.join(planners())}."
         raise InputError(f"unknown planner '{name}'; {hint}")
     return entry
 
 
 def users(leaf: str) -> str:
-    return ", ".join(e.name for e in REGISTRY.values() if leaf in e.options or e.reads(leaf)) or "no planner"
+    return ", ".join(e.name for e in planners().values() if leaf in e.options or e.reads(leaf)) or "no planner"
 
 
 def check_spec(spec: PlanSpec, attached: Attached = Attached(), steered: bool = False) -> PlannerEntry:
@@ -306,7 +350,7 @@ def check_spec(spec: PlanSpec, attached: Attached = Attached(), steered: bool = 
     for leaf in changed(spec):
         if leaf == "seed":
             if not (entry.seeded or (entry.needs_advisor and attached.advisor is None and seeded_advice(spec.advisor))):
-                seeded = ", ".join(e.name for e in REGISTRY.values() if e.seeded)
+                seeded = ", ".join(e.name for e in planners().values() if e.seeded)
                 raise InputError(
                     f"--seed has no effect on {entry.name} with this advisor; it seeds the LLM's "
                     f"sampling, the noisy oracle and the seeded planners ({seeded})."
@@ -337,7 +381,7 @@ def check_spec(spec: PlanSpec, attached: Attached = Attached(), steered: bool = 
         elif not entry.reads(leaf):
             raise InputError(f"{flag(leaf)} has no effect on {entry.name}; it is for {users(leaf)}.")
     if not entry.motions(spec.motion):
-        others = ", ".join(e.name for e in REGISTRY.values() if e.motions is any_motion)
+        others = ", ".join(e.name for e in planners().values() if e.motions is any_motion)
         raise InputError(
             f"{entry.name} plans only with {entry.motion_note}; for this motion model use one of {others}."
         )

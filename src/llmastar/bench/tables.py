@@ -68,22 +68,13 @@ LLM_METRICS = (
 )
 
 
-PLANNER_ORDER = (
-    "astar",
-    "dijkstra",
-    "wastar",
-    "gbfs",
-    "llm-astar-step",
-    "llm-astar",
-    "llm-greedy",
-    "llm-waypoints",
-    "ppo",
-)
-
-
 def _rank(label: str) -> tuple[int, str]:
-    """Rows in a fixed order (classical first), whatever order the jobs finished in."""
-    return (PLANNER_ORDER.index(label) if label in PLANNER_ORDER else len(PLANNER_ORDER), label)
+    """Rows in the registry's order (classical first, then the advised planners, then PPO; plugins last),
+    whatever order the jobs finished in; a label that is no planner's name (a paper row) after them."""
+    from llmastar.registry import planners
+
+    order = list(planners())
+    return (order.index(label) if label in order else len(order), label)
 
 
 def size_table(

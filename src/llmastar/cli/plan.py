@@ -20,7 +20,7 @@ from llmastar.grid.core import parse_cell
 from llmastar.grid.load import load_map
 from llmastar.llm.spec import LlmSettings
 from llmastar.plan_spec import PlanSpec, spec_from_leaves
-from llmastar.registry import REGISTRY, build_planner, check_spec, planner_entry, steerable_planners
+from llmastar.registry import build_planner, check_spec, planner_entry, planners, steerable_planners
 from llmastar.search.budget import Budget
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result
@@ -36,7 +36,7 @@ def plan_command(
         Optional[str], typer.Option(help="Start cell 'I,J' (row, column); built-in maps have one.")
     ] = None,
     goal: Annotated[Optional[str], typer.Option(help="Goal cell 'I,J' (row, column); built-in maps have one.")] = None,
-    planner: Annotated[str, typer.Option(help="; ".join(f"{e.name}: {e.help}" for e in REGISTRY.values()))] = "astar",
+    planner: Annotated[str, typer.Option(help="; ".join(f"{e.name}: {e.help}" for e in planners().values()))] = "astar",
     max_expansions: Annotated[Optional[int], typer.Option(min=1, help="Stop after this many expansions.")] = None,
     max_seconds: Annotated[Optional[float], typer.Option(min=0.0, help="Stop after this many seconds.")] = None,
     as_json: Annotated[
@@ -205,7 +205,7 @@ def _print_summary(record: dict) -> None:
     robot = record.get("robot")
     if robot:
         typer.echo(f"  robot: {robot['source']}; {robot['inflated_cells']} cells blocked by its footprint alone")
-    entry = REGISTRY.get(record["planner"])
+    entry = planners().get(record["planner"])
     walked = record.get("sensing")
     if walked:
         prior = f", prior {record['prior']}" if record.get("prior") else ""

@@ -44,7 +44,7 @@ from llmastar.hitl.server_config import ServerConfig
 from llmastar.hitl.session import MODES, Session
 from llmastar.hitl.session_store import SessionStore, StoreFull
 from llmastar.plan_spec import PlanSpec, form_schema, server_files
-from llmastar.registry import REGISTRY, steerable_planners
+from llmastar.registry import planner_entry, steerable_planners
 from llmastar.search.problem import Problem
 
 MAX_SIDE = 256
@@ -214,7 +214,7 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
 
     @app.get("/api/planners")
     def planners() -> list[dict[str, str]]:
-        return [{"name": name, "help": REGISTRY[name].help} for name in STEERABLE]
+        return [{"name": name, "help": planner_entry(name).help} for name in STEERABLE]
 
     @app.get("/api/llms")
     def llms() -> list[str]:
@@ -232,7 +232,11 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
         return {
             **schema,
             "planners": [
-                {"name": n, "help": REGISTRY[n].help, "reads": [f for f in schema["fields"] if REGISTRY[n].reads(f)]}
+                {
+                    "name": n,
+                    "help": planner_entry(n).help,
+                    "reads": [f for f in schema["fields"] if planner_entry(n).reads(f)],
+                }
                 for n in STEERABLE
             ],
             "llms": list(config.llms),

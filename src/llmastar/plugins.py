@@ -1,0 +1,114 @@
+"""Planners from other packages, found through the entry-point group `llmastar.planners` (as pytest and
+simonw/llm find their plugins): a package adds a planner with one module and one entry in its metadata,
+
+    [project.entry-points."llmastar.planners"]
+    my-planner = "my_package.planner:PLUGIN"
+
+where `PLUGIN` is a `PlannerPlugin`. Loading one plugin never stops the others: a broken one is kept as one
+sentence that names it and its package, for `llmastar planners` and for a plan that asks for it by name."""
+
+from __future__ import annotations
+
+import importlib.metadata
+import re
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from typing import Any
+
+from llmastar.errors import LlmastarError, PluginError
+from llmastar.search.budget import Budget
+from llmastar.search.problem import Problem
+from llmastar.search.result import Result
+from llmastar.search.validate import path_violation
+
+PLANNER_GROUP = "llmastar.planners"
+#: A plugin's name is a command-line word: lower case, digits and hyphens.
+NAME = re.compile(r"^[a-z][a-z0-9-]*$")
+
+
+@dataclass(frozen=True)
+class PlannerPlugin:
+    """A planner another package adds. `build(spec, attached)` gets the plan's `PlanSpec` and its
+    `registry.Attached` and returns any object with `plan(problem) -> Result`. A planner that consults an
+    advisor (`needs_advisor`) gets it from `llmastar.advisor_for(spec, attached)`, so `--advisor`, the LLM
+    settings and `--seed` reach it as they reach the built-in planners; `seeded` says its result depends on
+    `--seed` itself; a `walker` keeps no open list, so its search complexity is the cells it accessed."""
+
+    name: str
+    summary: str
+    build: Callable[[Any, Any], Any]
+    needs_advisor: bool = False
+    seeded: bool = False
+    walker: bool = False
+
+
+@dataclass(frozen=True)
+class Loaded:
+    """What the entry points gave: the plugins by the package they came from, and one sentence per failure."""
+
+    plugins: tuple[tuple[PlannerPlugin, str], ...]
+    failures: tuple[tuple[str, str], ...]  # (entry point name, sentence)
+
+
+def load_planner_plugins(taken: Iterable[str]) -> Loaded:
+    """Every plugin of the group whose name is free (`taken`: the built-in planners' names)."""
+    names = set(taken)
+    plugins: list[tuple[PlannerPlugin, str]] = []
+    failures: list[tuple[str, str]] = []
+    for point in sorted(importlib.metadata.entry_points(group=PLANNER_GROUP), key=lambda p: p.name):
+        package = point.dist.name if point.dist is not None else "an unknown package"
+        where = f"the planner plugin '{point.name}' from {package} ({point.value})"
+        try:
+            plugin = point.load()
+        except Exception as error:  # a plugin's import may fail in any way; it must not stop the others
+            failures.append((point.name, f"{where} could not be loaded: {type(error).__name__}: {error}."))
+            continue
+        problem = _problem(plugin, names)
+        if problem is not None:
+            failures.append((point.name, f"{where} {problem}."))
+            continue
+        names.add(plugin.name)
+        plugins.append((plugin, package))
+    return Loaded(tuple(plugins), tuple(failures))
+
+
+def _problem(plugin: object, taken: set[str]) -> str | None:
+    """Why `plugin` cannot be registered, or None."""
+    if not isinstance(plugin, PlannerPlugin):
+        return f"is a {type(plugin).__name__}, not an llmastar.PlannerPlugin"
+    if not NAME.match(plugin.name):
+        return f"has the name {plugin.name!r}; a planner's name is lower-case letters, digits and hyphens"
+    if plugin.name in taken:
+        return f"is named '{plugin.name}', which another planner already has"
+    if not callable(plugin.build):
+        return "has a build that cannot be called"
+    return None
+
+
+@dataclass(frozen=True)
+class PluginPlanner:
+    """A plugin's planner behind llmastar's Planner protocol. Its answer is not trusted: anything but a Result,
+    or a found path that leaves the map, enters an obstacle or cuts a corner, is one sentence naming the plugin;
+    a budget it cannot keep is refused before it runs, and a trace it does not keep is simply absent."""
+
+    name: str
+    origin: str
+    inner: Any
+
+    def plan(self, problem: Problem, budget: Budget = Budget(), trace: bool = False) -> Result:
+        who = f"the planner plugin '{self.name}' from {self.origin}"
+        if budget != Budget():
+            raise PluginError(f"{who} keeps no search budget (--max-expansions, --max-seconds); leave them out.")
+        try:
+            result = self.inner.plan(problem)
+        except LlmastarError:
+            raise
+        except Exception as error:  # another package's bug: named, not a traceback
+            raise PluginError(f"{who} failed: {type(error).__name__}: {error}.") from error
+        if not isinstance(result, Result):
+            raise PluginError(f"{who} returned a {type(result).__name__}, not an llmastar Result.")
+        if result.found:
+            wrong = path_violation(problem, result.path)
+            if wrong is not None:
+                raise PluginError(f"{who} returned an invalid path: {wrong}.")
+        return result

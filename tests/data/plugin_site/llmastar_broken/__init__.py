@@ -1,0 +1,23 @@
+"""A plugin package that fails as real ones do: one entry point's module raises on import, another names an
+object that is no PlannerPlugin, a third takes a built-in planner's name; two load, but one of them answers with a
+path through the wall and the other raises while it plans."""
+
+from llmastar import PlannerPlugin
+from llmastar.search.result import Result, Status
+
+
+class Jumper:
+    def plan(self, problem):
+        return Result("jumps", Status.FOUND, (problem.start, problem.goal), 1.0)
+
+
+class Crasher:
+    def plan(self, problem):
+        return 1 / 0
+
+
+NOT_A_PLUGIN = {"name": "dict-planner"}
+TAKEN = PlannerPlugin(name="astar", summary="a second astar", build=lambda spec, attached: None)
+JUMPS = PlannerPlugin(name="jumps", summary="claims a path straight from start to goal",
+                      build=lambda spec, attached: Jumper())
+CRASHES = PlannerPlugin(name="crashes", summary="divides by zero", build=lambda spec, attached: Crasher())

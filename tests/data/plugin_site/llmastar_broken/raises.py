@@ -1,0 +1,1 @@
+raise RuntimeError("this plugin's import fails on purpose")

@@ -1,0 +1,102 @@
+"""Planners from other packages: `tests/data/plugin_site` holds two installed-looking packages (a `.dist-info`
+with `entry_points.txt` beside each module), one with working planners, one whose every entry point is broken
+in its own way. Put on the path, they plan from the command line and the Python API with no change to llmastar,
+and the broken ones are named in one sentence each while the others load."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from llmastar import registry
+from llmastar.grid.builtin import PAPER_MAPS
+from llmastar.search.check import check_result
+from llmastar.search.problem import Problem
+
+SITE = Path(__file__).resolve().parent / "data" / "plugin_site"
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def llmastar(*args: str) -> subprocess.CompletedProcess:
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(SITE), os.environ.get("PYTHONPATH", "")])}
+    return subprocess.run([sys.executable, "-m", "llmastar.cli", *args], capture_output=True, text=True, env=env,
+                          cwd=ROOT, timeout=120)
+
+
+@pytest.fixture
+def plugins_on_path(monkeypatch):
+    """The plugin packages importable in this process, and the registry reading them anew (and forgetting
+    them afterwards, so no other test sees them)."""
+    monkeypatch.syspath_prepend(str(SITE))
+    registry._loaded.cache_clear()
+    yield
+    registry._loaded.cache_clear()
+
+
+def problem(name: str = "aisle-24") -> Problem:
+    return Problem(PAPER_MAPS[name].grid(), PAPER_MAPS[name].start, PAPER_MAPS[name].goal)
+
+
+def test_planners_lists_every_planner_with_where_it_came_from_and_names_each_broken_plugin():
+    done = llmastar("planners", "--json")
+    assert done.returncode == 0, done.stderr
+    listed = json.loads(done.stdout)
+    origins = {row["name"]: row["origin"] for row in listed["planners"]}
+    assert origins["astar"] == origins["llm-astar"] == "llmastar"
+    assert origins["bfs"] == origins["first-move"] == "llmastar-bfs"
+    assert list(origins)[: len(registry.REGISTRY)] == list(registry.REGISTRY)  # built-ins first, in order
+    warnings = done.stderr.splitlines()
+    assert len(warnings) == 3 == len(listed["failed_plugins"]) and "Traceback" not in done.stderr
+    assert any("'raises' from llmastar-broken" in w and "this plugin's import fails on purpose" in w for w in warnings)
+    assert any("'dict-planner'" in w and "not an llmastar.PlannerPlugin" in w for w in warnings)
+    assert any("'second-astar'" in w and "named 'astar', which another planner already has" in w for w in warnings)
+
+
+def test_a_plugin_planner_plans_from_the_command_line_and_its_options_are_checked():
+    done = llmastar("plan", "--map", "aisle-24", "--planner", "bfs", "--json")
+    assert done.returncode == 0, done.stderr
+    record = json.loads(done.stdout)
+    astar = json.loads(llmastar("plan", "--map", "aisle-24", "--json").stdout)
+    assert record["planner"] == "bfs" and record["found"] and record["path"][0] == astar["path"][0]
+    assert len(record["path"]) == len(astar["path"]) and record["cost"] >= astar["cost"]  # fewest moves
+    refused = llmastar("plan", "--map", "aisle-24", "--planner", "bfs", "--weight", "2")
+    assert refused.returncode == 2 and "--weight has no effect on bfs" in refused.stderr.splitlines()[-1]
+    advised = json.loads(llmastar("plan", "--map", "aisle-24", "--planner", "first-move", "--advisor", "oracle",
+                                  "--json").stdout)
+    assert advised["found"] and advised["search_complexity"] == len(advised["path"])
+    broken = llmastar("plan", "--map", "aisle-24", "--planner", "raises")
+    assert broken.returncode == 2 and broken.stderr.splitlines()[-1].startswith("error: the planner plugin 'raises'")
+
+
+@pytest.mark.parametrize("planner, says", [("jumps", "returned an invalid path: "), ("crashes", "failed: ZeroDivisionError")])
+def test_a_plugin_that_misbehaves_while_it_plans_is_one_sentence_not_a_path(planner, says):
+    done = llmastar("plan", "--map", "aisle-24", "--planner", planner, "--json")
+    lines = [line for line in done.stderr.splitlines() if not line.startswith("warning: ")]
+    assert done.returncode == 2 and done.stdout == "" and "Traceback" not in done.stderr
+    assert len(lines) == 1 and lines[0].startswith(f"error: the planner plugin '{planner}' from llmastar-broken")
+    assert says in lines[0]
+
+
+def test_a_plugin_planner_plans_from_the_python_api_and_walks_unseen_terrain(plugins_on_path):
+    import llmastar
+
+    assert "bfs" in llmastar.planners() and llmastar.planners()["bfs"].origin == "llmastar-bfs"
+    for name in ("aisle-16", "canyon-24", "double-door-32"):
+        result = llmastar.get_planner("bfs").plan(problem(name))
+        check_result(problem(name), result)
+        assert result.found
+    walked = llmastar.get_planner("bfs", sensing=3).plan(problem("double-door-24"))
+    assert walked.found and walked.extras["replans"] >= 1
+    advised = llmastar.get_planner("first-move", advisor="oracle").plan(problem())
+    assert advised.found and advised.stats.accessed == len(advised.path)
+    with pytest.raises(llmastar.LlmastarError, match="keeps no search budget"):
+        llmastar.get_planner("bfs").plan(problem(), llmastar.Budget(max_expansions=5))
+
+
+def test_without_the_plugins_on_the_path_the_registry_is_the_built_in_one():
+    assert "bfs" not in registry.planners() and set(registry.planners()) == set(registry.REGISTRY)
