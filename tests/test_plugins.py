@@ -22,7 +22,7 @@ SITE = Path(__file__).resolve().parent / "data" / "plugin_site"
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def llmastar(*args: str) -> subprocess.CompletedProcess:
+def llmastar_command(*args: str) -> subprocess.CompletedProcess:
     env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(SITE), os.environ.get("PYTHONPATH", "")])}
     return subprocess.run([sys.executable, "-m", "llmastar.cli", *args], capture_output=True, text=True, env=env,
                           cwd=ROOT, timeout=120)
@@ -43,7 +43,7 @@ def problem(name: str = "aisle-24") -> Problem:
 
 
 def test_planners_lists_every_planner_with_where_it_came_from_and_names_each_broken_plugin():
-    done = llmastar("planners", "--json")
+    done = llmastar_command("planners", "--json")
     assert done.returncode == 0, done.stderr
     listed = json.loads(done.stdout)
     origins = {row["name"]: row["origin"] for row in listed["planners"]}
@@ -54,28 +54,28 @@ def test_planners_lists_every_planner_with_where_it_came_from_and_names_each_bro
     assert len(warnings) == 3 == len(listed["failed_plugins"]) and "Traceback" not in done.stderr
     assert any("'raises' from llmastar-broken" in w and "this plugin's import fails on purpose" in w for w in warnings)
     assert any("'dict-planner'" in w and "not an llmastar.PlannerPlugin" in w for w in warnings)
-    assert any("'second-astar'" in w and "named 'astar', which another planner already has" in w for w in warnings)
+    assert any("'second-astar'" in w and "named 'astar', which another one already has" in w for w in warnings)
 
 
 def test_a_plugin_planner_plans_from_the_command_line_and_its_options_are_checked():
-    done = llmastar("plan", "--map", "aisle-24", "--planner", "bfs", "--json")
+    done = llmastar_command("plan", "--map", "aisle-24", "--planner", "bfs", "--json")
     assert done.returncode == 0, done.stderr
     record = json.loads(done.stdout)
-    astar = json.loads(llmastar("plan", "--map", "aisle-24", "--json").stdout)
+    astar = json.loads(llmastar_command("plan", "--map", "aisle-24", "--json").stdout)
     assert record["planner"] == "bfs" and record["found"] and record["path"][0] == astar["path"][0]
     assert len(record["path"]) == len(astar["path"]) and record["cost"] >= astar["cost"]  # fewest moves
-    refused = llmastar("plan", "--map", "aisle-24", "--planner", "bfs", "--weight", "2")
+    refused = llmastar_command("plan", "--map", "aisle-24", "--planner", "bfs", "--weight", "2")
     assert refused.returncode == 2 and "--weight has no effect on bfs" in refused.stderr.splitlines()[-1]
-    advised = json.loads(llmastar("plan", "--map", "aisle-24", "--planner", "first-move", "--advisor", "oracle",
+    advised = json.loads(llmastar_command("plan", "--map", "aisle-24", "--planner", "first-move", "--advisor", "oracle",
                                   "--json").stdout)
     assert advised["found"] and advised["search_complexity"] == len(advised["path"])
-    broken = llmastar("plan", "--map", "aisle-24", "--planner", "raises")
+    broken = llmastar_command("plan", "--map", "aisle-24", "--planner", "raises")
     assert broken.returncode == 2 and broken.stderr.splitlines()[-1].startswith("error: the planner plugin 'raises'")
 
 
 @pytest.mark.parametrize("planner, says", [("jumps", "returned an invalid path: "), ("crashes", "failed: ZeroDivisionError")])
 def test_a_plugin_that_misbehaves_while_it_plans_is_one_sentence_not_a_path(planner, says):
-    done = llmastar("plan", "--map", "aisle-24", "--planner", planner, "--json")
+    done = llmastar_command("plan", "--map", "aisle-24", "--planner", planner, "--json")
     lines = [line for line in done.stderr.splitlines() if not line.startswith("warning: ")]
     assert done.returncode == 2 and done.stdout == "" and "Traceback" not in done.stderr
     assert len(lines) == 1 and lines[0].startswith(f"error: the planner plugin '{planner}' from llmastar-broken")
@@ -98,5 +98,33 @@ def test_a_plugin_planner_plans_from_the_python_api_and_walks_unseen_terrain(plu
         llmastar.get_planner("bfs").plan(problem(), llmastar.Budget(max_expansions=5))
 
 
+def test_an_advisor_plugin_advises_any_advised_planner_from_the_command_line_and_the_python_api(plugins_on_path):
+    import llmastar
+    from llmastar import advisors
+
+    done = llmastar_command("advisors", "--json")
+    assert done.returncode == 0, done.stderr
+    listed = {row["name"]: row["origin"] for row in json.loads(done.stdout)["advisors"]}
+    assert listed["toward-goal"] == "llmastar-bfs" and listed["oracle"] == "llmastar"
+    assert "the advisor plugin 'oracle' from llmastar-broken" in done.stderr and "Traceback" not in done.stderr
+    planned = json.loads(llmastar_command("plan", "--map", "canyon-24", "--planner", "llm-astar-step", "--advisor",
+                                          "toward-goal", "--json").stdout)
+    assert planned["found"] and planned["advisor"].startswith("toward-the-goal")
+    advisors._advisor_plugins.cache_clear()
+    try:
+        for planner in ("llm-greedy", "llm-astar-step", "llm-astar"):
+            result = llmastar.get_planner(planner, advisor="toward-goal").plan(problem("canyon-24"))
+            check_result(problem("canyon-24"), result)
+            assert result.extras["advisor"].startswith("toward-the-goal")
+        with pytest.raises(llmastar.LlmastarError, match="--llm-timeout has no effect here"):
+            llmastar.build_planner(llmastar.PlanSpec(planner="llm-greedy", advisor="toward-goal",
+                                                     llm=llmastar.LlmSettings(timeout_s=3)))
+    finally:
+        advisors._advisor_plugins.cache_clear()
+
+
 def test_without_the_plugins_on_the_path_the_registry_is_the_built_in_one():
+    from llmastar import advisors
+
     assert "bfs" not in registry.planners() and set(registry.planners()) == set(registry.REGISTRY)
+    assert advisors.advisor_plugins() == {}

@@ -5,12 +5,13 @@ from llmastar.errors import LlmastarError, MapFormatError
 from llmastar.grid import Grid, MapSpec, load_map
 from llmastar.llm.spec import LlmSettings
 from llmastar.plan_spec import PlanSpec, Sensing
-from llmastar.plugins import PlannerPlugin
+from llmastar.plugins import AdvisorPlugin, PlannerPlugin
 from llmastar.registry import Attached, advisor_for, build_planner, planners
 from llmastar.search import Budget, MotionModel, Problem, Result, Status
 from llmastar.usage import LlmBudget, Usage
 
 __all__ = [
+    "AdvisorPlugin",
     "Attached",
     "Budget",
     "Grid",

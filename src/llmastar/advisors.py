@@ -4,10 +4,12 @@ LLM spec) or one a caller attached, made per problem and wrapped for the person 
 from __future__ import annotations
 
 import dataclasses
+import functools
 from typing import TYPE_CHECKING, Any, cast
 
 from llmastar.errors import InputError
 from llmastar.plan_spec import PlanSpec
+from llmastar.plugins import AdvisorPlugin, load_advisor_plugins
 from llmastar.search.problem import Problem
 
 if TYPE_CHECKING:
@@ -22,13 +24,32 @@ NOISY_PREFIX = "noisy-oracle:"
 TRUE_MAP_ORACLE_LABEL = "oracle (knows the true map; upper bound, not an LLM)"
 
 
+@functools.cache
+def _advisor_plugins() -> tuple[dict[str, tuple[AdvisorPlugin, str]], dict[str, str]]:
+    """The advisors other packages add (by name, with their package), loaded once on first use; and the
+    sentence of each that failed, by its entry point's name."""
+    found = load_advisor_plugins(ADVISOR_NAMES)
+    return {plugin.name: (plugin, origin) for plugin, origin in found.plugins}, dict(found.failures)
+
+
+def advisor_plugins() -> dict[str, tuple[AdvisorPlugin, str]]:
+    """Every advisor plugin by name, with the package it came from."""
+    return _advisor_plugins()[0]
+
+
+def advisor_plugin_failures() -> list[str]:
+    return list(_advisor_plugins()[1].values())
+
+
 def is_llm_advisor(advisor: str) -> bool:
     return advisor == "llm" or advisor.startswith(LLM_SPEC_PREFIXES)
 
 
 def seeded_advice(advisor: str) -> bool:
-    """Whether the seed changes this advisor's answers (an LLM's sampling, the noisy oracle's draws)."""
-    return is_llm_advisor(advisor) or advisor.startswith(NOISY_PREFIX)
+    """Whether the seed changes this advisor's answers (an LLM's sampling, the noisy oracle's draws, a
+    plugin that says it is seeded)."""
+    plugin = advisor_plugins().get(advisor)
+    return is_llm_advisor(advisor) or advisor.startswith(NOISY_PREFIX) or (plugin is not None and plugin[0].seeded)
 
 
 def advisor_factory(
@@ -71,9 +92,16 @@ def _inner_factory(spec: PlanSpec, given: Any, memory: PlannerMemory | None = No
     if is_noisy_oracle(chosen):
         accuracy = parse_accuracy(chosen)
         return lambda problem: NoisyOracleAdvisor(problem, accuracy, spec.seed)
+    if chosen in advisor_plugins():
+        plugin = advisor_plugins()[chosen][0]
+        return lambda problem: plugin.build(spec, problem)
     if not is_llm_advisor(chosen):
+        failed = _advisor_plugins()[1].get(chosen)
+        if failed is not None:
+            raise InputError(failed)
+        others = "".join(f", {name}" for name in advisor_plugins())
         raise InputError(
-            f"unknown advisor '{chosen}'; use {', '.join(ADVISOR_NAMES)}, noisy-oracle:P or an LLM "
+            f"unknown advisor '{chosen}'; use {', '.join(ADVISOR_NAMES)}{others}, noisy-oracle:P or an LLM "
             "spec (embedded, gguf:PATH, openai:MODEL)."
         )
     settings = spec.llm if chosen == "llm" else dataclasses.replace(spec.llm, spec=chosen)

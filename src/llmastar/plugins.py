@@ -1,11 +1,13 @@
-"""Planners from other packages, found through the entry-point group `llmastar.planners` (as pytest and
-simonw/llm find their plugins): a package adds a planner with one module and one entry in its metadata,
+"""Planners and advisors from other packages, found through the entry-point groups `llmastar.planners` and
+`llmastar.advisors` (as pytest and simonw/llm find their plugins): a package adds one with one module and one
+entry in its metadata,
 
     [project.entry-points."llmastar.planners"]
     my-planner = "my_package.planner:PLUGIN"
 
-where `PLUGIN` is a `PlannerPlugin`. Loading one plugin never stops the others: a broken one is kept as one
-sentence that names it and its package, for `llmastar planners` and for a plan that asks for it by name."""
+where `PLUGIN` is a `PlannerPlugin` (an `AdvisorPlugin` in the advisors' group). Loading one plugin never stops
+the others: a broken one is kept as one sentence that names it and its package, for `llmastar planners` and
+`llmastar advisors` and for a plan that asks for it by name."""
 
 from __future__ import annotations
 
@@ -22,6 +24,7 @@ from llmastar.search.result import Result
 from llmastar.search.validate import path_violation
 
 PLANNER_GROUP = "llmastar.planners"
+ADVISOR_GROUP = "llmastar.advisors"
 #: A plugin's name is a command-line word: lower case, digits and hyphens.
 NAME = re.compile(r"^[a-z][a-z0-9-]*$")
 
@@ -43,27 +46,49 @@ class PlannerPlugin:
 
 
 @dataclass(frozen=True)
+class AdvisorPlugin:
+    """An advisor another package adds, chosen with `--advisor NAME`. `build(spec, problem)` gets the plan's
+    `PlanSpec` and the problem and returns an `llmastar.advice.advisor.Advisor` (the questions it answers:
+    `moves`, `subgoal`, `waypoints`, ...); like every advisor it is untrusted, and the planners check each
+    answer against the map. `seeded` says its answers depend on `--seed`."""
+
+    name: str
+    summary: str
+    build: Callable[[Any, Problem], Any]
+    seeded: bool = False
+
+
+@dataclass(frozen=True)
 class Loaded:
     """What the entry points gave: the plugins by the package they came from, and one sentence per failure."""
 
-    plugins: tuple[tuple[PlannerPlugin, str], ...]
+    plugins: tuple[tuple[Any, str], ...]
     failures: tuple[tuple[str, str], ...]  # (entry point name, sentence)
 
 
 def load_planner_plugins(taken: Iterable[str]) -> Loaded:
-    """Every plugin of the group whose name is free (`taken`: the built-in planners' names)."""
+    """Every planner plugin whose name is free (`taken`: the built-in planners' names)."""
+    return _load(PLANNER_GROUP, PlannerPlugin, "planner", taken)
+
+
+def load_advisor_plugins(taken: Iterable[str]) -> Loaded:
+    """Every advisor plugin whose name is free (`taken`: the built-in advisors' names)."""
+    return _load(ADVISOR_GROUP, AdvisorPlugin, "advisor", taken)
+
+
+def _load(group: str, kind: type[Any], noun: str, taken: Iterable[str]) -> Loaded:
     names = set(taken)
-    plugins: list[tuple[PlannerPlugin, str]] = []
+    plugins: list[tuple[Any, str]] = []
     failures: list[tuple[str, str]] = []
-    for point in sorted(importlib.metadata.entry_points(group=PLANNER_GROUP), key=lambda p: p.name):
+    for point in sorted(importlib.metadata.entry_points(group=group), key=lambda p: p.name):
         package = point.dist.name if point.dist is not None else "an unknown package"
-        where = f"the planner plugin '{point.name}' from {package} ({point.value})"
+        where = f"the {noun} plugin '{point.name}' from {package} ({point.value})"
         try:
             plugin = point.load()
         except Exception as error:  # a plugin's import may fail in any way; it must not stop the others
             failures.append((point.name, f"{where} could not be loaded: {type(error).__name__}: {error}."))
             continue
-        problem = _problem(plugin, names)
+        problem = _problem(plugin, kind, names)
         if problem is not None:
             failures.append((point.name, f"{where} {problem}."))
             continue
@@ -72,14 +97,14 @@ def load_planner_plugins(taken: Iterable[str]) -> Loaded:
     return Loaded(tuple(plugins), tuple(failures))
 
 
-def _problem(plugin: object, taken: set[str]) -> str | None:
+def _problem(plugin: Any, kind: type[Any], taken: set[str]) -> str | None:
     """Why `plugin` cannot be registered, or None."""
-    if not isinstance(plugin, PlannerPlugin):
-        return f"is a {type(plugin).__name__}, not an llmastar.PlannerPlugin"
+    if not isinstance(plugin, kind):
+        return f"is a {type(plugin).__name__}, not an llmastar.{kind.__name__}"
     if not NAME.match(plugin.name):
-        return f"has the name {plugin.name!r}; a planner's name is lower-case letters, digits and hyphens"
+        return f"has the name {plugin.name!r}; a plugin's name is lower-case letters, digits and hyphens"
     if plugin.name in taken:
-        return f"is named '{plugin.name}', which another planner already has"
+        return f"is named '{plugin.name}', which another one already has"
     if not callable(plugin.build):
         return "has a build that cannot be called"
     return None

@@ -190,13 +190,13 @@ def test_a_step_session_takes_move_edits_and_refuses_other_planners(client):
     client.post(f"/api/sessions/{sid}/decision", json={"action": "stop"})
     refused = client.post("/api/sessions", data={"map_name": "aisle-24", "planner": "astar"})
     assert refused.status_code == 400
-    assert refused.json()["error"] == ("the page steers llm-astar-step, llm-greedy, llm-astar, llm-waypoints, "
+    assert refused.json()["error"] == ("the page steers llm-astar-step, llm-astar, llm-greedy, llm-waypoints, "
                                        "not 'astar'.")
 
 
 def test_the_page_lists_every_steerable_planner_from_the_registry(client):
     names = [p["name"] for p in client.get("/api/planners").json()]
-    assert names == ["llm-astar-step", "llm-greedy", "llm-astar", "llm-waypoints"]
+    assert names == ["llm-astar-step", "llm-astar", "llm-greedy", "llm-waypoints"]  # the tables' order
 
 
 def test_rewards_undo_the_set_up_and_binding_vetoes_through_the_api(client):

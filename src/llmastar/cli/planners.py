@@ -1,4 +1,5 @@
-"""`llmastar planners`: every planner the registry has, built in or added by another package's plugin."""
+"""`llmastar planners` and `llmastar advisors`: what the registry has, built in or added by another package's
+plugin, and where each came from."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ from typing import Annotated
 
 import typer
 
+from llmastar.advisors import ADVISOR_NAMES, advisor_plugin_failures, advisor_plugins
 from llmastar.registry import planners, plugin_failures
 
 
@@ -28,4 +30,32 @@ def planners_command(
         for e in entries:
             typer.echo(f"{e.name:<{width}}  [{e.origin}]  {e.help}")
     for failure in failures:
+        typer.echo(f"warning: {failure}", err=True)
+
+
+#: The built-in advisors, as `--advisor` takes them.
+BUILT_IN_ADVISORS = {
+    "llm": "the LLM the --llm options name (default: the embedded SmolLM2-135M)",
+    "oracle": "the optimal answer from the true map: an upper bound, not an LLM",
+    "person": "you, answering every question (with --interactive)",
+    "noisy-oracle:P": "the oracle's answer with probability P, otherwise a random answer of the same kind (seeded)",
+    "embedded, gguf:PATH, openai:MODEL": "an LLM named directly",
+}
+
+
+def advisors_command(
+    as_json: Annotated[bool, typer.Option("--json", help="One JSON object on stdout.")] = False,
+) -> None:
+    """List the advisors `--advisor` takes, built in and from plugins, with where each came from; a plugin
+    that failed to load is named in one sentence on stderr."""
+    assert set(ADVISOR_NAMES) <= set(BUILT_IN_ADVISORS)
+    rows = [{"name": name, "summary": summary, "origin": "llmastar"} for name, summary in BUILT_IN_ADVISORS.items()]
+    rows += [{"name": n, "summary": p.summary, "origin": origin} for n, (p, origin) in advisor_plugins().items()]
+    if as_json:
+        typer.echo(json.dumps({"advisors": rows, "failed_plugins": advisor_plugin_failures()}))
+    else:
+        width = max(len(row["name"]) for row in rows)
+        for row in rows:
+            typer.echo(f"{row['name']:<{width}}  [{row['origin']}]  {row['summary']}")
+    for failure in advisor_plugin_failures():
         typer.echo(f"warning: {failure}", err=True)

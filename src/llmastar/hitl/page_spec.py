@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 import json
 
-from llmastar.advisors import ADVISOR_NAMES, is_llm_advisor
+from llmastar.advisors import ADVISOR_NAMES, advisor_plugins, is_llm_advisor
 from llmastar.errors import InputError
 from llmastar.llm.spec import LlmSettings
 from llmastar.plan_spec import PlanSpec, page_leaves, spec_from_leaves, validated
@@ -36,8 +36,9 @@ def page_spec(text: str, planner: str, served: LlmSettings) -> PlanSpec:
         if leaf not in allowed:
             raise PageRequestError(f"the page cannot set '{str(leaf)[:40]}'; it sets {', '.join(allowed)}.")
     advisor = given.get("advisor", "llm")
-    if not isinstance(advisor, str) or not (advisor in ADVISOR_NAMES or is_noisy_oracle(advisor)):
-        raise PageRequestError(f"advisor must be one of {', '.join(ADVISOR_NAMES)} or noisy-oracle:P.")
+    names = (*ADVISOR_NAMES, *advisor_plugins())
+    if not isinstance(advisor, str) or not (advisor in names or is_noisy_oracle(advisor)):
+        raise PageRequestError(f"advisor must be one of {', '.join(names)} or noisy-oracle:P.")
     chosen = {leaf.removeprefix("llm."): value for leaf, value in given.items() if leaf.startswith("llm.")}
     # The server's LLM only where one is asked; otherwise any LLM option given is refused by the registry.
     base = served if is_llm_advisor(advisor) else LlmSettings()

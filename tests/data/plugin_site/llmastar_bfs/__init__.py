@@ -7,7 +7,8 @@ from __future__ import annotations
 import time
 from collections import deque
 
-from llmastar import PlannerPlugin, advisor_for
+from llmastar import AdvisorPlugin, PlannerPlugin, advisor_for
+from llmastar.advice.advisor import QuietAdvisor
 from llmastar.search.result import Result, SearchStats, Status
 
 
@@ -67,3 +68,34 @@ BFS = PlannerPlugin(name="bfs", summary="breadth-first search from a plugin: few
 FIRST_MOVE = PlannerPlugin(name="first-move", summary="walk the advisor's first proposed move (a plugin)",
                            build=lambda spec, attached: FirstAdvisedMove(advisor_for(spec, attached)),
                            needs_advisor=True, walker=True)
+
+
+class TowardTheGoal(QuietAdvisor):
+    """Proposes the two valid moves nearest the goal in a straight line; no sub-goals, waypoints or paths."""
+
+    label = "toward-the-goal (a plugin)"
+
+    def __init__(self, problem):
+        self.problem = problem
+
+    def moves(self, question):
+        def distance(cell):
+            return abs(cell[0] - question.goal[0]) + abs(cell[1] - question.goal[1])
+
+        return sorted(question.valid, key=distance)[:2]
+
+    def subgoal(self, question):
+        return None
+
+    def waypoints(self, question):
+        return None
+
+    def reward_layout(self, question):
+        return None
+
+    def path(self, question):
+        return None
+
+
+TOWARD_GOAL = AdvisorPlugin(name="toward-goal", summary="the two valid moves nearest the goal (a plugin)",
+                            build=lambda spec, problem: TowardTheGoal(problem))

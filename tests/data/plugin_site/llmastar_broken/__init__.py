@@ -2,7 +2,7 @@
 object that is no PlannerPlugin, a third takes a built-in planner's name; two load, but one of them answers with a
 path through the wall and the other raises while it plans."""
 
-from llmastar import PlannerPlugin
+from llmastar import AdvisorPlugin, PlannerPlugin
 from llmastar.search.result import Result, Status
 
 
@@ -21,3 +21,4 @@ TAKEN = PlannerPlugin(name="astar", summary="a second astar", build=lambda spec,
 JUMPS = PlannerPlugin(name="jumps", summary="claims a path straight from start to goal",
                       build=lambda spec, attached: Jumper())
 CRASHES = PlannerPlugin(name="crashes", summary="divides by zero", build=lambda spec, attached: Crasher())
+TAKEN_ADVISOR = AdvisorPlugin(name="oracle", summary="a second oracle", build=lambda spec, problem: None)
