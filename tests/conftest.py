@@ -72,8 +72,8 @@ def _shared_parts(item: pytest.Item) -> list[str]:
     """What `item` shares with other tests and pays for once: llama.cpp's servers (session fixtures) and the
     module-scoped fixtures of slow tests (`llmastar serve`, Chromium, a loaded model, a finished plan)."""
     info = getattr(item, "_fixtureinfo", None)
-    if info is None or item.get_closest_marker("slow") is None:
-        return []
+    if info is None or item.get_closest_marker("slow") is None or item.get_closest_marker("xdist_group") is not None:
+        return []  # a test that names its own group keeps it
     parts = []
     for name in item.fixturenames:
         definitions = info.name2fixturedefs.get(name)

@@ -38,17 +38,30 @@ def spec(planner: str, record, replay: bool = False) -> PlanSpec:
                     **({"max_stages": 4} if planner == "llm-astar" else {}))
 
 
-@pytest.fixture(scope="module")
-def live(tmp_path_factory):
-    record = tmp_path_factory.mktemp("llm") / "embedded.jsonl"
-    results = {(m, p): build_planner(spec(p, record)).plan(problem(m)) for m, p in RUNS}
-    return record, results
+#: Each run's two tests (its path, its replay) share one xdist group, so one worker plans it once; the runs
+#: themselves spread over the workers.
+RUN_PARAMS = [pytest.param(run, id=f"{run[1]}-{run[0]}", marks=pytest.mark.xdist_group(f"embedded-{run[1]}-{run[0]}"))
+              for run in RUNS]
 
 
-@pytest.mark.parametrize("run", RUNS, ids=lambda r: f"{r[1]}-{r[0]}")
+@pytest.fixture(scope="session")
+def live_runs() -> dict:
+    """Session-wide, not module-wide: a module fixture would put all the runs in one group (tests/conftest.py)."""
+    return {}
+
+
+@pytest.fixture
+def live(run, live_runs, tmp_path_factory) -> tuple:
+    """The run with the embedded model, recorded: (the record, the Result), planned once per worker."""
+    if run not in live_runs:
+        record = tmp_path_factory.mktemp("llm") / "embedded.jsonl"
+        live_runs[run] = record, build_planner(spec(run[1], record)).plan(problem(run[0]))
+    return live_runs[run]
+
+
+@pytest.mark.parametrize("run", RUN_PARAMS)
 def test_the_embedded_model_gives_a_valid_path_or_a_partial_walk_with_a_status(live, run):
-    _, results = live
-    result = results[run]
+    _, result = live
     p = problem(run[0])
     assert result.stats.llm_calls > 0 and result.stats.prompt_tokens > 0 and result.stats.completion_tokens > 0
     assert result.extras["advisor"].startswith("embedded:SmolLM2")
@@ -74,8 +87,8 @@ def comparable(result: Result) -> tuple:
     return result.status, result.path, result.cost, stats, result.extras
 
 
-def test_a_replayed_run_gives_the_same_results_bit_for_bit(live):
-    record, results = live
-    for (m, p), result in results.items():
-        replayed = build_planner(spec(p, record, replay=True)).plan(problem(m))
-        assert comparable(replayed) == comparable(result), (m, p)
+@pytest.mark.parametrize("run", RUN_PARAMS)
+def test_a_replayed_run_gives_the_same_results_bit_for_bit(live, run):
+    record, result = live
+    replayed = build_planner(spec(run[1], record, replay=True)).plan(problem(run[0]))
+    assert comparable(replayed) == comparable(result), run
