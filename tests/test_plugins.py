@@ -73,7 +73,8 @@ def test_a_plugin_planner_plans_from_the_command_line_and_its_options_are_checke
     assert broken.returncode == 2 and broken.stderr.splitlines()[-1].startswith("error: the planner plugin 'raises'")
 
 
-@pytest.mark.parametrize("planner, says", [("jumps", "returned an invalid path: "), ("crashes", "failed: ZeroDivisionError")])
+@pytest.mark.parametrize("planner, says", [("jumps", "returned an invalid path: "), ("crashes", "failed: ZeroDivisionError"),
+                                           ("unbuilt", "could not build its planner: KeyError")])
 def test_a_plugin_that_misbehaves_while_it_plans_is_one_sentence_not_a_path(planner, says):
     done = llmastar_command("plan", "--map", "aisle-24", "--planner", planner, "--json")
     lines = [line for line in done.stderr.splitlines() if not line.startswith("warning: ")]

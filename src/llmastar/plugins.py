@@ -110,6 +110,20 @@ def _problem(plugin: Any, kind: type[Any], taken: set[str]) -> str | None:
     return None
 
 
+def build_plugin_planner(plugin: PlannerPlugin, origin: str, spec: Any, attached: Any) -> PluginPlanner:
+    """The plugin's planner for this spec; an exception from its `build` is one sentence naming it."""
+    try:
+        inner = plugin.build(spec, attached)
+    except LlmastarError:
+        raise
+    except Exception as error:  # another package's bug: named, not a traceback
+        raise PluginError(
+            f"the planner plugin '{plugin.name}' from {origin} could not build its planner: "
+            f"{type(error).__name__}: {error}."
+        ) from error
+    return PluginPlanner(plugin.name, origin, inner)
+
+
 @dataclass(frozen=True)
 class PluginPlanner:
     """A plugin's planner behind llmastar's Planner protocol. Its answer is not trusted: anything but a Result,

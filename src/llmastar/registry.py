@@ -20,7 +20,7 @@ import numpy as np
 from llmastar.advisors import advisor_factory, is_llm_advisor, seeded_advice, true_map_advisor
 from llmastar.errors import InputError
 from llmastar.plan_spec import PlanSpec, Robot, changed, flag
-from llmastar.plugins import PlannerPlugin, PluginPlanner, load_planner_plugins
+from llmastar.plugins import PlannerPlugin, build_plugin_planner, load_planner_plugins
 from llmastar.search.jps import JPS_MOTION
 from llmastar.search.motion import MotionModel
 from llmastar.search.planners import CLASSICAL, PLANNER_HELP, Planner, classical_planner
@@ -280,7 +280,7 @@ def _plugin_entry(plugin: PlannerPlugin, origin: str) -> PlannerEntry:
     return PlannerEntry(
         plugin.name,
         plugin.summary,
-        lambda spec, attached: PluginPlanner(plugin.name, origin, plugin.build(spec, attached)),
+        lambda spec, attached: build_plugin_planner(plugin, origin, spec, attached),
         reads | ({"seed"} if plugin.seeded else frozenset()),
         needs_advisor=plugin.needs_advisor,
         seeded=plugin.seeded,

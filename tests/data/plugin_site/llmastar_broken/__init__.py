@@ -1,6 +1,6 @@
 """A plugin package that fails as real ones do: one entry point's module raises on import, another names an
-object that is no PlannerPlugin, a third takes a built-in planner's name; two load, but one of them answers with a
-path through the wall and the other raises while it plans."""
+object that is no PlannerPlugin, a third takes a built-in planner's name; three load, but one answers with a
+path through the wall, one raises while it plans and one cannot build its planner."""
 
 from llmastar import AdvisorPlugin, PlannerPlugin
 from llmastar.search.result import Result, Status
@@ -21,4 +21,11 @@ TAKEN = PlannerPlugin(name="astar", summary="a second astar", build=lambda spec,
 JUMPS = PlannerPlugin(name="jumps", summary="claims a path straight from start to goal",
                       build=lambda spec, attached: Jumper())
 CRASHES = PlannerPlugin(name="crashes", summary="divides by zero", build=lambda spec, attached: Crasher())
+
+
+def _no_build(spec, attached):
+    raise KeyError("its configuration")
+
+
+UNBUILT = PlannerPlugin(name="unbuilt", summary="cannot build its planner", build=_no_build)
 TAKEN_ADVISOR = AdvisorPlugin(name="oracle", summary="a second oracle", build=lambda spec, problem: None)
