@@ -129,3 +129,28 @@ def test_without_the_plugins_on_the_path_the_registry_is_the_built_in_one():
 
     assert "bfs" not in registry.planners() and set(registry.planners()) == set(registry.REGISTRY)
     assert advisors.advisor_plugins() == {}
+
+
+def test_the_listings_as_a_person_reads_them(plugins_on_path):
+    """`llmastar planners` and `llmastar advisors` without --json: one line each, the package in brackets, and a
+    warning line per broken plugin on stderr."""
+    from typer.testing import CliRunner
+
+    from llmastar import advisors
+    from llmastar.cli import app
+
+    advisors._advisor_plugins.cache_clear()
+    try:
+        listed = CliRunner().invoke(app, ["planners"])
+        assert listed.exit_code == 0
+        lines = listed.stdout.splitlines()
+        assert len(lines) == len(registry.planners()) and lines[0].startswith("astar ")
+        assert any(line.startswith("bfs ") and "[llmastar-bfs]  breadth-first search" in line for line in lines)
+        assert len(listed.stderr.splitlines()) == 3 and all(w.startswith("warning: the planner plugin")
+                                                           for w in listed.stderr.splitlines())
+        told = CliRunner().invoke(app, ["advisors"])
+        assert told.exit_code == 0 and "noisy-oracle:P" in told.stdout
+        assert any(line.startswith("toward-goal ") and "[llmastar-bfs]" in line for line in told.stdout.splitlines())
+        assert told.stderr.startswith("warning: the advisor plugin 'oracle' from llmastar-broken")
+    finally:
+        advisors._advisor_plugins.cache_clear()
