@@ -18,17 +18,21 @@ def planners_command(
     """List every planner with its summary and the package it came from; a plugin that failed to load is
     named in one sentence on stderr, and the others are listed all the same."""
     entries = list(planners().values())
-    rows = [
+    rows: list[dict[str, object]] = [
         {"name": e.name, "summary": e.help, "origin": e.origin, "advised": e.needs_advisor, "steerable": e.steerable}
         for e in entries
     ]
-    failures = plugin_failures()
+    _listing("planners", rows, plugin_failures(), as_json)
+
+
+def _listing(kind: str, rows: list[dict[str, object]], failures: list[str], as_json: bool) -> None:
+    """One JSON object, or a line per row (name, [origin], summary); each failed plugin a warning on stderr."""
     if as_json:
-        typer.echo(json.dumps({"planners": rows, "failed_plugins": failures}))
+        typer.echo(json.dumps({kind: rows, "failed_plugins": failures}))
     else:
-        width = max(len(e.name) for e in entries)
-        for e in entries:
-            typer.echo(f"{e.name:<{width}}  [{e.origin}]  {e.help}")
+        width = max(len(str(row["name"])) for row in rows)
+        for row in rows:
+            typer.echo(f"{row['name']!s:<{width}}  [{row['origin']}]  {row['summary']}")
     for failure in failures:
         typer.echo(f"warning: {failure}", err=True)
 
@@ -49,13 +53,8 @@ def advisors_command(
     """List the advisors `--advisor` takes, built in and from plugins, with where each came from; a plugin
     that failed to load is named in one sentence on stderr."""
     assert set(ADVISOR_NAMES) <= set(BUILT_IN_ADVISORS)
-    rows = [{"name": name, "summary": summary, "origin": "llmastar"} for name, summary in BUILT_IN_ADVISORS.items()]
+    rows: list[dict[str, object]] = [
+        {"name": name, "summary": summary, "origin": "llmastar"} for name, summary in BUILT_IN_ADVISORS.items()
+    ]
     rows += [{"name": n, "summary": p.summary, "origin": origin} for n, (p, origin) in advisor_plugins().items()]
-    if as_json:
-        typer.echo(json.dumps({"advisors": rows, "failed_plugins": advisor_plugin_failures()}))
-    else:
-        width = max(len(row["name"]) for row in rows)
-        for row in rows:
-            typer.echo(f"{row['name']:<{width}}  [{row['origin']}]  {row['summary']}")
-    for failure in advisor_plugin_failures():
-        typer.echo(f"warning: {failure}", err=True)
+    _listing("advisors", rows, advisor_plugin_failures(), as_json)
