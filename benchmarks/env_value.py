@@ -39,7 +39,7 @@ def main() -> None:
         for value in ENV_VALUE_CHOICES:
             cells, ratios, found, seconds = [], [], 0, 0.0
             for name, problem in problems.items():
-                result = build_planner(PlanSpec(planner="llm-astar", advisor=advisor, env_value=value)).plan(problem)
+                result = build_planner(PlanSpec.of("llm-astar", advisor=advisor, env_value=value)).plan(problem)
                 complexity = metrics.search_complexity(result)
                 found += result.found
                 seconds += result.stats.wall_s

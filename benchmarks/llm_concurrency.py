@@ -126,7 +126,7 @@ def main() -> None:
     parser.add_argument("--delay", type=float, default=0.3)
     args = parser.parse_args()
     paper = PAPER_MAPS[args.map]
-    problem = PlanSpec(planner="llm-astar-step", ranking=args.ranking).problem(paper.grid(), paper.start, paper.goal)
+    problem = PlanSpec.of("llm-astar-step", ranking=args.ranking).problem(paper.grid(), paper.start, paper.goal)
     lines = []
     started = time.perf_counter()
     server, upstream = llama_server()

@@ -17,8 +17,9 @@ from llmastar.grid.load import load_map
 from llmastar.llm.client import LlmClient
 from llmastar.llm.spec import LlmSettings, build_client
 from llmastar.llm_advice.advisor import LlmAdvisor
+from llmastar.plan_spec import PlanSpec
 from llmastar.planners.llm_step import LlmStepAStar
-from llmastar.search.planners import classical_planner
+from llmastar.registry import build_planner
 from llmastar.search.problem import Problem
 from markers import write_block
 
@@ -38,7 +39,7 @@ def run(name: str, mode: str) -> str:
         return LlmAdvisor(clients[-1], p, move_advice=mode)
 
     result = LlmStepAStar(advisor).plan(problem)
-    astar = classical_planner("astar").plan(problem)
+    astar = build_planner(PlanSpec(planner="astar")).plan(problem)
     log = clients[0].ledger.log
     first, rest = log[0], log[1:]
 

@@ -76,7 +76,7 @@ def shaped_h_table() -> str:
                 lengths, searched, found = [], [], 0
                 for seed in (0, 1, 2) if advisor.startswith("noisy") else (0,):
                     for name, problem in problems.items():
-                        spec = PlanSpec(planner="llm-astar", advisor=advisor, env_value=value, value_terms=terms,
+                        spec = PlanSpec.of("llm-astar", advisor=advisor, env_value=value, value_terms=terms,
                                         seed=seed)
                         result = build_planner(spec).plan(problem)
                         found += result.found

@@ -115,7 +115,7 @@ def main() -> None:
     used: dict[str, list[str]] = {}
     for advisor in args.advisors.split(","):
         for steered in (False, True):
-            alone = PlanSpec(planner="llm-astar", advisor=advisor, env_value="bonus")
+            alone = PlanSpec.of("llm-astar", advisor=advisor, env_value="bonus")
             spec = alone.replace(veto="binding") if steered else alone
             seeds = SEEDS if advisor.startswith("noisy-oracle") else (0,)
             cells, found, calls, prompt, completion, seconds = [], 0, 0, 0, 0, 0.0

@@ -153,7 +153,7 @@ def test_every_planner_passes_the_checker_under_every_motion_model_it_accepts(pl
 @pytest.mark.parametrize("motion", list(MOTIONS))
 def test_ppo_walks_only_moves_of_the_motion_model_it_is_given(motion):
     paper_map = PAPER_MAPS["aisle-16"]
-    spec = PlanSpec(planner="ppo", ppo_episodes=20, motion=MOTIONS[motion])
+    spec = PlanSpec.of("ppo", ppo_episodes=20, motion=MOTIONS[motion])
     problem = spec.problem(paper_map.grid(), paper_map.start, paper_map.goal)
     result = build_planner(spec).plan(problem, trace=True)
     check_result(problem, result)

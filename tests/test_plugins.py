@@ -15,6 +15,7 @@ import pytest
 
 from llmastar import registry
 from llmastar.grid.builtin import PAPER_MAPS
+from llmastar.registry import entries
 from llmastar.search.check import check_result
 from llmastar.search.problem import Problem
 
@@ -33,9 +34,9 @@ def plugins_on_path(monkeypatch):
     """The plugin packages importable in this process, and the registry reading them anew (and forgetting
     them afterwards, so no other test sees them)."""
     monkeypatch.syspath_prepend(str(SITE))
-    registry._loaded.cache_clear()
+    entries._loaded.cache_clear()
     yield
-    registry._loaded.cache_clear()
+    entries._loaded.cache_clear()
 
 
 def problem(name: str = "aisle-24") -> Problem:
@@ -51,7 +52,7 @@ def test_planners_lists_every_planner_with_where_it_came_from_and_names_each_bro
     assert origins["bfs"] == origins["first-move"] == "llmastar-bfs"
     assert list(origins)[: len(registry.REGISTRY)] == list(registry.REGISTRY)  # built-ins first, in order
     warnings = done.stderr.splitlines()
-    assert len(warnings) == 3 == len(listed["failed_plugins"]) and "Traceback" not in done.stderr
+    assert len(warnings) == 4 == len(listed["failed_plugins"]) and "Traceback" not in done.stderr
     assert any("'raises' from llmastar-broken" in w and "this plugin's import fails on purpose" in w for w in warnings)
     assert any("'dict-planner'" in w and "not an llmastar.PlannerPlugin" in w for w in warnings)
     assert any("'second-astar'" in w and "named 'astar', which another one already has" in w for w in warnings)
@@ -71,6 +72,28 @@ def test_a_plugin_planner_plans_from_the_command_line_and_its_options_are_checke
     assert advised["found"] and advised["search_complexity"] == len(advised["path"])
     broken = llmastar_command("plan", "--map", "aisle-24", "--planner", "raises")
     assert broken.returncode == 2 and broken.stderr.splitlines()[-1].startswith("error: the planner plugin 'raises'")
+
+
+def test_a_plugins_own_option_is_a_flag_validated_by_its_model_and_refused_elsewhere():
+    shown = llmastar_command("plan", "--help")
+    assert "--max-moves" in shown.stdout and "For first-move: stop as stalled after this many moves." in " ".join(
+        shown.stdout.replace("│", " ").split())
+    short = json.loads(llmastar_command("plan", "--map", "aisle-24", "--planner", "first-move", "--advisor", "oracle",
+                                        "--max-moves", "3", "--json").stdout)
+    assert short["status"] == "stalled" and len(short["path"]) == 4  # the start and three moves
+    elsewhere = llmastar_command("plan", "--map", "aisle-24", "--planner", "astar", "--max-moves", "3")
+    assert elsewhere.returncode == 2
+    assert elsewhere.stderr.splitlines()[-1] == "error: --max-moves has no effect on astar; it is for first-move."
+    below = llmastar_command("plan", "--map", "aisle-24", "--planner", "first-move", "--advisor", "oracle",
+                             "--max-moves", "0")
+    assert below.stderr.splitlines()[-1] == "error: first-move: --max-moves must be at least 1, not 0."
+
+
+def test_a_plugin_option_clashing_with_a_shared_part_is_refused_at_load(plugins_on_path):
+    failures = registry.plugin_failures()
+    assert any("'seeded-options'" in f and "an option named 'seed', which is a shared part of every plan" in f
+               for f in failures)
+    assert "seeded-options" not in registry.planners()
 
 
 @pytest.mark.parametrize("planner, says", [("jumps", "returned an invalid path: "), ("crashes", "failed: ZeroDivisionError"),
@@ -95,6 +118,8 @@ def test_a_plugin_planner_plans_from_the_python_api_and_walks_unseen_terrain(plu
     assert walked.found and walked.extras["replans"] >= 1
     advised = llmastar.get_planner("first-move", advisor="oracle").plan(problem())
     assert advised.found and advised.stats.accessed == len(advised.path)
+    short = llmastar.get_planner("first-move", advisor="oracle", max_moves=2).plan(problem())
+    assert not short.found and len(short.path) == 3
     with pytest.raises(llmastar.LlmastarError, match="keeps no search budget"):
         llmastar.get_planner("bfs").plan(problem(), llmastar.Budget(max_expansions=5))
 
@@ -146,7 +171,7 @@ def test_the_listings_as_a_person_reads_them(plugins_on_path):
         lines = listed.stdout.splitlines()
         assert len(lines) == len(registry.planners()) and lines[0].startswith("astar ")
         assert any(line.startswith("bfs ") and "[llmastar-bfs]  breadth-first search" in line for line in lines)
-        assert len(listed.stderr.splitlines()) == 3 and all(w.startswith("warning: the planner plugin")
+        assert len(listed.stderr.splitlines()) == 4 and all(w.startswith("warning: the planner plugin")
                                                            for w in listed.stderr.splitlines())
         told = CliRunner().invoke(app, ["advisors"])
         assert told.exit_code == 0 and "noisy-oracle:P" in told.stdout

@@ -1,6 +1,7 @@
 """llmastar: LLM-advised A* path planning on occupancy grids, with a person in the loop."""
 
 from llmastar.api import get_planner
+from llmastar.catalog.entry import Options as PlannerOptions
 from llmastar.errors import LlmastarError, MapFormatError
 from llmastar.grid import Grid, MapSpec, load_map
 from llmastar.llm.spec import LlmSettings
@@ -22,6 +23,7 @@ __all__ = [
     "MapSpec",
     "MotionModel",
     "PlanSpec",
+    "PlannerOptions",
     "PlannerPlugin",
     "Problem",
     "Result",

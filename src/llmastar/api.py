@@ -11,22 +11,23 @@ import numpy as np
 
 from llmastar.errors import InputError
 from llmastar.llm.spec import LlmSettings
-from llmastar.plan_spec import PlanSpec, Sensing, validated
-from llmastar.registry import Attached, build_planner, planner_entry
+from llmastar.plan_spec import SHARED_FIELDS, PlanSpec, Sensing, validated
+from llmastar.registry import Attached, build_planner, option_fields, planner_entry
 from llmastar.search.planners import Planner
 
 #: get_planner's keywords beyond the spec's own fields: live objects and the sensing leaves by name.
 _EXTRA_OPTIONS = ("person", "sensing_model", "prior", "replan_search", "memory")
-_SPEC_FIELDS = tuple(f.name for f in dataclasses.fields(PlanSpec) if f.name != "planner")
+_SPEC_FIELDS = tuple(sorted(SHARED_FIELDS - {"planner"}))
 
 
 def get_planner(name: str, **options: Any) -> Planner:
-    """Build any registered planner by name. Options are the PlanSpec's fields (`llm` may be a spec string,
+    """Build any registered planner by name. Options are its own options (`weight`, `max_stages`, ...), the
+    PlanSpec's shared fields (`llm` may be a spec string,
     `sensing` a radius, `advisor` an Advisor or a factory), `person`, and the sensing leaves `sensing_model`,
     `prior` (a path or free cells), `replan_search` and `memory` (a memory file's path, or a RobotMemory
     kept in-process and updated by each walk). An option the planner does not read is refused."""
     entry = planner_entry(name)
-    allowed = (*_SPEC_FIELDS, *_EXTRA_OPTIONS)
+    allowed = (*_SPEC_FIELDS, *option_fields(), *_EXTRA_OPTIONS)
     unknown = sorted(set(options) - set(allowed))
     if unknown:
         raise InputError(f"get_planner takes no option '{unknown[0]}'; the options are {', '.join(sorted(allowed))}.")
@@ -44,7 +45,7 @@ def get_planner(name: str, **options: Any) -> Planner:
         if not entry.reads(leaf):
             raise InputError(
                 f"{name} does not use the option '{option}'"
-                + (f"; it reads {', '.join(sorted(entry.options))}." if entry.options else ".")
+                + (f"; it reads {', '.join(entry.readable)}." if entry.readable else ".")
             )
     advisor = options.pop("advisor", "llm")
     attached = Attached(advisor=None if isinstance(advisor, str) else advisor, person=options.pop("person", None))
@@ -72,7 +73,7 @@ def get_planner(name: str, **options: Any) -> Planner:
     elif held is not None:
         raise InputError("memory is for a robot that senses as it moves: add sensing=R.")
     named = advisor if isinstance(advisor, str) else "llm"
-    spec: PlanSpec = validated(lambda: PlanSpec(planner=name, advisor=named, **options))
+    spec: PlanSpec = validated(lambda: PlanSpec.of(name, advisor=named, **options))
     planner = build_planner(spec, attached)
     if held is not None:
         from llmastar.unknown.memory_file import RobotMemory

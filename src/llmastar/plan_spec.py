@@ -1,19 +1,22 @@
-"""`PlanSpec`: the one description of a plan (planner, its options, the motion model, sensing, the LLM
-settings and the advisor), typed, frozen and JSON round-trippable, with a version.
+"""`PlanSpec`: the one description of a plan, typed, frozen and JSON round-trippable, with a version: the
+planner's name, its own options (checked by the planner's entry, `llmastar.catalog`), and the shared parts
+(motion model, robot, sensing, LLM settings, advisor, veto, seed).
 
 The command line, sessions and their transcripts, the page's form and bench jobs all build one and hand it
-to the registry, which checks it against the planner's declared capabilities and builds the planner. So
-what a user set is never lost between a front end, a transcript and a replay. Two rules live here and
-nowhere else: the authors' ranking turns corner cutting on (their code let diagonals cut corners), and the
-plan's seed is the LLM's seed.
+to the registry, which checks it against the planner's entry and builds the planner. So what a user set is
+never lost between a front end, a transcript and a replay. Two rules live here and nowhere else: the
+authors' ranking turns corner cutting on (their code let diagonals cut corners), and the plan's seed is
+the LLM's seed.
 
-An option is a *leaf*: a dotted path into the spec (`weight`, `motion.connectivity`, `llm.budget.max_calls`).
-`OPTIONS` gives each leaf the command line exposes its flag and help; the page's form is `form_schema()`.
+An option is a *leaf*: a dotted path into the spec's shared parts (`motion.connectivity`,
+`llm.budget.max_calls`) or the name of a planner's own option (`weight`). `OPTIONS` gives each shared leaf
+its flag and help; a planner's options carry their own help.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import json
 import types
 import typing
 from pathlib import Path
@@ -21,20 +24,17 @@ from typing import Annotated, Any, Literal, get_args
 
 from pydantic import ConfigDict, Field, TypeAdapter, ValidationError
 from pydantic.dataclasses import dataclass
+from pydantic_core import to_jsonable_python
 
 from llmastar.advice.steering import VetoRule
 from llmastar.errors import InputError
 from llmastar.grid.core import Cell, Grid, cell_text
 from llmastar.grid.costmap import length_text, robot_map
 from llmastar.llm.spec import SPEC_HELP, LlmSettings
-from llmastar.planners.env_value import DEFAULT_ENV_VALUE, EnvValueChoice, ValueReward, ValueTerms
-from llmastar.planners.hierarchical import DEFAULT_MAX_STAGES
-from llmastar.rl.train import DEFAULT_EPISODES
 from llmastar.search.motion import MotionModel
 from llmastar.search.problem import Problem
 
-SPEC_VERSION = 1
-Ranking = Literal["textbook", "seed", "seed-reparent"]
+SPEC_VERSION = 2
 SensingKind = Literal["square", "sight"]
 ReplanSearch = Literal["backward", "forward"]
 STRICT = ConfigDict(extra="forbid")
@@ -75,22 +75,29 @@ class Robot:
         return self == Robot()
 
 
+#: A version 1 spec's planner options, written flat beside the shared parts, and their defaults then.
+V1_OPTIONS: dict[str, Any] = {
+    "ranking": "textbook",
+    "weight": None,
+    "max_stages": 8,
+    "env_value": "off",
+    "value_reward": "static",
+    "value_terms": "g",
+    "max_steps": None,
+    "model": None,
+    "ppo_episodes": 2000,
+}
+
+
 @dataclass(frozen=True, config=STRICT)
 class PlanSpec:
     planner: str = "astar"
+    #: The planner's own options by name (JSON values; the planner's entry validates them): only what was set,
+    #: so every other option is at the planner's default.
+    options: dict[str, Any] = Field(default_factory=dict)
     #: 'llm' (the model in `llm`), 'oracle', 'noisy-oracle:P', 'person', or an LLM spec (embedded, openai:M).
     advisor: str = "llm"
-    ranking: Ranking = "textbook"
-    #: The heuristic's weight w in f = g + w*h; None: the planner's own (wastar 2, llm-astar-step 1).
-    weight: Annotated[float, Field(ge=1.0)] | None = None
-    max_stages: Annotated[int, Field(ge=1)] = DEFAULT_MAX_STAGES
-    env_value: EnvValueChoice = DEFAULT_ENV_VALUE
-    value_reward: ValueReward = "static"
-    value_terms: ValueTerms = "g"
-    max_steps: Annotated[int, Field(ge=1)] | None = None
     seed: int = 0
-    model: Path | None = None
-    ppo_episodes: Annotated[int, Field(ge=1)] = DEFAULT_EPISODES
     motion: MotionModel = MotionModel()
     sensing: Sensing | None = None
     llm: LlmSettings = LlmSettings()
@@ -100,14 +107,23 @@ class PlanSpec:
     robot: Robot = Robot()
 
     def __post_init__(self) -> None:
-        if self.ranking.startswith("seed") and not self.motion.corner_cutting:
+        options = {k: v for k, v in to_jsonable_python(self.options).items() if v is not None}
+        object.__setattr__(self, "options", options)
+        if str(options.get("ranking", "")).startswith("seed") and not self.motion.corner_cutting:
             object.__setattr__(self, "motion", dataclasses.replace(self.motion, corner_cutting=True))
         if self.llm.seed != self.seed:
             object.__setattr__(self, "llm", dataclasses.replace(self.llm, seed=self.seed))
 
-    def weight_or(self, default: float) -> float:
-        """The weight the user set, or the planner's own default."""
-        return default if self.weight is None else self.weight
+    @staticmethod
+    def of(planner: str, **values: Any) -> PlanSpec:
+        """A spec from keywords: the shared parts by their names, anything else a planner option
+        (`PlanSpec.of("wastar", weight=3)`)."""
+        shared = {k: v for k, v in values.items() if k in SHARED_FIELDS}
+        options = {k: v for k, v in values.items() if k not in SHARED_FIELDS}
+        return PlanSpec(planner=planner, options=options, **shared)
+
+    def __hash__(self) -> int:
+        return hash(json.dumps(self.to_json(), sort_keys=True))
 
     def problem(self, grid: Grid, start: Cell, goal: Cell) -> Problem:
         """The query under this spec's motion model and robot: the one way a front end makes a Problem to
@@ -141,17 +157,23 @@ class PlanSpec:
 
     @staticmethod
     def from_json(data: object) -> PlanSpec:
-        """A spec from its JSON form; a wrong version or a bad value is one sentence (InputError)."""
+        """A spec from its JSON form (version 1's flat options are read too); a wrong version or a bad value
+        is one sentence (InputError)."""
         if not isinstance(data, dict):
             raise InputError("a plan spec must be a JSON object.")
         version = data.get("version")
-        if version != SPEC_VERSION:
-            raise InputError(f"this plan spec has version {version!r}; this llmastar reads version {SPEC_VERSION}.")
+        if version not in (1, SPEC_VERSION):
+            raise InputError(f"this plan spec has version {version!r}; this llmastar reads versions 1 and 2.")
         fields = {k: v for k, v in data.items() if k != "version"}
+        if version == 1:
+            flat = {k: fields.pop(k) for k in V1_OPTIONS if k in fields}
+            fields["options"] = {k: v for k, v in flat.items() if v != V1_OPTIONS[k]}
         return validated(lambda: _ADAPTER.validate_python(fields))
 
 
 _ADAPTER: TypeAdapter[PlanSpec] = TypeAdapter(PlanSpec)
+#: The spec's shared parts by name: a keyword or top-level leaf not among them is a planner option.
+SHARED_FIELDS = frozenset(f.name for f in dataclasses.fields(PlanSpec)) - {"options"}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -169,38 +191,6 @@ OPTIONS: dict[str, Option] = {
         "upper bound, not an LLM), 'noisy-oracle:P' (the oracle's answer with probability P, else a "
         "random one; seeded by --seed), or 'person' (with --interactive: you answer every question).",
     ),
-    "ranking": Option(
-        "--ranking",
-        "For astar and the A*-based advised planners (llm-astar-step, llm-astar, "
-        "llm-waypoints): 'textbook' or 'seed' (the authors' ranking; turns --corner-cutting on, as "
-        "their code had); astar also takes 'seed-reparent' (the seed ranking with the authors' re-parenting of "
-        "open cells).",
-    ),
-    "weight": Option(
-        "--weight",
-        "For wastar (default 2) and llm-astar-step (default 1, plain A*): the heuristic "
-        "weight w in f = g + w*h, at least 1.",
-    ),
-    "max_stages": Option("--max-stages", "For llm-astar: stages at most; the last one targets the goal."),
-    "env_value": Option(
-        "--env-value",
-        "For llm-astar: the environment value learned while searching: off, "
-        "bonus (pixel change rewarded) or cost (penalised).",
-    ),
-    "value_reward": Option(
-        "--value-reward",
-        "For llm-astar with --env-value: the pixel term of the value's reward, 'static' (the occupancy change "
-        "between a cell and its successor) or 'belief' (with --sensing: how much the robot's belief around the "
-        "successor changed since its last plan).",
-    ),
-    "value_terms": Option(
-        "--value-terms",
-        "For llm-astar with --env-value: 'g' (the learned cost enters g only; h stays a lower bound) or 'g+h' "
-        "(equation 3 as written: h is shaped too, so paths may be longer than optimal).",
-    ),
-    "max_steps": Option("--max-steps", "For llm-greedy: steps before it stops as stalled (default 4x the perimeter)."),
-    "model": Option("--model", "For ppo: a model from `llmastar train-ppo`."),
-    "ppo_episodes": Option("--ppo-episodes", "For ppo without --model: train on the fly for this many episodes first."),
     "motion.connectivity": Option("--connectivity", "8 or 4 neighbours."),
     "motion.corner_cutting": Option("--corner-cutting", "Let a diagonal pass a blocked corner."),
     "motion.cost": Option("--cost", "'octile' (diagonal sqrt 2) or 'manhattan' (diagonal 2)."),
@@ -311,7 +301,8 @@ def flag(leaf: str) -> str:
 
 
 def leaves(spec: PlanSpec) -> dict[str, Any]:
-    """Every option as a dotted leaf, values as Python objects (a Path stays a Path)."""
+    """Every option as a leaf, values as Python objects (a Path stays a Path): the shared parts' leaves and
+    the planner options that were set."""
     flat: dict[str, Any] = {}
 
     def walk(prefix: str, value: Any) -> None:
@@ -322,19 +313,24 @@ def leaves(spec: PlanSpec) -> dict[str, Any]:
             flat[prefix[:-1]] = value
 
     walk("", spec)
+    del flat["options"]
     if spec.sensing is None:
         del flat["sensing"]
         flat.update(NO_SENSING)
     for leaf in DERIVED:
         flat.pop(leaf, None)
-    return flat
+    return {**flat, **spec.options}
 
 
 def spec_from_leaves(flat: dict[str, Any]) -> PlanSpec:
-    """The spec whose leaves these are (missing ones at their defaults), validated in one sentence."""
-    nested: dict[str, Any] = {}
+    """The spec whose leaves these are (missing ones at their defaults; a top-level leaf that is no shared
+    part is a planner option, None meaning the planner's default), validated in one sentence."""
+    nested: dict[str, Any] = {"options": {}}
     for leaf, value in flat.items():
         *parents, last = leaf.split(".")
+        if not parents and last not in SHARED_FIELDS:
+            nested["options"][last] = value
+            continue
         node = nested
         for part in parents:
             node = node.setdefault(part, {})
@@ -353,9 +349,9 @@ def spec_from_leaves(flat: dict[str, Any]) -> PlanSpec:
 
 
 def changed(spec: PlanSpec) -> list[str]:
-    """The leaves set to something other than their default."""
+    """The leaves set to something other than their default (every planner option that was set)."""
     default = leaves(PlanSpec(planner=spec.planner))
-    return [leaf for leaf, value in leaves(spec).items() if value != default.get(leaf)]
+    return [leaf for leaf, value in leaves(spec).items() if leaf in spec.options or value != default.get(leaf)]
 
 
 def validated(make: Any, prefix: str = "") -> Any:
@@ -388,9 +384,10 @@ def _sentence(name: str, error: Any) -> str:
         "float_parsing": "must be a number",
         "bool_parsing": "must be true or false",
         "extra_forbidden": "is not an option",
+        "unexpected_keyword_argument": "is not an option",
         "missing": "is needed",
     }.get(error["type"])
-    if error["type"] in ("extra_forbidden", "missing"):
+    if error["type"] in ("extra_forbidden", "unexpected_keyword_argument", "missing"):
         return f"{name} {wants}."
     return f"{name} {wants}{given}." if wants else f"{name}: {str(error['msg']).lower()}{given}."
 
@@ -410,6 +407,7 @@ class LeafType:
 
 
 def leaf_type(leaf: str) -> LeafType:
+    """What a shared leaf takes (a planner option's type is in its entry's options model)."""
     owner: Any = {"motion": MotionModel, "sensing": Sensing, "llm": LlmSettings, "robot": Robot}.get(
         leaf.split(".")[0], PlanSpec
     )
@@ -426,29 +424,6 @@ def leaf_type(leaf: str) -> LeafType:
     return LeafType(type(choices[0]) if choices else annotation, choices, optional)
 
 
-#: Leaves a page may not set: paths on the server's disk, and what the server decides about its LLMs
-#: (which ones, how they are reached, what a plan may spend).
-SERVER_ONLY = frozenset(
-    {
-        "planner",
-        "model",
-        "ppo_episodes",
-        "sensing.prior",
-        "sensing.memory",
-        "robot.costmap",
-        "llm.spec",
-        "llm.base_url",
-        "llm.cache",
-        "llm.replay",
-        "llm.timeout_s",
-        "llm.concurrency",
-        "llm.max_tokens",
-        "llm.temperature",
-        "llm.budget.max_calls",
-        "llm.budget.max_tokens",
-        "llm.budget.max_seconds",
-    }
-)
 #: Leaves that name a file on the disk of the machine that plans (the memory file is also written).
 FILE_LEAVES = ("sensing.prior", "sensing.memory", "robot.costmap", "model", "llm.cache")
 
@@ -462,44 +437,3 @@ def server_files(spec: PlanSpec) -> list[str]:
         for leaf in FILE_LEAVES
         if values.get(leaf) is not None and not str(values[leaf]).startswith("stale:")
     ]
-
-
-#: Choices a page offers for leaves that take free text.
-PAGE_CHOICES: dict[str, tuple[str, ...]] = {
-    "advisor": ("llm", "oracle", "person", "noisy-oracle:0.5"),
-    "llm.history": ("reset", "window:4", "window:16"),
-}
-
-
-def page_leaves() -> list[str]:
-    return [leaf for leaf in leaves(PlanSpec()) if leaf not in SERVER_ONLY]
-
-
-def form_schema() -> dict[str, Any]:
-    """What the page's form is made from: the spec's JSON schema, and each leaf a page may set with its
-    flag, help, kind of control, choices and default."""
-    defaults = leaves(PlanSpec())
-    fields = {}
-    for leaf in page_leaves():
-        kind = leaf_type(leaf)
-        choices = kind.choices or PAGE_CHOICES.get(leaf, ())
-        control = (
-            "choice"
-            if choices
-            else "bool"
-            if kind.base is bool
-            else "int"
-            if kind.base is int
-            else "float"
-            if kind.base is float
-            else "text"
-        )
-        fields[leaf] = {
-            "flag": flag(leaf),
-            "help": OPTIONS[leaf].help if leaf in OPTIONS else "",
-            "control": control,
-            "choices": list(choices),
-            "optional": kind.optional,
-            "default": defaults[leaf],
-        }
-    return {"version": SPEC_VERSION, "schema": _ADAPTER.json_schema(mode="validation"), "fields": fields}

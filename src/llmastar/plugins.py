@@ -35,7 +35,9 @@ class PlannerPlugin:
     `registry.Attached` and returns any object with `plan(problem) -> Result`. A planner that consults an
     advisor (`needs_advisor`) gets it from `llmastar.advisor_for(spec, attached)`, so `--advisor`, the LLM
     settings and `--seed` reach it as they reach the built-in planners; `seeded` says its result depends on
-    `--seed` itself; a `walker` keeps no open list, so its search complexity is the cells it accessed."""
+    `--seed` itself; a `walker` keeps no open list, so its search complexity is the cells it accessed.
+    `options`, an `llmastar.catalog.Options` model, declares its own options: each becomes a flag of
+    `llmastar plan` (`max_depth` is `--max-depth`), validated before `build` and read from `spec.options`."""
 
     name: str
     summary: str
@@ -43,6 +45,7 @@ class PlannerPlugin:
     needs_advisor: bool = False
     seeded: bool = False
     walker: bool = False
+    options: Any = None
 
 
 @dataclass(frozen=True)

@@ -130,7 +130,7 @@ def test_declining_the_goal_itself_under_binding_vetoes_ends_with_the_reason():
 def test_a_persons_reward_enters_the_learned_value_and_is_drawn_in_the_record():
     grid = grid_of("\n".join(["." * 12] * 12))
     problem = Problem(grid, (0, 0), (11, 11))
-    spec = PlanSpec(planner="llm-astar", advisor="person", env_value="bonus")
+    spec = PlanSpec.of("llm-astar", advisor="person", env_value="bonus")
     avoid = Region(3, 3, 8, 8, -1.0)
 
     def plan(rewards: Sequence[Region]):
@@ -147,7 +147,7 @@ def test_the_llms_reward_layout_is_shown_and_a_decline_keeps_it_out():
     m = PAPER_MAPS["double-door-16"]
     problem = Problem(m.grid(), m.start, m.goal)
     person = Person(lambda p: Decision("decline") if p.kind == "rewards" else Decision("accept"))
-    spec = PlanSpec(planner="llm-astar", advisor="oracle", env_value="bonus")
+    spec = PlanSpec.of("llm-astar", advisor="oracle", env_value="bonus")
     result = build_planner(spec, Attached(person=person)).plan(problem)
     shown = [p for p in person.proposals if p.kind == "rewards"]
     assert shown and all(p.regions for p in shown)  # the oracle proposes the box of its path
@@ -190,7 +190,7 @@ def test_the_persons_rules_are_in_the_system_prompt():
 
 def session(name: str, **spec: object) -> Session:
     m = PAPER_MAPS[name]
-    return Session(Problem(m.grid(), m.start, m.goal), name, PlanSpec(**spec)).start()  # type: ignore[arg-type]
+    return Session(Problem(m.grid(), m.start, m.goal), name, PlanSpec.of(**spec)).start()  # type: ignore[arg-type]
 
 
 def test_an_unusable_subgoal_edit_is_refused_in_one_sentence():

@@ -51,7 +51,7 @@ LLM_OPTIONS = {
 
 
 def check_faithful(options: dict, name: str = "canyon-24") -> None:
-    spec = PlanSpec(**options)
+    spec = PlanSpec.of(**options)
     original, transcript = recorded(spec, name)
     assert transcript_spec(transcript) == spec
     again = replay(transcript)
@@ -74,7 +74,7 @@ def test_a_session_with_the_embedded_llm_replays_with_each_llm_option(name):
 
 
 def test_a_version_3_transcript_replays_with_the_default_motion_model():
-    spec = PlanSpec(planner="llm-astar", advisor="oracle", max_stages=3)
+    spec = PlanSpec.of("llm-astar", advisor="oracle", max_stages=3)
     original, transcript = recorded(spec)
     transcript["version"] = 3
     del transcript["spec"], transcript["mode"]

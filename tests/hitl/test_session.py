@@ -26,7 +26,7 @@ def session(name: str = "double-door-24", advisor: str = "oracle", mode: str = "
             planner: str = "llm-astar", start: bool = True) -> Session:
     paper_map = PAPER_MAPS[name]
     problem = Problem(paper_map.grid(), paper_map.start, paper_map.goal)
-    made = Session(problem, name, PlanSpec(planner=planner, advisor=advisor, env_value="off"), mode=mode)
+    made = Session(problem, name, PlanSpec(planner=planner, advisor=advisor), mode=mode)
     return made.start() if start else made
 
 

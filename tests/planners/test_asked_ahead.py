@@ -36,7 +36,7 @@ from tests.llm.move_server import MoveServer
 
 def spec_for(url: str, concurrency: int, ranking: str = "textbook", **llm: object) -> PlanSpec:
     settings_ = LlmSettings(spec="openai:scripted", base_url=url, concurrency=concurrency, **llm)
-    return PlanSpec(planner="llm-astar-step", ranking=ranking, llm=settings_)
+    return PlanSpec.of("llm-astar-step", ranking=ranking, llm=settings_)
 
 
 def paper_problem(name: str) -> Problem:

@@ -37,7 +37,7 @@ def test_unset_it_is_plain_astar_and_the_oracle_stays_within_the_weight(name):
     unset = get_planner("llm-astar-step", advisor=silent).plan(problem)
     astar = get_planner("astar").plan(problem)
     assert unset.path == astar.path and unset.stats.expanded == astar.stats.expanded
-    weighted = build_planner(PlanSpec(planner="llm-astar-step", advisor="oracle", weight=2.0)).plan(problem)
+    weighted = build_planner(PlanSpec.of("llm-astar-step", advisor="oracle", weight=2.0)).plan(problem)
     assert weighted.found and weighted.cost <= 2.0 * astar.cost + 1e-9
 
 
@@ -45,6 +45,6 @@ def test_it_is_refused_where_nothing_reads_it_and_below_one():
     from llmastar.errors import InputError
 
     with pytest.raises(InputError, match="--weight has no effect on llm-greedy; it is for wastar, llm-astar-step"):
-        build_planner(PlanSpec(planner="llm-greedy", advisor="oracle", weight=2.0))
-    with pytest.raises(InputError, match=r"--weight must be at least 1\.0, not 0\.5"):
-        PlanSpec.from_json({**PlanSpec(planner="llm-astar-step").to_json(), "weight": 0.5})
+        build_planner(PlanSpec.of("llm-greedy", advisor="oracle", weight=2.0))
+    with pytest.raises(InputError, match=r"^llm-astar-step: --weight must be at least 1\.0, not 0\.5\.$"):
+        build_planner(PlanSpec.from_json({**PlanSpec(planner="llm-astar-step").to_json(), "options": {"weight": 0.5}}))

@@ -111,12 +111,11 @@ def size_table(
     return "\n".join(lines)
 
 
-def jump_point_note(rows: list[dict]) -> list[str]:
-    """jps counts jump points, not cells: said under any table that has it, never left to be misread."""
-    if not any(r["planner"] == "jps" for r in rows):
-        return []
-    return [
-        "",
-        "jps's search complexity counts jump points (open + closed), not cells; the cells it passes over "
-        "while jumping are in each row's extras as `cells_scanned`.",
-    ]
+def complexity_notes(rows: list[dict]) -> list[str]:
+    """What a planner's search complexity counts where that is not cells (jps: jump points), said under any
+    table that has it, never left to be misread."""
+    from llmastar.registry import planners
+
+    shown = {r["planner"] for r in rows}
+    notes = [e.complexity_note for e in planners().values() if e.name in shown and e.complexity_note]
+    return ["", *notes] if notes else []

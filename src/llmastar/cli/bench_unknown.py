@@ -86,7 +86,8 @@ def unknown_command(
     repeated A*, D* Lite and the advised planners (an oracle advisor knows the true map)."""
     from llmastar.bench.suites.unknown import unknown_jobs, unknown_table, value_options
     from llmastar.grid.builtin import PAPER_MAPS
-    from llmastar.registry import planner_entry
+    from llmastar.registry import holders, planner_entry
+    from llmastar.registry import planners as registered
     from llmastar.unknown.sensing import SensingModel, sensing_kind
 
     with user_errors():
@@ -127,8 +128,8 @@ def unknown_command(
         value_list = [v.strip() for v in values.split(",") if v.strip()] or ["off"]
         for value in value_list:
             value_options(value)
-        if value_list != ["off"] and "llm-astar" not in names:
-            raise InputError("--values is for llm-astar: add it to --planners.")
+        if value_list != ["off"] and not any(n in registered() and registered()[n].reads("env_value") for n in names):
+            raise InputError(f"--values is for {holders('env_value')}: add it to --planners.")
         memories = [m.strip() for m in memory.split(",") if m.strip()]
         if not memories or set(memories) - {"none", "earlier"}:
             raise InputError(f"--memory takes 'none', 'earlier' or both, not '{memory}'.")

@@ -106,7 +106,7 @@ def eval_command(
         settings = llm
         specs = [*map_specs(maps), *(f"meng:{llm.seed}:{index}" for index in range(generated))]
         questions = map_questions(specs, states, llm.seed)
-        make_model = advisor_factory(PlanSpec(planner="llm-astar-step", llm=settings, seed=llm.seed))
+        make_model = advisor_factory(PlanSpec(llm=settings, seed=llm.seed))  # the LLM alone: no planner reads it here
         run_suite(
             "advice",
             advice_jobs(specs, ADVISED, ACCURACIES, curve_seeds),

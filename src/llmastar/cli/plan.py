@@ -36,7 +36,9 @@ def plan_command(
         Optional[str], typer.Option(help="Start cell 'I,J' (row, column); built-in maps have one.")
     ] = None,
     goal: Annotated[Optional[str], typer.Option(help="Goal cell 'I,J' (row, column); built-in maps have one.")] = None,
-    planner: Annotated[str, typer.Option(help="; ".join(f"{e.name}: {e.help}" for e in planners().values()))] = "astar",
+    planner: Annotated[
+        str, typer.Option(help="; ".join(f"{e.name}: {e.summary}" for e in planners().values()))
+    ] = "astar",
     max_expansions: Annotated[Optional[int], typer.Option(min=1, help="Stop after this many expansions.")] = None,
     max_seconds: Annotated[Optional[float], typer.Option(min=0.0, help="Stop after this many seconds.")] = None,
     as_json: Annotated[

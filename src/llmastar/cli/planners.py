@@ -19,7 +19,7 @@ def planners_command(
     named in one sentence on stderr, and the others are listed all the same."""
     entries = list(planners().values())
     rows: list[dict[str, object]] = [
-        {"name": e.name, "summary": e.help, "origin": e.origin, "advised": e.needs_advisor, "steerable": e.steerable}
+        {"name": e.name, "summary": e.summary, "origin": e.origin, "advised": e.needs_advisor, "steerable": e.steerable}
         for e in entries
     ]
     _listing("planners", rows, plugin_failures(), as_json)

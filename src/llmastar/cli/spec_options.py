@@ -1,10 +1,13 @@
-"""The plan spec's options as command-line flags, derived from its fields: `@spec_options()` adds a flag for
-every leaf of `plan_spec.OPTIONS` outside the LLM's (those come from `llm_options`), with the spec's
-default and help, and hands the command the leaves given as one dict. Adding an option to the spec adds
-its flag here without another list."""
+"""The plan spec's options as command-line flags, derived from its fields and from the planners' entries:
+`@spec_options()` adds a flag for every shared leaf of `plan_spec.OPTIONS` outside the LLM's (those come
+from `llm_options`), with the spec's default and help, and one for every planner option any planner
+declares (a plugin's included; unset by default, so each planner keeps its own default), and hands the
+command the leaves given as one dict. Adding an option to a planner adds its flag here without another
+list."""
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 from pathlib import Path
 from typing import Annotated, Any, Optional
@@ -13,6 +16,7 @@ import typer
 
 from llmastar.cli.grouped_options import grouped
 from llmastar.plan_spec import OPTIONS, PlanSpec, leaf_type, leaves
+from llmastar.registry import OptionField, option_fields
 
 #: Leaves that other options carry: the LLM's (llm_options) and the seed (with them, as --seed).
 _ELSEWHERE = ("llm.", "seed")
@@ -35,6 +39,12 @@ def _help(leaf: str) -> str:
     return text if all(str(c) in text for c in choices) else f"{text} One of {', '.join(map(str, choices))}."
 
 
+def _option_help(field: OptionField) -> str:
+    text = field.help()
+    missing = [str(c) for c in field.choices if not re.search(rf"(?<![\w-]){re.escape(str(c))}(?![\w-])", text)]
+    return f"{text} One of {', '.join(map(str, field.choices))}." if missing else text
+
+
 def _declaration(leaf: str) -> str:
     """The flag as typer declares it: a switch pair for a yes/no leaf (`--corner-cutting/--no-corner-cutting`)."""
     name = OPTIONS[leaf].flag
@@ -53,6 +63,13 @@ def spec_options(prefixes: tuple[str, ...] = ("",)) -> Callable[[Callable[..., A
         name: (_DEFAULTS[leaf], Annotated[_cli_type(leaf), typer.Option(_declaration(leaf), help=_help(leaf))])
         for leaf, name in names.items()
     }
+    if "" in prefixes:
+        for field in option_fields().values():
+            names[field.name] = field.name
+            flags[field.name] = (
+                None,
+                Annotated[Optional[field.base], typer.Option(field.flag, help=_option_help(field))],
+            )
 
     def decorate(command: Callable[..., Any]) -> Callable[..., Any]:
         return grouped(command, "spec_values", flags, lambda values: {leaf: values[n] for leaf, n in names.items()})

@@ -15,13 +15,15 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from llmastar.registry import askers_of
+
 #: kind of question: (the score that places it, its sign: +1 higher is better), and the planners asking it.
 PLACING = {
     "moves": ("move_f1", 1.0),
     "subgoals": ("subgoal_on_optimal_path", 1.0),
     "waypoints": ("waypoint_detour", -1.0),
 }
-PLANNERS = {"moves": ("llm-astar-step", "llm-greedy"), "subgoals": ("llm-astar",), "waypoints": ("llm-waypoints",)}
+PLANNERS = {kind: tuple(askers_of(kind)) for kind in PLACING}
 
 
 @dataclass(frozen=True)

@@ -4,13 +4,16 @@ from __future__ import annotations
 
 import dataclasses
 import json
+from typing import Any
+
+from pydantic import TypeAdapter
 
 from llmastar.advisors import ADVISOR_NAMES, advisor_plugins, is_llm_advisor
 from llmastar.errors import InputError
 from llmastar.llm.spec import LlmSettings
-from llmastar.plan_spec import PlanSpec, page_leaves, spec_from_leaves, validated
+from llmastar.plan_spec import OPTIONS, SPEC_VERSION, PlanSpec, flag, leaf_type, leaves, spec_from_leaves, validated
 from llmastar.planners.noisy_oracle import is_noisy_oracle
-from llmastar.registry import check_spec
+from llmastar.registry import OptionField, check_spec, option_fields, planner_entry, steerable_planners
 
 #: The longest plan-options JSON a page may send.
 MAX_SPEC_CHARS = 4000
@@ -47,3 +50,91 @@ def page_spec(text: str, planner: str, served: LlmSettings) -> PlanSpec:
     spec = spec_from_leaves({**plain, "planner": planner, "llm": llm})
     check_spec(spec, steered=True)
     return spec
+
+
+#: Leaves a page may not set: paths on the server's disk, and what the server decides about its LLMs
+#: (which ones, how they are reached, what a plan may spend).
+SERVER_ONLY = frozenset(
+    {
+        "planner",
+        "sensing.prior",
+        "sensing.memory",
+        "robot.costmap",
+        "llm.spec",
+        "llm.base_url",
+        "llm.cache",
+        "llm.replay",
+        "llm.timeout_s",
+        "llm.concurrency",
+        "llm.max_tokens",
+        "llm.temperature",
+        "llm.budget.max_calls",
+        "llm.budget.max_tokens",
+        "llm.budget.max_seconds",
+    }
+)
+#: Choices a page offers for leaves that take free text.
+PAGE_CHOICES: dict[str, tuple[str, ...]] = {
+    "advisor": ("llm", "oracle", "person", "noisy-oracle:0.5"),
+    "llm.history": ("reset", "window:4", "window:16"),
+}
+
+
+def page_leaves() -> list[str]:
+    """The shared leaves a page may set, and the options of the planners it steers."""
+    shared = [leaf for leaf in leaves(PlanSpec()) if leaf not in SERVER_ONLY]
+    return shared + [name for name in option_fields(steerable_planners()) if name not in SERVER_ONLY]
+
+
+def form_schema() -> dict[str, Any]:
+    """What the page's form is made from: the spec's JSON schema, and each leaf a page may set with its
+    flag, help, kind of control, choices and default."""
+    defaults = leaves(PlanSpec())
+    options = option_fields(steerable_planners())
+    fields = {}
+    for leaf in page_leaves():
+        if leaf in options:
+            fields[leaf] = _option_control(options[leaf])
+            continue
+        kind = leaf_type(leaf)
+        choices = kind.choices or PAGE_CHOICES.get(leaf, ())
+        control = (
+            "choice"
+            if choices
+            else "bool"
+            if kind.base is bool
+            else "int"
+            if kind.base is int
+            else "float"
+            if kind.base is float
+            else "text"
+        )
+        fields[leaf] = {
+            "flag": flag(leaf),
+            "help": OPTIONS[leaf].help if leaf in OPTIONS else "",
+            "control": control,
+            "choices": list(choices),
+            "optional": kind.optional,
+            "default": defaults[leaf],
+        }
+    schemas = {name: planner_entry(name).options.model_json_schema() for name in steerable_planners()}
+    return {
+        "version": SPEC_VERSION,
+        "schema": TypeAdapter(PlanSpec).json_schema(mode="validation"),
+        "options_schemas": schemas,
+        "fields": fields,
+    }
+
+
+def _option_control(field: OptionField) -> dict[str, Any]:
+    """A planner option's control; its default is the first steered planner's (`defaults` has each one's)."""
+    control = "choice" if field.choices else {bool: "bool", int: "int", float: "float"}.get(field.base, "text")
+    return {
+        "flag": field.flag,
+        "help": field.help(),
+        "control": control,
+        "choices": list(field.choices),
+        "optional": field.optional,
+        "default": next(iter(field.defaults.values())),
+        "defaults": field.defaults,
+    }

@@ -11,7 +11,7 @@ from llmastar.grid.core import Grid
 from llmastar.grid.text import parse_text
 from llmastar.hitl.script import Script
 from llmastar.hitl.session import TRANSCRIPT_VERSION, Session
-from llmastar.plan_spec import SPEC_VERSION, PlanSpec
+from llmastar.plan_spec import PlanSpec
 
 #: Keys of a result record that are clock readings, not outcomes.
 TIMING_KEYS = ("search_s", "wall_s", "llm_seconds", "first_plan_s")
@@ -52,7 +52,7 @@ def transcript_spec(data: dict[str, Any]) -> PlanSpec:
     radius, model, prior = saved.pop("sensing", None), saved.pop("sensing_model", "square"), saved.pop("prior", None)
     if radius is not None:
         saved["sensing"] = {"radius": radius, "model": model, "prior": prior}
-    return PlanSpec.from_json({"version": SPEC_VERSION, **saved, "llm": llm})
+    return PlanSpec.from_json({"version": 1, **saved, "llm": llm})  # version 1: planner options written flat
 
 
 def replay(data: dict[str, Any]) -> Session:

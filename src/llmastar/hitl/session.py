@@ -31,7 +31,7 @@ from llmastar.hitl.decisions import region_problem
 from llmastar.hitl.events import finished_event, proposal_event
 from llmastar.hitl.script import Script
 from llmastar.plan_spec import PlanSpec
-from llmastar.registry import Attached, build_planner
+from llmastar.registry import Attached, build_planner, holders
 from llmastar.report import result_record
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result
@@ -460,11 +460,12 @@ class Session:
         self._new_rewards.extend(regions)
         text = "; ".join(r.text() for r in regions)
         self._emit_locked({"type": "reward", "regions": [r.to_json() for r in regions], "text": text})
-        shaped = self.spec.planner == "llm-astar" and self.spec.env_value != "off"
+        shaped = self.spec.options.get("env_value", "off") != "off"  # only a planner that learns one has it
         effect = (
             "it enters the environment value's reward layout from the next stage on"
             if shaped
-            else "the advisor hears it with every later question (it shapes the cost in llm-astar with --env-value)"
+            else "the advisor hears it with every later question (it shapes the cost in "
+            f"{holders('env_value')} with --env-value)"
         )
         return True, f"reward noted: {text}; {effect}."
 

@@ -38,12 +38,12 @@ from llmastar.grid.text import format_text
 from llmastar.hitl.baselines import baseline_rows, card_row
 from llmastar.hitl.decisions import parse_decision
 from llmastar.hitl.guard import COOKIE, guard, presented_token, token_matches
-from llmastar.hitl.page_spec import page_spec
+from llmastar.hitl.page_spec import form_schema, page_spec
 from llmastar.hitl.replay import READABLE, outcome, replay, transcript_spec
 from llmastar.hitl.server_config import ServerConfig
 from llmastar.hitl.session import MODES, Session
 from llmastar.hitl.session_store import SessionStore, StoreFull
-from llmastar.plan_spec import PlanSpec, form_schema, server_files
+from llmastar.plan_spec import PlanSpec, server_files
 from llmastar.registry import planner_entry, steerable_planners
 from llmastar.search.problem import Problem
 
@@ -214,7 +214,7 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
 
     @app.get("/api/planners")
     def planners() -> list[dict[str, str]]:
-        return [{"name": name, "help": planner_entry(name).help} for name in STEERABLE]
+        return [{"name": name, "help": planner_entry(name).summary} for name in STEERABLE]
 
     @app.get("/api/llms")
     def llms() -> list[str]:
@@ -234,7 +234,7 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
             "planners": [
                 {
                     "name": n,
-                    "help": planner_entry(n).help,
+                    "help": planner_entry(n).summary,
                     "reads": [f for f in schema["fields"] if planner_entry(n).reads(f)],
                 }
                 for n in STEERABLE

@@ -2,12 +2,11 @@
 
 from llmastar.search.budget import Budget
 from llmastar.search.motion import MotionModel
-from llmastar.search.planners import CLASSICAL, Planner, classical_planner
+from llmastar.search.planners import Planner
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result, SearchStats, Status, Trace
 
 __all__ = [
-    "CLASSICAL",
     "Budget",
     "MotionModel",
     "Planner",
@@ -16,5 +15,4 @@ __all__ = [
     "SearchStats",
     "Status",
     "Trace",
-    "classical_planner",
 ]

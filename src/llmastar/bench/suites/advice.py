@@ -21,9 +21,12 @@ from typing import Any
 from llmastar.bench.jobs import Job
 from llmastar.bench.tables import is_found, number
 from llmastar.plan_spec import PlanSpec
+from llmastar.registry import advised_planners
 
 ACCURACIES = (0.0, 0.25, 0.5, 0.75, 0.9, 1.0)
-ADVISED = ("llm-astar-step", "llm-astar", "llm-greedy", "llm-waypoints")
+#: Every advised planner, in the registry's order: the noisy oracle answers each kind of question.
+ADVISED = tuple(advised_planners())
+#: The classical rows the curve is drawn against: the optimal reference first, then the weighted and greedy.
 BASELINES = ("astar", "wastar", "gbfs")
 BASELINE_NAMES = {"astar": "A*", "wastar": "weighted A* (w = 2)", "gbfs": "greedy best-first"}
 Row = dict[str, Any]
@@ -79,7 +82,7 @@ def _ratios(rows: Sequence[Row], key: str, astar: dict[str, float], found_only: 
 
 
 def _astar(rows: Sequence[Row], key: str) -> dict[str, float]:
-    return {r["map"]: number(r[key]) or 0.0 for r in rows if r["row"] == "astar" and is_found(r)}
+    return {r["map"]: number(r[key]) or 0.0 for r in rows if r["row"] == BASELINES[0] and is_found(r)}
 
 
 def curve(rows: Sequence[Row]) -> dict[str, list[Point]]:
@@ -245,7 +248,7 @@ def plot_curves(rows: list[Row], folder: Path) -> list[Path]:
             left.axhline(search, color=colour, linestyle=dash, label=BASELINE_NAMES[base])
             if length is not None:
                 right.axhline(length, color=colour, linestyle=dash, label=BASELINE_NAMES[base])
-        for base in ("astar", "wastar"):
+        for base in BASELINES[:2]:
             found = break_even(series, baselines[base][0]) if base in baselines else None
             where = found[0] if found is not None else None
             if where is not None and where > series[0].accuracy:

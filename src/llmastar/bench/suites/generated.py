@@ -6,7 +6,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from llmastar.bench.jobs import Job
-from llmastar.bench.tables import jump_point_note, size_table
+from llmastar.bench.tables import complexity_notes, size_table
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.meng_maps import meng_map
 from llmastar.grid.movingai import load_scen
@@ -95,4 +95,4 @@ def scale_table(rows: list[dict]) -> str:
         )
         parts.append(size_table(rows, large))
         parts.append("")
-    return "\n".join(parts + jump_point_note(rows))
+    return "\n".join(parts + complexity_notes(rows))

@@ -6,11 +6,11 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from llmastar.bench.jobs import Job
-from llmastar.bench.tables import is_found, jump_point_note, number
+from llmastar.bench.tables import complexity_notes, is_found, number
 from llmastar.errors import InputError
 from llmastar.grid.movingai import load_scen
 from llmastar.llm.spec import LlmSettings
-from llmastar.registry import fit_spec
+from llmastar.registry import fit_spec, reference_planner
 
 
 def movingai_jobs(
@@ -52,7 +52,8 @@ def movingai_jobs(
 
 def movingai_table(rows: list[dict]) -> str:
     """Per map and planner: mean cost / optimum, mean search complexity / A*'s, mean seconds."""
-    astar = {(r["map"], r["query"]): number(r["search_complexity"]) for r in rows if r["planner"] == "astar"}
+    optimal = reference_planner()
+    astar = {(r["map"], r["query"]): number(r["search_complexity"]) for r in rows if r["planner"] == optimal}
     groups: dict[tuple[str, str], list[dict]] = {}
     for row in rows:
         groups.setdefault((Path(row["map"].removeprefix("file:")).name, row["row"]), []).append(row)
@@ -82,4 +83,4 @@ def movingai_table(rows: list[dict]) -> str:
             f"| {map_name} | {label} | {len(members)} | {len(found)} | {mean(ratios, 4)} | {mean(relative)} "
             f"| {mean(ms, 2)} |"
         )
-    return "\n".join(lines + jump_point_note(rows))
+    return "\n".join(lines + complexity_notes(rows))

@@ -38,7 +38,7 @@ class PaperRow:
 
 
 def row(label: str, planner: str, repeats: bool = False, slow: bool = False, **fields: Any) -> PaperRow:
-    return PaperRow(label, PlanSpec(planner=planner, **fields), repeats, slow)
+    return PaperRow(label, PlanSpec.of(planner, **fields), repeats, slow)
 
 
 CLASSICAL = [
@@ -87,7 +87,7 @@ def paper_jobs(
                 continue
             if paper_row.group == "llm" and llm_maps is not None and name not in llm_maps:
                 continue
-            if spec.planner == "ppo" and ppo_maps is not None and name not in ppo_maps:
+            if paper_row.group == "ppo" and ppo_maps is not None and name not in ppo_maps:
                 continue
             for seed in range(runs if paper_row.repeats else 1):
                 fitted = fit_spec(
@@ -98,7 +98,9 @@ def paper_jobs(
 
 
 def _fields(spec: PlanSpec) -> dict[str, object]:
-    return {f.name: getattr(spec, f.name) for f in dataclasses.fields(spec) if f.name != "planner"}
+    """The spec as keywords: its shared parts and its planner's options."""
+    shared = {f.name: getattr(spec, f.name) for f in dataclasses.fields(spec) if f.name not in ("planner", "options")}
+    return {**shared, **spec.options}
 
 
 PAPER_DIFFERENCES = [

@@ -17,7 +17,7 @@ from llmastar.grid.core import Grid
 from llmastar.grid.movingai import load_movingai, load_scen
 from llmastar.llm.spec import LlmSettings
 from llmastar.plan_spec import Sensing, SensingKind
-from llmastar.registry import fit_spec
+from llmastar.registry import fit_spec, planner_entry
 from llmastar.search.problem import Problem
 
 #: The MovingAI queries walked by default: the first of these scen buckets (optimal lengths about 20 and 40),
@@ -118,7 +118,7 @@ def unknown_jobs(
         for radius, prior, earlier, planner in itertools.product(radii, priors, memories, planners):
             forward = planner == FORWARD_ASTAR
             sensing = Sensing(radius, sensing_model, "stale:0" if prior else None, "forward" if forward else "backward")
-            for value in values if planner == "llm-astar" else ("off",):
+            for value in values if not forward and planner_entry(planner).reads("env_value") else ("off",):
                 options = value_options(value)
                 jobs.append(
                     Job(

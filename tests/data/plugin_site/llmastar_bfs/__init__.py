@@ -7,7 +7,9 @@ from __future__ import annotations
 import time
 from collections import deque
 
-from llmastar import AdvisorPlugin, PlannerPlugin, advisor_for
+from pydantic import Field
+
+from llmastar import AdvisorPlugin, PlannerOptions, PlannerPlugin, advisor_for
 from llmastar.advice.advisor import QuietAdvisor
 from llmastar.search.result import Result, SearchStats, Status
 
@@ -42,15 +44,17 @@ class BreadthFirst:
 class FirstAdvisedMove:
     """Walks the first move its advisor names at each cell (the plugin that consults `--advisor`)."""
 
-    def __init__(self, advisor_factory):
+    def __init__(self, advisor_factory, max_moves=None):
         self.advisor_factory = advisor_factory
+        self.max_moves = max_moves
 
     def plan(self, problem):
         from llmastar.advice.advisor import move_question
 
         advisor = self.advisor_factory(problem)
         path, previous = [problem.start], None
-        while path[-1] != problem.goal and len(path) <= problem.grid.free_count():
+        limit = problem.grid.free_count() if self.max_moves is None else self.max_moves
+        while path[-1] != problem.goal and len(path) <= limit:
             cell = path[-1]
             proposed = [m for m in (advisor.moves(move_question(problem, cell, previous, 0.0)) or [])
                         if m in problem.motion.neighbours(problem.grid, cell) and m not in path]
@@ -65,9 +69,17 @@ class FirstAdvisedMove:
 
 BFS = PlannerPlugin(name="bfs", summary="breadth-first search from a plugin: fewest moves, whatever they cost",
                     build=lambda spec, attached: BreadthFirst())
+class FirstMoveOptions(PlannerOptions):
+    max_moves: int | None = Field(None, ge=1, description="Stop as stalled after this many moves.")
+
+
+def first_move(spec, attached):
+    options = FirstMoveOptions.model_validate(spec.options)
+    return FirstAdvisedMove(advisor_for(spec, attached), options.max_moves)
+
+
 FIRST_MOVE = PlannerPlugin(name="first-move", summary="walk the advisor's first proposed move (a plugin)",
-                           build=lambda spec, attached: FirstAdvisedMove(advisor_for(spec, attached)),
-                           needs_advisor=True, walker=True)
+                           build=first_move, needs_advisor=True, walker=True, options=FirstMoveOptions)
 
 
 class TowardTheGoal(QuietAdvisor):

@@ -1,8 +1,8 @@
 """A plugin package that fails as real ones do: one entry point's module raises on import, another names an
-object that is no PlannerPlugin, a third takes a built-in planner's name; three load, but one answers with a
+object that is no PlannerPlugin, a third takes a built-in planner's name, a fourth declares an option named like a shared part; three load, but one answers with a
 path through the wall, one raises while it plans and one cannot build its planner."""
 
-from llmastar import AdvisorPlugin, PlannerPlugin
+from llmastar import AdvisorPlugin, PlannerOptions, PlannerPlugin
 from llmastar.search.result import Result, Status
 
 
@@ -29,3 +29,11 @@ def _no_build(spec, attached):
 
 UNBUILT = PlannerPlugin(name="unbuilt", summary="cannot build its planner", build=_no_build)
 TAKEN_ADVISOR = AdvisorPlugin(name="oracle", summary="a second oracle", build=lambda spec, problem: None)
+
+
+class SeedOption(PlannerOptions):
+    seed: int = 0  # every plan's seed is a shared part already: a second one would be ambiguous
+
+
+SEEDED_OPTIONS = PlannerPlugin(name="seeded-options", summary="declares its own seed",
+                               build=lambda spec, attached: Crasher(), options=SeedOption)

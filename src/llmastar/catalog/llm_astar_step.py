@@ -1,0 +1,33 @@
+"""The paper's LLM A*: the advisor names the moves worth taking at each expanded cell."""
+
+from __future__ import annotations
+
+from pydantic import Field
+
+from llmastar.catalog.advised import ADVISED_SHARED, AdvisedRanking, ranking_field
+from llmastar.catalog.entry import COST_OPTIONS, Options, Parts, PlannerEntry
+from llmastar.search.planners import Planner
+
+
+class LlmStepOptions(Options):
+    ranking: AdvisedRanking = ranking_field()
+    weight: float = Field(1.0, ge=1.0, description="The heuristic weight w in f = g + w*h, at least 1 (1: plain A*).")
+
+
+def _build(options: LlmStepOptions, parts: Parts) -> Planner:
+    from llmastar.planners.llm_step import LlmStepAStar
+
+    return LlmStepAStar(parts.advisor(), ranking=options.ranking, weight=options.weight)
+
+
+ENTRY = PlannerEntry(
+    "llm-astar-step",
+    "the paper's LLM A*: the advisor names the moves worth taking at each expanded cell",
+    _build,
+    LlmStepOptions,
+    ADVISED_SHARED | COST_OPTIONS,
+    needs_advisor=True,
+    steerable=True,
+    asks=frozenset({"moves"}),
+    asks_ahead=True,
+)

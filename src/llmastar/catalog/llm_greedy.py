@@ -1,0 +1,34 @@
+"""The paper's LLM Greedy: step to the proposed neighbour nearest the goal, no backtracking."""
+
+from __future__ import annotations
+
+from pydantic import Field
+
+from llmastar.catalog.advised import ADVISED_SHARED
+from llmastar.catalog.entry import Options, Parts, PlannerEntry
+from llmastar.search.planners import Planner
+
+
+class LlmGreedyOptions(Options):
+    max_steps: int | None = Field(
+        None, ge=1, description="Steps before it stops as stalled (none: 4x the map's perimeter)."
+    )
+
+
+def _build(options: LlmGreedyOptions, parts: Parts) -> Planner:
+    from llmastar.planners.llm_greedy import LlmGreedy
+
+    return LlmGreedy(parts.advisor(), max_steps=options.max_steps)
+
+
+ENTRY = PlannerEntry(
+    "llm-greedy",
+    "the paper's LLM Greedy: step to the proposed neighbour nearest the goal, no backtracking",
+    _build,
+    LlmGreedyOptions,
+    ADVISED_SHARED,
+    needs_advisor=True,
+    steerable=True,
+    walker=True,
+    asks=frozenset({"moves"}),
+)

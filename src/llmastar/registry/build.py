@@ -1,0 +1,73 @@
+"""A checked spec built into its planner: the advisor made and wrapped for the person, and with sensing the
+robot's walk, replanning with the entry's own replanner or with the planner built anew on its belief."""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import TYPE_CHECKING
+
+from llmastar.advisors import advisor_factory, true_map_advisor
+from llmastar.catalog.entry import Attached, Parts, PlannerEntry
+from llmastar.plan_spec import PlanSpec
+from llmastar.registry.check import check_spec
+from llmastar.registry.entries import planner_entry
+from llmastar.registry.options import options_of
+from llmastar.search.planners import Planner
+from llmastar.search.problem import Problem
+
+if TYPE_CHECKING:
+    from llmastar.advice.advisor import AdvisorFactory
+    from llmastar.planners.memory import PlannerMemory
+    from llmastar.unknown.replanners import Replanner
+    from llmastar.usage import LlmBudget
+
+
+def advisor_for(spec: PlanSpec, attached: Attached) -> AdvisorFactory:
+    """The advisor the spec names (or the attached one), wrapped for the attached person if there is one:
+    what every advised planner's builder consults, a plugin's included."""
+    return advisor_factory(spec, attached.advisor, attached.person, attached.legacy_steering, attached.memory)
+
+
+def _built(entry: PlannerEntry, spec: PlanSpec, attached: Attached) -> Planner:
+    return entry.build(options_of(spec, entry), Parts(spec, attached, lambda: advisor_for(spec, attached)))
+
+
+def build_planner(spec: PlanSpec, attached: Attached = Attached()) -> Planner:
+    """The planner a spec describes, checked first (see check_spec). With sensing, the robot walks and
+    replans: with the entry's own replanner, or with the planner built anew on the belief each time."""
+    entry = check_spec(spec, attached)
+    if spec.sensing is None:
+        return _built(entry, spec, attached)
+    from llmastar.unknown.planner import SensingPlanner
+    from llmastar.unknown.sensing import SensingModel
+
+    own = entry.replanner
+    if own is None:  # built once now, so a bad option is refused before the robot moves
+        _built(entry, spec.replace(sensing=None), dataclasses.replace(attached, prior=None))
+
+    def replanner(truth: Problem, memory: PlannerMemory) -> Replanner:
+        made = own(options_of(spec, entry), spec, truth) if own is not None else None
+        if made is not None:
+            return made
+        return _planner_replanner(spec, truth, dataclasses.replace(attached, memory=memory))
+
+    prior = attached.prior if attached.prior is not None else spec.sensing.prior
+    watcher = attached.person.observe if attached.person is not None else None
+    sensing = SensingModel(spec.sensing.radius, spec.sensing.model)
+    return SensingPlanner(entry.name, replanner, sensing, prior, watcher, spec.sensing.memory)
+
+
+def _planner_replanner(spec: PlanSpec, truth: Problem, attached: Attached) -> Replanner:
+    """The planner, built anew for each replan with what the walk's LLM budget has left; an oracle advisor
+    answers from the true map."""
+    from llmastar.unknown.replanners import PlannerReplanner
+
+    plain = spec.replace(sensing=None)
+    entry = planner_entry(spec.planner)
+    advisor = attached.advisor if attached.advisor is not None else true_map_advisor(spec, truth)
+    inner = dataclasses.replace(attached, advisor=advisor, prior=None)
+
+    def build(remaining: LlmBudget) -> Planner:
+        return _built(entry, plain.replace(llm=dataclasses.replace(plain.llm, budget=remaining)), inner)
+
+    return PlannerReplanner(build, truth.motion, entry.name, spec.llm.budget, costmap=truth.costmap)
