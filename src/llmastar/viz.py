@@ -7,6 +7,7 @@ reward regions as dashed outlines (green prefer, red avoid).
 
 from __future__ import annotations
 
+import io
 from collections.abc import Sequence
 from pathlib import Path
 from typing import cast
@@ -23,6 +24,7 @@ from matplotlib.patches import Patch, Rectangle
 
 from llmastar.grid.core import Cell, Grid
 from llmastar.grid.costmap import MAX_COST, Costmap
+from llmastar.search.problem import Problem
 from llmastar.search.result import Result, Trace
 
 FREE = (1.0, 1.0, 1.0)
@@ -177,6 +179,20 @@ def figure_title(label: str, map_name: str, result: Result, start: Cell, goal: C
         f"{label}{advisor} on {map_name}: {metrics.path_length(result.path)} cells, "
         f"MDT {metrics.mdt(result.path, start, goal)}, search complexity {metrics.search_complexity(result)}{unit}"
     )
+
+
+def path_figure(problem: Problem, result: Result, label: str, map_name: str) -> plt.Figure:
+    """One plan's figure with its title, as the command line writes it and the page downloads it."""
+    title = figure_title(label, map_name, result, problem.start, problem.goal)
+    return draw(problem.grid, problem.start, problem.goal, result, title, costmap=problem.costmap)
+
+
+def png_bytes(fig: plt.Figure) -> bytes:
+    """The figure as PNG bytes (closed afterwards), for a response rather than a file."""
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png")
+    plt.close(fig)
+    return buffer.getvalue()
 
 
 def save_figure(fig: plt.Figure, path: Path) -> None:

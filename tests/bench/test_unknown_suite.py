@@ -83,7 +83,7 @@ def test_a_stale_prior_is_the_map_wrong_in_a_few_square_patches():
 @pytest.mark.parametrize("args, message", [
     (["--planners", "ppo"], "ppo cannot walk unseen terrain"),
     (["--radii", "0"], "--sensing must be at least 1"),
-    (["--priors", "fresh"], "--priors takes 'none', 'stale' or both"),
+    (["--priors", "fresh"], "--priors takes 'none' or 'stale' (one or more, comma-separated), not 'fresh'."),
     (["--maps", "nowhere"], "--maps takes paper map names"),
 ])
 def test_bad_input_is_one_sentence(tmp_path, args, message):

@@ -118,7 +118,7 @@ def test_an_oversized_upload_and_a_malformed_field_are_sentences(served):
         malformed = client.post("/api/sessions", data={"map_name": "aisle-16", "spec": "{many"})
         assert malformed.status_code == 400 and "the plan options must be a JSON object" in sentence(malformed)
         wrong = client.post("/api/sessions", data={"map_name": "aisle-16", "spec": '{"max_stages": "many"}'})
-        assert wrong.status_code == 400 and sentence(wrong) == "--max-stages must be a whole number, not 'many'."
+        assert wrong.status_code == 400 and sentence(wrong) == "llm-astar: --max-stages must be a whole number, not 'many'."
         assert client.get("/api/sessions/nope").status_code == 404
 
 

@@ -34,7 +34,7 @@ def problem(name: str) -> Problem:
 
 
 def spec(planner: str, record, replay: bool = False) -> PlanSpec:
-    return PlanSpec(planner=planner, llm=LlmSettings(cache=record, replay=replay),
+    return PlanSpec.of(planner, llm=LlmSettings(cache=record, replay=replay),
                     **({"max_stages": 4} if planner == "llm-astar" else {}))
 
 

@@ -9,6 +9,7 @@ import os
 import platform
 import time
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -28,17 +29,25 @@ def versions() -> dict[str, str]:
     return found
 
 
+@dataclass(frozen=True)
+class RunOptions:
+    """How a suite's jobs run: 'local' processes (`workers`, default one per core or one with the embedded
+    LLM) or 'ray' (at `address`, else a local Ray); a path figure per job; a progress bar."""
+
+    executor: str = "local"
+    address: str | None = None
+    workers: int | None = None
+    figures: bool = False
+    progress: bool = True
+
+
 def run_suite(
     name: str,
     jobs: list[Job],
     out: Path,
     table: Callable[[list[dict]], str],
     settings: dict[str, Any],
-    executor: str = "local",
-    address: str | None = None,
-    workers: int | None = None,
-    figures: bool = False,
-    progress: bool = True,
+    run: RunOptions = RunOptions(),
     map_table: MapTable | None = None,
     after: Callable[[list[dict], Path], list[Path]] | None = None,
 ) -> tuple[str, list[Path]]:
@@ -57,11 +66,11 @@ def run_suite(
     rows = run_jobs(
         jobs,
         results,
-        executor=executor,
-        address=address,
-        workers=workers,
-        figure_dir=out / "figures" if figures else None,
-        progress=progress,
+        executor=run.executor,
+        address=run.address,
+        workers=run.workers,
+        figure_dir=out / "figures" if run.figures else None,
+        progress=run.progress,
         on_row=on_row,
     )
     wanted = {job.key() for job in jobs}
@@ -80,7 +89,7 @@ def run_suite(
         "rows_in_file": len(rows),
         "seconds_this_run": round(time.perf_counter() - started, 1),
         "seeds": sorted({job.seed for job in jobs}),
-        "executor": executor,
+        "executor": run.executor,
         **settings,
     }
     (out / "summary.json").write_text(json.dumps(summary, indent=1, default=_jsonable))

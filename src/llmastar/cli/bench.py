@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Optional
 
@@ -10,21 +9,16 @@ import typer
 
 from llmastar.cli.errors import user_errors
 from llmastar.cli.llm_options import changed_flags, llm_options
+from llmastar.cli.suite_run import SuiteRun, comma_list, comma_values, run_into_folder, suite_run
 from llmastar.errors import InputError
 from llmastar.llm.spec import LlmSettings
 from llmastar.rl.train import DEFAULT_EPISODES
 
 if TYPE_CHECKING:
-    from llmastar.bench.live import MapTable
+    pass
 
 bench_app = typer.Typer(help="Benchmark suites; a rerun with the same --out skips finished jobs.", no_args_is_help=True)
 
-Out = Annotated[Optional[Path], typer.Option(help="Output folder (default results/SUITE).")]
-Executor = Annotated[str, typer.Option(help="'local' (processes on this machine) or 'ray'.")]
-Address = Annotated[Optional[str], typer.Option(help="Ray cluster address (default: start a local Ray).")]
-Workers = Annotated[
-    Optional[int], typer.Option(min=1, help="Local processes (default: 1 with the embedded LLM, else one per core).")
-]
 Planners = Annotated[str, typer.Option(help="Comma-separated planner names.")]
 Advisor = Annotated[
     str,
@@ -36,52 +30,16 @@ Advisor = Annotated[
 ]
 #: Benchmarks have no --seed: the seed of each job is its run's index (0, 1, ...), in results.csv.
 bench_llm_options = llm_options(with_seed=False)
-Progress = Annotated[bool, typer.Option(help="Show a progress bar.")]
 QUICK_PPO_EPISODES = 300
 QUICK_MAPS = ("aisle-24", "canyon-24", "double-door-24")
 
 
-def run_into_folder(
-    name: str,
-    jobs: list,
-    out: Path | None,
-    table: Callable[[list[dict]], str],
-    summary: dict,
-    executor: str,
-    address: str | None,
-    workers: int | None,
-    progress: bool,
-    figures: bool = False,
-    map_table: MapTable | None = None,
-    after: Callable[[list[dict], Path], list[Path]] | None = None,
-) -> None:
-    """Run the suite into its folder (results/NAME by default) and print its table and what it wrote."""
-    from llmastar.bench.suite_folder import run_suite
-
-    with user_errors():
-        text, written = run_suite(
-            name,
-            jobs,
-            out or Path(f"results/{name}"),
-            table,
-            summary,
-            executor,
-            address,
-            workers,
-            figures,
-            progress,
-            map_table=map_table,
-            after=after,
-        )
-    typer.echo(text)
-    typer.echo(f"\nwrote {', '.join(str(p) for p in written[:-1])} and {written[-1]}")
-
-
 @bench_app.command("paper")
 @bench_llm_options
+@suite_run
 def paper_command(
     llm: LlmSettings,
-    out: Out = None,
+    run: SuiteRun,
     runs: Annotated[int, typer.Option(min=1, help="Runs of each seeded row.")] = 3,
     quick: Annotated[
         bool, typer.Option(help=f"One run; LLM and PPO rows on the 24x24 maps only; PPO {QUICK_PPO_EPISODES} episodes.")
@@ -96,10 +54,6 @@ def paper_command(
         Optional[str],
         typer.Option(help="Rows to run, comma-separated labels as the table names them (default: every row)."),
     ] = None,
-    executor: Executor = "local",
-    address: Address = None,
-    workers: Workers = None,
-    progress: Progress = True,
 ) -> None:
     """The paper's Table I and its size ablation, every planner row, beside the paper's numbers."""
     from llmastar.bench.paper_figures import paper_figures
@@ -127,7 +81,6 @@ def paper_command(
     run_into_folder(
         "paper",
         jobs,
-        out,
         paper_tables,
         {
             "llm": settings,
@@ -138,10 +91,7 @@ def paper_command(
             "maps": _paper_maps(maps),
             "rows": _paper_rows(rows),
         },
-        executor,
-        address,
-        workers,
-        progress,
+        run,
         figures=figures,
         map_table=map_table,
         after=paper_figures if figures else None,
@@ -150,17 +100,14 @@ def paper_command(
 
 @bench_app.command("movingai")
 @bench_llm_options
+@suite_run
 def movingai_command(
     llm: LlmSettings,
+    run: SuiteRun,
     folder: Annotated[Path, typer.Argument(help="A folder of MovingAI .map files and their .scen files.")],
-    out: Out = None,
     planners: Planners = "astar,jps,wastar,gbfs",
     every: Annotated[int, typer.Option(min=1, help="Use every Nth scen line.")] = 10,
     advisor: Advisor = "llm",
-    executor: Executor = "local",
-    address: Address = None,
-    workers: Workers = None,
-    progress: Progress = True,
 ) -> None:
     """MovingAI scenarios: cost relative to optimal, search complexity relative to A*, time."""
     from llmastar.bench.suites.movingai import movingai_jobs, movingai_table
@@ -172,29 +119,22 @@ def movingai_command(
     run_into_folder(
         "movingai",
         jobs,
-        out,
         movingai_table,
         {"folder": str(folder), "every": every, "planners": names, "llm": settings},
-        executor,
-        address,
-        workers,
-        progress,
+        run,
     )
 
 
 @bench_app.command("meng")
 @bench_llm_options
+@suite_run
 def meng_command(
     llm: LlmSettings,
-    out: Out = None,
+    run: SuiteRun,
     planners: Planners = "astar,wastar,gbfs,llm-waypoints",
     maps: Annotated[int, typer.Option(min=1, help="Maps to generate (ten queries each).")] = 10,
     seed: Annotated[int, typer.Option(help="Seed of the generated maps.")] = 0,
     advisor: Advisor = "llm",
-    executor: Executor = "local",
-    address: Address = None,
-    workers: Workers = None,
-    progress: Progress = True,
 ) -> None:
     """Maps made as Meng et al. made theirs (50x30, wall segments, blocked straight lines), from a seed."""
     from llmastar.bench.suites.generated import meng_jobs, pooled_table
@@ -206,21 +146,18 @@ def meng_command(
     run_into_folder(
         "meng",
         jobs,
-        out,
         pooled_table,
         {"maps": maps, "map_seed": seed, "planners": names, "llm": settings},
-        executor,
-        address,
-        workers,
-        progress,
+        run,
     )
 
 
 @bench_app.command("scale")
 @bench_llm_options
+@suite_run
 def scale_command(
     llm: LlmSettings,
-    out: Out = None,
+    run: SuiteRun,
     planners: Planners = "astar,jps,wastar,gbfs,llm-waypoints",
     factors: Annotated[str, typer.Option(help="Comma-separated enlargement factors.")] = "2,4,6,8,10",
     large: Annotated[
@@ -228,10 +165,6 @@ def scale_command(
         typer.Option(help="A 512x512 MovingAI .map (its .scen beside it) to add; repeat for more."),
     ] = None,
     advisor: Advisor = "llm",
-    executor: Executor = "local",
-    address: Address = None,
-    workers: Workers = None,
-    progress: Progress = True,
 ) -> None:
     """The 24x24 paper maps enlarged: how search, prompt tokens and time grow with size."""
     from llmastar.bench.suites.generated import scale_jobs, scale_table
@@ -239,10 +172,7 @@ def scale_command(
     with user_errors():
         settings = llm
         names = chosen_planners(planners, advisor, llm)
-        try:
-            chosen = [int(f) for f in factors.split(",")]
-        except ValueError:
-            raise InputError(f"--factors must be whole numbers separated by commas, not '{factors}'.") from None
+        chosen = comma_values(factors, "--factors", int, "whole numbers")
         if any(not 1 <= f <= 22 for f in chosen):
             raise InputError("every --factors value must be between 1 and 22 (512 cells a side at most).")
         for path in large or []:
@@ -252,13 +182,9 @@ def scale_command(
     run_into_folder(
         "scale",
         jobs,
-        out,
         scale_table,
         {"factors": chosen, "planners": names, "llm": settings, "large": [str(p) for p in large or []]},
-        executor,
-        address,
-        workers,
-        progress,
+        run,
     )
 
 
@@ -267,7 +193,7 @@ def map_specs(text: str) -> list[str]:
     from llmastar.grid.builtin import PAPER_MAPS
     from llmastar.grid.map_spec import resolve
 
-    names = [n.strip() for n in text.split(",") if n.strip()] or list(PAPER_MAPS)
+    names = comma_list(text, "--maps") or list(PAPER_MAPS)
     for name in names:
         if name not in PAPER_MAPS and not Path(name).is_file():
             raise InputError(f"--maps: '{name}' is neither a built-in map ({', '.join(PAPER_MAPS)}) nor a file.")
@@ -284,7 +210,7 @@ def chosen_planners(text: str, advisor: str, llm: LlmSettings) -> list[str]:
     from llmastar.planners.noisy_oracle import is_noisy_oracle, parse_accuracy
     from llmastar.registry import planner_entry
 
-    names = [n.strip() for n in text.split(",") if n.strip()]
+    names = comma_list(text, "--planners")
     advised = [name for name in names if planner_entry(name).needs_advisor]
     if is_noisy_oracle(advisor):
         parse_accuracy(advisor)
@@ -314,7 +240,7 @@ def _paper_maps(text: str | None) -> list[str] | None:
 
     if text is None:
         return None
-    chosen = [m.strip() for m in text.split(",") if m.strip()]
+    chosen = comma_list(text, "--maps")
     unknown = [m for m in chosen if m not in PAPER_MAPS]
     if unknown or not chosen:
         raise InputError(f"--maps takes paper maps from {', '.join(PAPER_MAPS)}, not '{text}'.")
@@ -327,7 +253,7 @@ def _paper_rows(text: str | None) -> list[str] | None:
     if text is None:
         return None
     labels = [r.label for r in ROWS]
-    chosen = [r.strip() for r in text.split(",") if r.strip()]
+    chosen = comma_list(text, "--rows")
     unknown = [r for r in chosen if r not in labels]
     if unknown or not chosen:
         named = unknown[0] if unknown else text
@@ -338,7 +264,7 @@ def _paper_rows(text: str | None) -> list[str] | None:
 def _groups(text: str) -> list[str]:
     from llmastar.bench.suites.paper import GROUPS
 
-    chosen = [g.strip() for g in text.split(",") if g.strip()]
+    chosen = comma_list(text, "--only")
     unknown = [g for g in chosen if g not in GROUPS]
     if unknown or not chosen:
         raise InputError(f"--only takes groups from {', '.join(GROUPS)}, not '{text}'.")

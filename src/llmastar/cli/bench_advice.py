@@ -6,24 +6,16 @@ from typing import Annotated
 
 import typer
 
-from llmastar.cli.bench import (
-    Address,
-    Executor,
-    Out,
-    Planners,
-    Progress,
-    Workers,
-    bench_app,
-    map_specs,
-    run_into_folder,
-)
+from llmastar.cli.bench import Planners, bench_app, map_specs
 from llmastar.cli.errors import user_errors
+from llmastar.cli.suite_run import SuiteRun, comma_list, run_into_folder, suite_run
 from llmastar.errors import InputError
 
 
 @bench_app.command("advice")
+@suite_run
 def advice_command(
-    out: Out = None,
+    run: SuiteRun,
     planners: Planners = "llm-astar-step,llm-astar,llm-greedy,llm-waypoints",
     accuracies: Annotated[
         str, typer.Option(help="Comma-separated noisy-oracle accuracies P, each 0 to 1.")
@@ -36,10 +28,6 @@ def advice_command(
         ),
     ] = "",
     seeds: Annotated[int, typer.Option(min=1, help="Seeds per accuracy (each one draws the noisy oracle anew).")] = 3,
-    executor: Executor = "local",
-    address: Address = None,
-    workers: Workers = None,
-    progress: Progress = True,
 ) -> None:
     """How accurate must an adviser be to pay? Every advised planner under the noisy oracle at each P,
     beside A*, weighted A* and greedy best-first; the break-even accuracies; a plot per planner."""
@@ -53,13 +41,9 @@ def advice_command(
     run_into_folder(
         "advice",
         jobs,
-        out,
         advice_table,
         {"planners": names, "accuracies": chosen, "maps": specs, "seeds": seeds},
-        executor,
-        address,
-        workers,
-        progress,
+        run,
         after=write_outputs,
     )
 
@@ -67,7 +51,7 @@ def advice_command(
 def _advised_planners(text: str) -> list[str]:
     from llmastar.registry import planner_entry
 
-    names = [n.strip() for n in text.split(",") if n.strip()]
+    names = comma_list(text, "--planners")
     plain = [name for name in names if not planner_entry(name).needs_advisor]
     if plain or not names:
         raise InputError(
@@ -79,7 +63,7 @@ def _advised_planners(text: str) -> list[str]:
 def _accuracies(text: str) -> list[float]:
     from llmastar.planners.noisy_oracle import parse_accuracy
 
-    parts = [p.strip() for p in text.split(",") if p.strip()]
+    parts = comma_list(text, "--accuracies")
     if not parts:
         raise InputError("--accuracies needs at least one number from 0 to 1.")
     return sorted({parse_accuracy(p) for p in parts})

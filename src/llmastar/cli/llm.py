@@ -95,7 +95,7 @@ def eval_command(
     """Score the model's answers to the planners' own questions against the oracle, beside a random and an
     octile-greedy answerer, and place it on the noisy-oracle curve to predict whether it pays."""
     from llmastar.advisors import advisor_factory
-    from llmastar.bench.suite_folder import run_suite
+    from llmastar.bench.suite_folder import RunOptions, run_suite
     from llmastar.bench.suites.advice import ACCURACIES, ADVISED, advice_jobs, advice_table, write_outputs
     from llmastar.cli.bench import map_specs
     from llmastar.evaluation import report
@@ -113,7 +113,7 @@ def eval_command(
             out / "curve",
             advice_table,
             {"maps": specs, "seeds": curve_seeds},
-            progress=progress,
+            RunOptions(progress=progress),
             after=write_outputs,
         )
         curve = json.loads((out / "curve" / "curve.json").read_text())

@@ -16,7 +16,6 @@ from llmastar.cli.llm_options import llm_options
 from llmastar.cli.spec_options import spec_options
 from llmastar.errors import InputError, LlmastarError
 from llmastar.grid.builtin import PAPER_MAPS
-from llmastar.grid.core import parse_cell
 from llmastar.grid.load import load_map
 from llmastar.llm.spec import LlmSettings
 from llmastar.plan_spec import PlanSpec, spec_from_leaves
@@ -92,11 +91,8 @@ def plan_command(
         if spec.sensing is not None and spec.sensing.prior is not None and not Path(spec.sensing.prior).exists():
             raise InputError(f"the prior map {spec.sensing.prior} does not exist.")
         loaded = load_map(map_spec, unknown_is_free=unknown_free, image_threshold=image_threshold)
-        start_cell = parse_cell(start, "--start") if start else loaded.start
-        goal_cell = parse_cell(goal, "--goal") if goal else loaded.goal
-        if start_cell is None or goal_cell is None:
-            raise InputError(f"{map_spec} has no built-in start and goal; give --start I,J and --goal I,J.")
-        problem = spec.problem(loaded.grid, start_cell, goal_cell)
+        missing = f"{map_spec} has no built-in start and goal; give --start I,J and --goal I,J."
+        problem = spec.query_problem(loaded, start, goal, missing, ("--start", "--goal"))
         budget = Budget(max_expansions, max_seconds)
         map_label = map_spec.lower() if map_spec.lower() in PAPER_MAPS else Path(map_spec).name
         setup = _setup(spec, problem) if show_setup else None
@@ -268,11 +264,10 @@ def _write_animation(problem: Problem, result: Result, map_name: str, animation:
 
 
 def _write_figure(problem: Problem, result: Result, map_name: str, figure: Path) -> None:
-    from llmastar.viz import draw, figure_title, save_figure
+    from llmastar.viz import path_figure, save_figure
 
-    title = figure_title(result.planner, map_name, result, problem.start, problem.goal)
     try:
-        save_figure(draw(problem.grid, problem.start, problem.goal, result, title, costmap=problem.costmap), figure)
+        save_figure(path_figure(problem, result, result.planner, map_name), figure)
     except OSError as error:
         fail(f"cannot write the figure {figure} ({error.strerror or error}).")
 

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
-from typing import cast
-
 from llmastar.advice.advisor import Region
-from llmastar.advice.steering import ACTIONS, Action, Decision
+from llmastar.advice.steering import PLANNER_ACTIONS, Decision
 from llmastar.grid.core import Cell, Grid
 
+#: What a person may say in a session: the planner's answers, and the session's own commands (guidance,
+#: rewards, intermediate results, the set-up, undo, pausing and pacing what the page shows).
+SESSION_COMMANDS = ("guide", "reward", "show", "setup", "undo", "interrupt", "pause", "resume", "pace")
+ACTIONS: tuple[str, ...] = (*PLANNER_ACTIONS, *SESSION_COMMANDS)
 #: Longest guidance or reason kept, so a pasted essay cannot flood the prompts.
 MAX_TEXT = 300
 #: Most regions one reward or one edited layout may mark (the LLM is asked for up to 6).
@@ -81,4 +83,4 @@ def parse_decision(data: dict) -> Decision:
         raise ValueError(
             "reward needs prefer or avoid and, unless a proposal is waiting, a region: 'reward avoid 3,4-6,9'."
         )
-    return Decision(cast(Action, action), cell, text, cells, regions)
+    return Decision(action, cell, text, cells, regions)

@@ -11,7 +11,7 @@ from llmastar.grid.core import Grid
 from llmastar.grid.text import parse_text
 from llmastar.hitl.script import Script
 from llmastar.hitl.session import TRANSCRIPT_VERSION, Session
-from llmastar.plan_spec import PlanSpec
+from llmastar.plan_spec import PlanSpec, server_files
 
 #: Keys of a result record that are clock readings, not outcomes.
 TIMING_KEYS = ("search_s", "wall_s", "llm_seconds", "first_plan_s")
@@ -34,8 +34,30 @@ def load_transcript(path: Path) -> dict[str, Any]:
         raise InputError(f"cannot read the transcript {path} ({error}).") from None
     except ValueError as error:
         raise InputError(f"{path} is not a JSON transcript ({error}).") from None
-    if not isinstance(data, dict) or "map" not in data or data.get("version") not in READABLE:
+    if not is_transcript(data):
         raise InputError(f"{path} is not an llmastar session transcript (version {', '.join(map(str, READABLE))}).")
+    return data
+
+
+def is_transcript(data: object) -> bool:
+    return isinstance(data, dict) and "map" in data and data.get("version") in READABLE
+
+
+def check_served_transcript(data: object, max_side: int) -> dict[str, Any]:
+    """A transcript someone sent a server: one it can read, its map no larger than the page draws, and no
+    file on the server's disk named (those replay with `llmastar replay` where the files are)."""
+    if not is_transcript(data):
+        raise InputError("that file is not an llmastar session transcript.")
+    assert isinstance(data, dict)
+    rows = data["map"].get("rows") if isinstance(data["map"], dict) else None
+    if not isinstance(rows, list) or len(rows) > max_side or any(len(str(r)) > max_side for r in rows):
+        raise InputError(f"the transcript's map must be up to {max_side}x{max_side}.")
+    named = server_files(transcript_spec(data))
+    if named:
+        raise InputError(
+            f"a transcript replayed here may not name files on the server ({', '.join(named)}); "
+            "replay it with `llmastar replay` where those files are."
+        )
     return data
 
 

@@ -7,6 +7,7 @@ from __future__ import annotations
 import itertools
 import statistics
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 from llmastar.bench.jobs import Job
@@ -75,23 +76,32 @@ def _optimum(grid: Grid, start, goal) -> float:
     return get_planner("astar").plan(Problem(grid, start, goal)).cost
 
 
-def unknown_jobs(
-    planners: Sequence[str],
-    radii: Sequence[int],
-    priors: Sequence[bool],
-    llm: LlmSettings,
-    advisor: str,
-    maps: Sequence[str],
-    movingai: Path | None,
-    sensing_model: SensingKind = "square",
-    buckets: Sequence[int] | None = None,
-    values: Sequence[str] = ("off",),
-    memories: Sequence[bool] = (False,),
-) -> list[Job]:
-    """`buckets`: the scen buckets whose first query each MovingAI map walks (None: `default_buckets`).
-    `values`: the value configurations llm-astar walks with (see `value_options`; the other planners walk
-    once). `memories`: False walks blind; True starts from the memory of one earlier walk on the same map,
-    of another query: the reverse query on a paper map, the next query of the same bucket on a MovingAI map."""
+@dataclass(frozen=True)
+class UnknownSuite:
+    """What the unknown suite walks. `buckets`: the scen buckets whose first query each MovingAI map walks
+    (None: `default_buckets`). `values`: the value configurations a planner with an environment value walks
+    with (see `value_options`; the others walk once). `memories`: False walks blind; True starts from the
+    memory of one earlier walk on the same map, of another query: the reverse query on a paper map, the next
+    query of the same bucket on a MovingAI map."""
+
+    planners: Sequence[str]
+    radii: Sequence[int]
+    priors: Sequence[bool]
+    llm: LlmSettings
+    advisor: str
+    maps: Sequence[str]
+    movingai: Path | None = None
+    sensing_model: SensingKind = "square"
+    buckets: Sequence[int] | None = None
+    values: Sequence[str] = ("off",)
+    memories: Sequence[bool] = (False,)
+
+
+def unknown_jobs(suite: UnknownSuite) -> list[Job]:
+    """Every (query, radius, prior, memory, planner, value) walk of the suite."""
+    planners, radii, priors, llm, advisor = suite.planners, suite.radii, suite.priors, suite.llm, suite.advisor
+    maps, movingai, sensing_model, buckets = suite.maps, suite.movingai, suite.sensing_model, suite.buckets
+    values, memories = suite.values, suite.memories
     Query = tuple[str, tuple[int, int], tuple[int, int], float, int, tuple[tuple[int, int], tuple[int, int]]]
     queries: list[Query] = []
     for name in maps:
