@@ -100,6 +100,19 @@ def draw(
         else:
             ax.plot(xs, ys, color=(0.15, 0.15, 0.15), linewidth=0.8, alpha=0.6)
     regions = _reward_regions(result)
+    _outline_regions(ax, regions)
+    ax.set_xlabel("column j")
+    ax.set_ylabel("row i")
+    if title:
+        ax.set_title(title, fontsize=9)
+    handles = _legend(costmap, jump_points, result is not None and result.trace is not None, bool(path), regions)
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False)
+    fig.tight_layout()
+    return fig
+
+
+def _outline_regions(ax: plt.Axes, regions: list[dict]) -> None:
+    """The person's rewarded regions as dashed rectangles: green to prefer, red to avoid."""
     for region in regions:
         colour = PREFER if region["kind"] == "prefer" else AVOID
         ax.add_patch(
@@ -114,10 +127,12 @@ def draw(
                 zorder=5,
             )
         )
-    ax.set_xlabel("column j")
-    ax.set_ylabel("row i")
-    if title:
-        ax.set_title(title, fontsize=9)
+
+
+def _legend(
+    costmap: Costmap | None, jump_points: bool, traced: bool, has_path: bool, regions: list[dict]
+) -> list[Artist]:
+    """A legend entry for each thing the figure shows, and none for what it does not."""
     handles: list[Artist] = [
         Patch(color=START, label="start"),
         Patch(color=GOAL, label="goal"),
@@ -133,16 +148,14 @@ def draw(
             Line2D([], [], color=CLOSED, marker="x", linestyle="", label="jump point (expanded)"),
             Line2D([], [], color=OPEN, marker="o", markeredgecolor=CLOSED, linestyle="", label="jump point (open)"),
         ]
-    elif result is not None and result.trace is not None:
+    elif traced:
         handles += [Patch(color=CLOSED, label="searched (closed)"), Patch(color=OPEN, label="searched (open)")]
-    if path:
+    if has_path:
         handles.append(Patch(color=PATH_CMAP(0.5), label="path (blue to red)"))
     for kind, colour in (("prefer", PREFER), ("avoid", AVOID)):
         if any(r["kind"] == kind for r in regions):
             handles.append(Patch(fill=False, edgecolor=colour, linestyle="--", label=f"reward: {kind}"))
-    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False)
-    fig.tight_layout()
-    return fig
+    return handles
 
 
 def _reward_regions(result: Result | None) -> list[dict]:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import json
 import sys
 import time
@@ -75,21 +76,12 @@ def plan_command(
     """Plan one path and report the paper's metrics."""
     from llmastar.report import result_record
 
-    def echo(text: str) -> None:
-        typer.echo(text, err=as_json)  # with --json, stdout holds the JSON object alone
-
+    echo = functools.partial(typer.echo, err=as_json)  # with --json, stdout holds the JSON object alone
     with user_errors():
-        if figure is not None and figure.suffix.lower() not in FIGURE_SUFFIXES:
-            raise InputError(f"the figure must end in {', '.join(FIGURE_SUFFIXES)}, not '{figure.suffix}'.")
         spec = spec_from_leaves({**spec_values, "planner": planner, "seed": llm.seed, "llm": llm})
         _refuse_session_flags(spec, interactive, mode, transcript)
         check_spec(spec, steered=interactive)
-        if animation is not None and spec.sensing is None:
-            raise InputError("--animation draws a walk in unseen terrain: add --sensing R.")
-        if animation is not None and animation.suffix.lower() != ".gif":
-            raise InputError(f"the animation must end in .gif, not '{animation.suffix}'.")
-        if spec.sensing is not None and spec.sensing.prior is not None and not Path(spec.sensing.prior).exists():
-            raise InputError(f"the prior map {spec.sensing.prior} does not exist.")
+        _check_outputs(spec, figure, animation)
         loaded = load_map(map_spec, unknown_is_free=unknown_free, image_threshold=image_threshold)
         missing = f"{map_spec} has no built-in start and goal; give --start I,J and --goal I,J."
         problem = spec.query_problem(loaded, start, goal, missing, ("--start", "--goal"))
@@ -104,13 +96,38 @@ def plan_command(
             result = build_planner(spec).plan(
                 problem, budget, trace=figure is not None or show or animation is not None
             )
-    record = result_record(result, problem, map_label)
-    if setup is not None and as_json:
-        record["setup"] = setup
-    if as_json:
-        typer.echo(json.dumps(record))
-    else:
-        _print_summary(record)
+    record = result_record(result, problem, map_label) | ({"setup": setup} if setup is not None and as_json else {})
+    typer.echo(json.dumps(record)) if as_json else _print_summary(record)
+    _draw(problem, result, map_label, not as_json, show, figure, animation, echo)
+    if not result.found:
+        fail(status_sentence(result.status, problem, result.extras), exit_code(result.status))
+    if "memory_error" in result.extras:
+        fail(result.extras["memory_error"], EXIT_NOT_KEPT)
+
+
+def _check_outputs(spec: PlanSpec, figure: Path | None, animation: Path | None) -> None:
+    """What the run will write is refused before it plans: a figure or animation it cannot make."""
+    if figure is not None and figure.suffix.lower() not in FIGURE_SUFFIXES:
+        raise InputError(f"the figure must end in {', '.join(FIGURE_SUFFIXES)}, not '{figure.suffix}'.")
+    if animation is not None and spec.sensing is None:
+        raise InputError("--animation draws a walk in unseen terrain: add --sensing R.")
+    if animation is not None and animation.suffix.lower() != ".gif":
+        raise InputError(f"the animation must end in .gif, not '{animation.suffix}'.")
+    if spec.sensing is not None and spec.sensing.prior is not None and not Path(spec.sensing.prior).exists():
+        raise InputError(f"the prior map {spec.sensing.prior} does not exist.")
+
+
+def _draw(
+    problem: Problem,
+    result: Result,
+    map_label: str,
+    color: bool,
+    show: bool,
+    figure: Path | None,
+    animation: Path | None,
+    echo: Callable[[str], None],
+) -> None:
+    """The map as text (in colour on a terminal, never inside --json), the figure and the animation."""
     if show:
         from llmastar.viz import render_text
 
@@ -120,7 +137,7 @@ def plan_command(
                 problem.start,
                 problem.goal,
                 result,
-                color=sys.stdout.isatty() and not as_json,
+                color=sys.stdout.isatty() and color,
                 costmap=problem.costmap,
             )
         )
@@ -128,10 +145,6 @@ def plan_command(
         _write_figure(problem, result, map_label, figure)
     if animation is not None:
         _write_animation(problem, result, map_label, animation)
-    if not result.found:
-        fail(status_sentence(result.status, problem, result.extras), exit_code(result.status))
-    if "memory_error" in result.extras:
-        fail(result.extras["memory_error"], EXIT_NOT_KEPT)
 
 
 def _refuse_session_flags(spec: PlanSpec, interactive: bool, mode: str, transcript: Path | None) -> None:

@@ -58,3 +58,10 @@ def advisors_command(
     ]
     rows += [{"name": n, "summary": p.summary, "origin": origin} for n, (p, origin) in advisor_plugins().items()]
     _listing("advisors", rows, advisor_plugin_failures(), as_json)
+
+
+def record_schema_command() -> None:
+    """Print the JSON schema of the record `plan --json` prints (docs/schema/plan-record.schema.json)."""
+    from llmastar.record_schema import schema_text
+
+    typer.echo(schema_text(), nl=False)

@@ -61,10 +61,10 @@ def placements(evaluation: Evaluation) -> dict[str, Placement | None]:
 
 def predictions(evaluation: Evaluation, curve: dict[str, Any]) -> list[dict[str, Any]]:
     """For each planner, its search ratio to A* at the model's place, and the break-even it needs."""
-    from llmastar.bench.suites.advice import Point, break_even
+    from llmastar.bench.suites.advice import BASELINES, Point, break_even
 
     found = []
-    astar_level = curve["baselines"].get("astar", {}).get("search_ratio", 1.0)
+    astar_level = curve["baselines"].get(BASELINES[0], {}).get("search_ratio", 1.0)
     for kind, placed in placements(evaluation).items():
         for planner in PLANNERS[kind]:
             points = curve["planners"].get(planner)
@@ -180,6 +180,7 @@ def plot(evaluation: Evaluation, curve: dict[str, Any], found: list[dict[str, An
     planner's advice curve with the model's predicted place marked."""
     import matplotlib.pyplot as plt
 
+    from llmastar.bench.suites.advice import BASELINES
     from llmastar.viz import save_figure  # first: it selects matplotlib's Agg backend
 
     planners = list(found)
@@ -207,10 +208,11 @@ def plot(evaluation: Evaluation, curve: dict[str, Any], found: list[dict[str, An
             color="tab:green",
             label="advice curve",
         )
-        ax.axhline(curve["baselines"].get("astar", {}).get("search_ratio", 1.0), color="black", label="A*")
-        if "wastar" in curve["baselines"]:
+        optimal, weighted = BASELINES[0], BASELINES[1]
+        ax.axhline(curve["baselines"].get(optimal, {}).get("search_ratio", 1.0), color="black", label="A*")
+        if weighted in curve["baselines"]:
             ax.axhline(
-                curve["baselines"]["wastar"]["search_ratio"], color="tab:blue", linestyle="--", label="weighted A*"
+                curve["baselines"][weighted]["search_ratio"], color="tab:blue", linestyle="--", label="weighted A*"
             )
         ax.plot(
             [p["accuracy"]],

@@ -111,67 +111,94 @@ def hooked_astar(
     `h_weight` w open cells are ranked by g + w*h, ties by h, as the kernel's weighted A* ranks them (so
     with nothing pruned it is the same search as `wastar`).
     """
-    grid, motion = problem.grid, problem.motion
-    record = record if record is not None else SearchRecord()
-    target_index = 0
-    counter = itertools.count()
-    g: dict[Cell, float] = {start: 0.0}
-    parent: dict[Cell, Cell | None] = {start: None}
-    # The compiled kernel's order, so that with nothing pruned this is the same search as `astar`:
-    # a heap on (f, h, first in), and a last-in first-out stack for cells whose f equals the f popped last.
-    heap: list[tuple[tuple[float, float, int], float, Cell]] = []
-    stack: list[tuple[float, Cell]] = []
-    f_now = -math.inf
+    search = _HookedSearch(
+        problem, start, targets, successors, shaping, record or SearchRecord(), seed_ranking, h_weight
+    )
+    return search.run(budget, clock_start if clock_start is not None else time.perf_counter(), reserve)
 
-    def manhattan(cell: Cell) -> float:
-        target = targets[target_index]
+
+class _HookedSearch:
+    """One run of `hooked_astar`: its open list in the compiled kernel's order, its g and parents, and the
+    cells it jumped away from (candidate key points)."""
+
+    def __init__(
+        self,
+        problem: Problem,
+        start: Cell,
+        targets: Sequence[Cell],
+        successors: Successors,
+        shaping: Shaping | None,
+        record: SearchRecord,
+        seed_ranking: bool,
+        h_weight: float,
+    ) -> None:
+        self.problem, self.start, self.targets, self.successors = problem, start, targets, successors
+        self.shaping, self.record, self.seed_ranking, self.h_weight = shaping, record, seed_ranking, h_weight
+        self.target_index = 0
+        self.counter = itertools.count()
+        self.g: dict[Cell, float] = {start: 0.0}
+        self.parent: dict[Cell, Cell | None] = {start: None}
+        # The compiled kernel's order, so that with nothing pruned this is the same search as `astar`:
+        # a heap on (f, h, first in), and a last-in first-out stack for cells whose f equals the f popped last.
+        self.heap: list[tuple[tuple[float, float, int], float, Cell]] = []
+        self.stack: list[tuple[float, Cell]] = []
+        self.f_now = -math.inf
+        #: Cells the search jumped away from, in order: candidate key points.
+        self.left_behind: list[Cell] = []
+        record.upcoming = self.upcoming
+
+    def manhattan(self, cell: Cell) -> float:
+        target = self.targets[self.target_index]
         return float(abs(cell[0] - target[0]) + abs(cell[1] - target[1]))
 
-    def push(cell: Cell) -> None:
-        if seed_ranking:
-            h_seed = manhattan(cell)
+    def push(self, cell: Cell) -> None:
+        shaping, motion, target = self.shaping, self.problem.motion, self.targets[self.target_index]
+        if self.seed_ranking:
+            h_seed = self.manhattan(cell)
             extra = shaping.cost(cell) if shaping is not None else 0.0
-            heapq.heappush(heap, ((abs(manhattan(start) - h_seed) + h_seed + extra, 0.0, next(counter)), g[cell], cell))
+            key = (abs(self.manhattan(self.start) - h_seed) + h_seed + extra, 0.0, next(self.counter))
+            heapq.heappush(self.heap, (key, self.g[cell], cell))
             return
-        h = motion.heuristic(cell, targets[target_index])
+        h = motion.heuristic(cell, target)
         if shaping is not None and shaping.shapes_h:
-            h += shaping.cost(cell) * moves_between(motion.connectivity, cell, targets[target_index])
-        f = g[cell] + h_weight * h
-        if h_weight == 1.0 and f <= f_now + TIE_EPSILON:
-            stack.append((g[cell], cell))
+            h += shaping.cost(cell) * moves_between(motion.connectivity, cell, target)
+        f = self.g[cell] + self.h_weight * h
+        if self.h_weight == 1.0 and f <= self.f_now + TIE_EPSILON:
+            self.stack.append((self.g[cell], cell))
         else:
-            heapq.heappush(heap, ((f, h, next(counter)), g[cell], cell))
+            heapq.heappush(self.heap, ((f, h, next(self.counter)), self.g[cell], cell))
 
-    def relax(cell: Cell, neighbour: Cell) -> None:
+    def relax(self, cell: Cell, neighbour: Cell) -> None:
+        problem, record, g = self.problem, self.record, self.g
         move = (neighbour[0] - cell[0], neighbour[1] - cell[1])
-        if neighbour in record.closed_cells or not motion.is_valid_move(grid, cell, move):
+        if neighbour in record.closed_cells or not problem.motion.is_valid_move(problem.grid, cell, move):
             return
-        if seed_ranking and neighbour in g:
+        if self.seed_ranking and neighbour in g:
             return  # the authors' search never improves an open cell's g
         tentative = g[cell] + problem.step_cost(cell, neighbour)
-        if shaping is not None and not seed_ranking:
-            tentative += shaping.cost(neighbour)
+        if self.shaping is not None and not self.seed_ranking:
+            tentative += self.shaping.cost(neighbour)
         if tentative < g.get(neighbour, math.inf):
             g[neighbour] = tentative
-            parent[neighbour] = cell
+            self.parent[neighbour] = cell
             record.open_cells.add(neighbour)
-            push(neighbour)
+            self.push(neighbour)
 
-    def upcoming(count: int) -> list[Upcoming]:
+    def upcoming(self, count: int) -> list[Upcoming]:
         """The stack pops first (last in first), then the heap in key order; stale entries are skipped."""
         found: dict[Cell, Upcoming] = {}
 
         def take(g_pushed: float, cell: Cell) -> None:
-            if cell not in found and cell not in record.closed_cells and g_pushed <= g[cell]:
-                found[cell] = (cell, parent[cell], g[cell])
+            if cell not in found and cell not in self.record.closed_cells and g_pushed <= self.g[cell]:
+                found[cell] = (cell, self.parent[cell], self.g[cell])
 
-        for g_pushed, cell in reversed(stack):
+        for g_pushed, cell in reversed(self.stack):
             if len(found) >= count:
                 break
             take(g_pushed, cell)
         wanted = 2 * count
         while len(found) < count:
-            entries = heapq.nsmallest(wanted, heap)
+            entries = heapq.nsmallest(wanted, self.heap)
             for _, g_pushed, cell in entries:
                 take(g_pushed, cell)
             if len(entries) < wanted:
@@ -179,76 +206,80 @@ def hooked_astar(
             wanted *= 2
         return list(found.values())[:count]
 
-    record.upcoming = upcoming
-    #: Cells the search jumped away from, in order: candidate key points.
-    left_behind: list[Cell] = []
-
-    def finish() -> SearchRecord:
+    def finish(self, status: Status) -> SearchRecord:
         """Key points: the cells the search jumped away from whose branch it never took up again (no cell
         expanded later has one as its parent) and that the path does not use: abandoned branch tips."""
-        resumed = {parent[c] for c in record.expansion_order}
+        record = self.record
+        record.status = status
+        resumed = {self.parent[c] for c in record.expansion_order}
         on_path = set(record.path)
-        record.key_points = list(dict.fromkeys(c for c in left_behind if c not in resumed and c not in on_path))
+        record.key_points = list(dict.fromkeys(c for c in self.left_behind if c not in resumed and c not in on_path))
         return record
 
-    push(start)
-    record.open_cells.add(start)
-    previous: Cell | None = None
-    started = clock_start if clock_start is not None else time.perf_counter()
-    while True:
-        if not heap and not stack and reserve is not None:
-            for cell, neighbour in reserve():
-                relax(cell, neighbour)
-        if not heap and not stack:
-            break
-        if budget.max_expansions is not None and len(record.closed_cells) >= budget.max_expansions:
-            record.status = Status.BUDGET_EXPANSIONS
-            return finish()
-        if budget.max_seconds is not None and time.perf_counter() - started >= budget.max_seconds:
-            record.status = Status.BUDGET_SECONDS
-            return finish()
-        if stack:
-            g_pushed, cell = stack.pop()
-        else:
-            (f_now, _, _), g_pushed, cell = heapq.heappop(heap)
-        if cell in record.closed_cells or g_pushed > g[cell]:
-            continue  # a stale entry left behind by a cheaper push
+    def run(self, budget: Budget, started: float, reserve: Reserve | None) -> SearchRecord:
+        record = self.record
+        self.push(self.start)
+        record.open_cells.add(self.start)
+        previous: Cell | None = None
+        while True:
+            if not self.heap and not self.stack and reserve is not None:
+                for cell, neighbour in reserve():
+                    self.relax(cell, neighbour)
+            if not self.heap and not self.stack:
+                return self.finish(Status.NO_PATH)
+            if budget.max_expansions is not None and len(record.closed_cells) >= budget.max_expansions:
+                return self.finish(Status.BUDGET_EXPANSIONS)
+            if budget.max_seconds is not None and time.perf_counter() - started >= budget.max_seconds:
+                return self.finish(Status.BUDGET_SECONDS)
+            if self.stack:
+                g_pushed, cell = self.stack.pop()
+            else:
+                (self.f_now, _, _), g_pushed, cell = heapq.heappop(self.heap)
+            if cell in record.closed_cells or g_pushed > self.g[cell]:
+                continue  # a stale entry left behind by a cheaper push
+            self.close(cell, previous)
+            previous = cell
+            if cell == self.targets[-1]:
+                record.path = _trace(self.parent, cell)
+                record.cost = self.g[cell] if self.shaping is None else self.problem.path_cost(record.path)
+                return self.finish(Status.FOUND)
+            self.switch_target()
+            self.expand(cell)
+
+    def close(self, cell: Cell, previous: Cell | None) -> None:
+        record = self.record
         record.open_cells.discard(cell)
         record.closed_cells.add(cell)
         record.expansion_order.append(cell)
         if previous is not None and max(abs(cell[0] - previous[0]), abs(cell[1] - previous[1])) > 1:
             record.jump_points.append(cell)
-            left_behind.append(previous)
-        previous = cell
-        if cell == targets[-1]:
-            record.status = Status.FOUND
-            record.path = _trace(parent, cell)
-            record.cost = g[cell] if shaping is None else problem.path_cost(record.path)
-            return finish()
-        if targets[target_index] in record.closed_cells:
-            # Skip every target already expanded (reached early, on the way to another).
-            while targets[target_index] in record.closed_cells:
-                target_index += 1
-            heap.clear()
-            stack.clear()
-            f_now = -math.inf
-            for open_cell in sorted(record.open_cells):
-                push(open_cell)
-        generated = successors(cell, parent[cell], g[cell])
+            self.left_behind.append(previous)
+
+    def switch_target(self) -> None:
+        """Skip every target already expanded (reached early, on the way to another) and re-rank."""
+        record, targets = self.record, self.targets
+        if targets[self.target_index] not in record.closed_cells:
+            return
+        while targets[self.target_index] in record.closed_cells:
+            self.target_index += 1
+        self.heap.clear()
+        self.stack.clear()
+        self.f_now = -math.inf
+        for open_cell in sorted(record.open_cells):
+            self.push(open_cell)
+
+    def expand(self, cell: Cell) -> None:
+        generated = self.successors(cell, self.parent[cell], self.g[cell])
         for neighbour in generated:
-            relax(cell, neighbour)
-        if shaping is not None:
-            shaping.learn(
-                cell,
-                [
-                    n
-                    for n in generated
-                    if motion.is_valid_move(grid, cell, (n[0] - cell[0], n[1] - cell[1]))
-                    and n not in record.closed_cells
-                ],
-            )
-    record.status = Status.NO_PATH
-    return finish()
+            self.relax(cell, neighbour)
+        if self.shaping is not None:
+            grid, motion, closed = self.problem.grid, self.problem.motion, self.record.closed_cells
+            fresh = [
+                n
+                for n in generated
+                if motion.is_valid_move(grid, cell, (n[0] - cell[0], n[1] - cell[1])) and n not in closed
+            ]
+            self.shaping.learn(cell, fresh)
 
 
 def _trace(parent: dict[Cell, Cell | None], end: Cell) -> list[Cell]:

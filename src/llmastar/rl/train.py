@@ -7,10 +7,12 @@ import json
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from llmastar.errors import InputError
+from llmastar.grid.core import Cell
 from llmastar.search.problem import Problem
 
 DEFAULT_EPISODES = 2000
@@ -65,8 +67,6 @@ def train_ppo(
 
     import torch
     from stable_baselines3 import PPO
-    from stable_baselines3.common.callbacks import BaseCallback
-    from tqdm import tqdm
 
     from llmastar.rl.env import GridNavEnv
 
@@ -83,38 +83,7 @@ def train_ppo(
     real_start_radius = env.motion.heuristic(problem.start, problem.goal)
     log = TrainingLog(seed=seed, map=map_name)
 
-    class EpisodeCallback(BaseCallback):
-        def __init__(self) -> None:
-            super().__init__()
-            self.score = 0.0
-            self.window_start = 0
-            self.bar = tqdm(total=episodes, desc=f"PPO on {map_name}", unit="ep", disable=not progress)
-
-        def _on_step(self) -> bool:
-            self.score += float(self.locals["rewards"][0])
-            if not self.locals["dones"][0]:
-                return True
-            info = self.locals["infos"][0]
-            log.episodes += 1
-            log.steps.append(int(info.get("episode", {}).get("l", 0)) or env.steps)
-            log.scores.append(self.score)
-            log.successes.append(tuple(info["position"]) == problem.goal)
-            log.radius.append(env.start_radius if env.start_radius is not None else real_start_radius)
-            self.score = 0.0
-            self.bar.update(1)
-            recent = log.successes[max(self.window_start, log.episodes - curriculum.window) :]
-            if (
-                env.start_radius is not None
-                and len(recent) == curriculum.window
-                and np.mean(recent) >= curriculum.threshold
-            ):
-                grown = env.start_radius + curriculum.growth
-                env.start_radius = None if grown >= real_start_radius else grown
-                self.window_start = log.episodes  # judge the new radius on its own episodes
-            return log.episodes < episodes
-
-        def _on_training_end(self) -> None:
-            self.bar.close()
+    callback = _episode_callback(env, log, problem.goal, episodes, curriculum, progress, real_start_radius)
 
     # One torch thread: a matrix product split over a different number of threads sums in another order,
     # and after a few hundred episodes that rounding grows into another policy (1.2e-6 apart after 60
@@ -137,12 +106,56 @@ def train_ppo(
             policy_kwargs={"net_arch": {"pi": [128, 128], "vf": [128, 128]}, "activation_fn": torch.nn.Tanh},
         )
         started = time.perf_counter()
-        model.learn(total_timesteps=episodes * env.max_steps, callback=EpisodeCallback())
+        model.learn(total_timesteps=episodes * env.max_steps, callback=callback)
         log.seconds = time.perf_counter() - started
     finally:
         torch.set_num_threads(threads)
     log.distinct_cells_visited = len(env.visited)
     return model, log
+
+
+def _episode_callback(
+    env: Any, log: TrainingLog, goal: Cell, episodes: int, curriculum: Curriculum, progress: bool, real_radius: float
+) -> Any:
+    """The callback that logs each episode, widens the curriculum's start radius once the recent episodes
+    succeed often enough, shows the progress bar and stops training after `episodes` episodes."""
+    from stable_baselines3.common.callbacks import BaseCallback
+    from tqdm import tqdm
+
+    class EpisodeCallback(BaseCallback):
+        def __init__(self) -> None:
+            super().__init__()
+            self.score = 0.0
+            self.window_start = 0
+            self.bar = tqdm(total=episodes, desc=f"PPO on {log.map}", unit="ep", disable=not progress)
+
+        def _on_step(self) -> bool:
+            self.score += float(self.locals["rewards"][0])
+            if not self.locals["dones"][0]:
+                return True
+            info = self.locals["infos"][0]
+            log.episodes += 1
+            log.steps.append(int(info.get("episode", {}).get("l", 0)) or env.steps)
+            log.scores.append(self.score)
+            log.successes.append(tuple(info["position"]) == goal)
+            log.radius.append(env.start_radius if env.start_radius is not None else real_radius)
+            self.score = 0.0
+            self.bar.update(1)
+            recent = log.successes[max(self.window_start, log.episodes - curriculum.window) :]
+            if (
+                env.start_radius is not None
+                and len(recent) == curriculum.window
+                and np.mean(recent) >= curriculum.threshold
+            ):
+                grown = env.start_radius + curriculum.growth
+                env.start_radius = None if grown >= real_radius else grown
+                self.window_start = log.episodes  # judge the new radius on its own episodes
+            return log.episodes < episodes
+
+        def _on_training_end(self) -> None:
+            self.bar.close()
+
+    return EpisodeCallback()
 
 
 def save(model, log: TrainingLog, out: Path, plots: bool = True) -> list[Path]:

@@ -85,6 +85,16 @@ def plan_still_good(motion: MotionModel, free: np.ndarray, plan: list[Cell]) -> 
     return bool(passable.all())
 
 
+@dataclass(frozen=True)
+class Walk:
+    """How a walk went: its outcome, the cells the robot stood on, its replans, and (traced) each step."""
+
+    status: Status
+    cells: list[Cell]
+    replans: int
+    steps: list[dict] | None
+
+
 @dataclass
 class Traversal:
     """Walks `problem` (whose grid is the true map) with `replanner`, sensing with `sensing`."""
@@ -175,9 +185,16 @@ class Traversal:
                         "plan": [list(c) for c in plan] if plan is not None else [],
                     }
                 )
+        walked = Walk(status, walk, replans, steps if trace else None)
+        return self._result(problem, name, walked, effort, belief, made, time.perf_counter() - started)
+
+    def _result(
+        self, problem: Problem, name: str, walked: Walk, effort: Effort, belief: Belief, made: Replan, wall: float
+    ) -> Result:
+        """The walk as a Result: the plans searched the belief, but figures and counts keep the cells that are
+        free on the true map; the effort is summed over every plan."""
+        truth, status, walk, replans = problem.grid, walked.status, walked.cells, walked.replans
         found = status is Status.FOUND
-        wall = time.perf_counter() - started
-        # The plans searched the belief; figures and counts keep the cells that are free on the true map.
         true_free = truth.free.ravel()
         closed_mask = effort.closed & true_free
         open_mask = effort.touched & true_free & ~closed_mask
@@ -209,8 +226,8 @@ class Traversal:
         if made.result is not None:
             extras.update({k: made.result.extras[k] for k in ("advisor", "llm_error") if k in made.result.extras})
         search_trace = None
-        if trace:
-            extras["steps"] = steps
+        if walked.steps is not None:
+            extras["steps"] = walked.steps
             closed_cells = np.flatnonzero(closed_mask)
             search_trace = Trace(
                 expansion_order=np.stack([closed_cells // truth.width, closed_cells % truth.width], axis=1),

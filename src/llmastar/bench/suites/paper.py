@@ -31,7 +31,7 @@ class PaperRow:
 
         entry = planner_entry(self.spec.planner)
         if entry.learned:
-            return "ppo"
+            return LEARNED_GROUP
         if entry.needs_advisor:
             return "oracle" if self.spec.advisor == "oracle" else "llm"
         return "classical"
@@ -60,7 +60,9 @@ ORACLE_ROWS = [PaperRow(f"{r.label} [oracle bound]", r.spec.replace(advisor="ora
 PPO_ROW = row("PPO", "ppo", repeats=True)
 ROWS = [*CLASSICAL, *LLM_ROWS, PPO_ROW, *ORACLE_ROWS]
 SIZES = (24, 16, 32)
-GROUPS = ("classical", "llm", "oracle", "ppo")
+#: The learned planner's rows, named for the paper's PPO baseline (`--only ppo`).
+LEARNED_GROUP = "ppo"
+GROUPS = ("classical", "llm", "oracle", LEARNED_GROUP)
 
 
 def paper_jobs(
@@ -87,7 +89,7 @@ def paper_jobs(
                 continue
             if paper_row.group == "llm" and llm_maps is not None and name not in llm_maps:
                 continue
-            if paper_row.group == "ppo" and ppo_maps is not None and name not in ppo_maps:
+            if paper_row.group == LEARNED_GROUP and ppo_maps is not None and name not in ppo_maps:
                 continue
             for seed in range(runs if paper_row.repeats else 1):
                 fitted = fit_spec(
