@@ -9,6 +9,7 @@ import json
 import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -179,3 +180,31 @@ def test_the_listings_as_a_person_reads_them(plugins_on_path):
         assert told.stderr.startswith("warning: the advisor plugin 'oracle' from llmastar-broken")
     finally:
         advisors._advisor_plugins.cache_clear()
+
+
+def test_a_steerable_plugin_planner_plans_from_the_page_and_its_option_is_on_the_form(plugins_on_path):
+    """The page's API in-process (the same routes `llmastar serve` mounts): the plugin is offered, its own
+    option is a field of the form, and a session with it runs to a path, the person's review included."""
+    from fastapi.testclient import TestClient
+
+    from llmastar.hitl.server_config import ServerConfig
+    from llmastar.hitl.web import create_app
+
+    token = "a-test-token-of-enough-length"
+    with TestClient(create_app(ServerConfig(token=token, port=8000)), base_url="http://127.0.0.1:8000",
+                    headers={"authorization": f"Bearer {token}"}) as client:
+        offered = {p["name"]: p for p in client.get("/api/spec-schema").json()["planners"]}
+        assert "first-move" in offered and "max_moves" in offered["first-move"]["reads"]
+        assert "max_moves" in client.get("/api/spec-schema").json()["fields"]
+        made = client.post("/api/sessions", data={"map_name": "aisle-16", "planner": "first-move", "mode": "auto",
+                                                  "spec": json.dumps({"advisor": "oracle"})})
+        assert made.status_code == 200, made.text
+        for _ in range(500):
+            state = client.get(f"/api/sessions/{made.json()['id']}").json()
+            if state["done"]:
+                break
+            time.sleep(0.02)
+        assert state["finished"]["type"] == "finished" and state["finished"]["found"]
+        refused = client.post("/api/sessions", data={"map_name": "aisle-16", "planner": "bfs",
+                                                     "spec": json.dumps({"advisor": "oracle"})})
+        assert refused.status_code == 400 and "the page steers" in refused.json()["error"]

@@ -37,7 +37,9 @@ class PlannerPlugin:
     settings and `--seed` reach it as they reach the built-in planners; `seeded` says its result depends on
     `--seed` itself; a `walker` keeps no open list, so its search complexity is the cells it accessed.
     `options`, an `llmastar.catalog.Options` model, declares its own options: each becomes a flag of
-    `llmastar plan` (`max_depth` is `--max-depth`), validated before `build` and read from `spec.options`."""
+    `llmastar plan` (`max_depth` is `--max-depth`), validated before `build` and read from `spec.options`.
+    `steerable`: its advisor from `advisor_for` carries the person's review, so a person can steer it in the
+    terminal and on the page (it needs an advisor)."""
 
     name: str
     summary: str
@@ -46,6 +48,7 @@ class PlannerPlugin:
     seeded: bool = False
     walker: bool = False
     options: Any = None
+    steerable: bool = False
 
 
 @dataclass(frozen=True)
@@ -110,6 +113,8 @@ def _problem(plugin: Any, kind: type[Any], taken: set[str]) -> str | None:
         return f"is named '{plugin.name}', which another one already has"
     if not callable(plugin.build):
         return "has a build that cannot be called"
+    if getattr(plugin, "steerable", False) and not getattr(plugin, "needs_advisor", False):
+        return "is steerable but consults no advisor; a person steers a planner through its advisor"
     return None
 
 

@@ -7,7 +7,15 @@ import difflib
 import functools
 
 from llmastar.catalog import BUILTIN
-from llmastar.catalog.entry import ADVISOR_OPTIONS, SENSING_OPTIONS, NoOptions, Options, Parts, PlannerEntry
+from llmastar.catalog.entry import (
+    ADVISOR_OPTIONS,
+    SENSING_OPTIONS,
+    STEERING_OPTIONS,
+    NoOptions,
+    Options,
+    Parts,
+    PlannerEntry,
+)
 from llmastar.errors import InputError
 from llmastar.plan_spec import SHARED_FIELDS
 from llmastar.plugins import PlannerPlugin, build_plugin_planner, load_planner_plugins
@@ -19,6 +27,7 @@ def _plugin_entry(plugin: PlannerPlugin, origin: str) -> PlannerEntry:
     """A plugin as an entry: it plans on any motion model and on terrain it has not seen (rebuilt on the
     belief at each replan), and reads the advisor's options when it consults one."""
     shared = SENSING_OPTIONS | (ADVISOR_OPTIONS if plugin.needs_advisor else frozenset())
+    shared |= STEERING_OPTIONS if plugin.steerable else frozenset()
     options = plugin.options if plugin.options is not None else NoOptions
 
     def build(_: Options, parts: Parts) -> object:
@@ -31,6 +40,7 @@ def _plugin_entry(plugin: PlannerPlugin, origin: str) -> PlannerEntry:
         options,
         shared | ({"seed"} if plugin.seeded else frozenset()),
         needs_advisor=plugin.needs_advisor,
+        steerable=plugin.steerable,
         seeded=plugin.seeded,
         walker=plugin.walker,
         origin=origin,

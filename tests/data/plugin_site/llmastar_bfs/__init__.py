@@ -79,7 +79,8 @@ def first_move(spec, attached):
 
 
 FIRST_MOVE = PlannerPlugin(name="first-move", summary="walk the advisor's first proposed move (a plugin)",
-                           build=first_move, needs_advisor=True, walker=True, options=FirstMoveOptions)
+                           build=first_move, needs_advisor=True, walker=True, options=FirstMoveOptions,
+                           steerable=True)
 
 
 class TowardTheGoal(QuietAdvisor):
