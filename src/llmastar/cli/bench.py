@@ -207,15 +207,17 @@ def map_specs(text: str) -> list[str]:
 
 def chosen_planners(text: str, advisor: str, llm: LlmSettings) -> list[str]:
     """The planners named, refusing the advisor and LLM options when nothing would use them."""
-    from llmastar.planners.noisy_oracle import is_noisy_oracle, parse_accuracy
+    from llmastar.advisors import parse_advisor
     from llmastar.registry import planner_entry
 
     names = comma_list(text, "--planners")
     advised = [name for name in names if planner_entry(name).needs_advisor]
-    if is_noisy_oracle(advisor):
-        parse_accuracy(advisor)
-    elif advisor not in ("llm", "oracle"):
-        raise InputError(f"--advisor must be 'llm', 'oracle' or 'noisy-oracle:P' in a benchmark, not '{advisor}'.")
+    choice = parse_advisor(advisor)
+    if choice.name == "person" or (choice.name == "llm" and choice.parameter is not None):
+        raise InputError(
+            f"--advisor must be 'llm' (the --llm options name the model), 'oracle', 'noisy-oracle:P' or a "
+            f"plugin's advisor in a benchmark, not '{advisor}'."
+        )
     changed = changed_flags(llm)
     if not advised and (advisor != "llm" or changed):
         flag = "--advisor" if advisor != "llm" else changed[0]

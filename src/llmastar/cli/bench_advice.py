@@ -61,9 +61,9 @@ def _advised_planners(text: str) -> list[str]:
 
 
 def _accuracies(text: str) -> list[float]:
-    from llmastar.planners.noisy_oracle import parse_accuracy
+    from llmastar.advisors import parse_advisor
 
     parts = comma_list(text, "--accuracies")
     if not parts:
         raise InputError("--accuracies needs at least one number from 0 to 1.")
-    return sorted({parse_accuracy(p) for p in parts})
+    return sorted({float(parse_advisor(f"noisy-oracle:{p}").parameter or 0.0) for p in parts})

@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from llmastar.advisors import ADVISOR_NAMES, advisor_plugin_failures, advisor_plugins
+from llmastar.advisors import advisor_entries, advisor_plugin_failures, describe
 from llmastar.registry import planners, plugin_failures
 
 
@@ -37,26 +37,12 @@ def _listing(kind: str, rows: list[dict[str, object]], failures: list[str], as_j
         typer.echo(f"warning: {failure}", err=True)
 
 
-#: The built-in advisors, as `--advisor` takes them.
-BUILT_IN_ADVISORS = {
-    "llm": "the LLM the --llm options name (default: the embedded SmolLM2-135M)",
-    "oracle": "the optimal answer from the true map: an upper bound, not an LLM",
-    "person": "you, answering every question (with --interactive)",
-    "noisy-oracle:P": "the oracle's answer with probability P, otherwise a random answer of the same kind (seeded)",
-    "embedded, gguf:PATH, openai:MODEL": "an LLM named directly",
-}
-
-
 def advisors_command(
     as_json: Annotated[bool, typer.Option("--json", help="One JSON object on stdout.")] = False,
 ) -> None:
     """List the advisors `--advisor` takes, built in and from plugins, with where each came from; a plugin
     that failed to load is named in one sentence on stderr."""
-    assert set(ADVISOR_NAMES) <= set(BUILT_IN_ADVISORS)
-    rows: list[dict[str, object]] = [
-        {"name": name, "summary": summary, "origin": "llmastar"} for name, summary in BUILT_IN_ADVISORS.items()
-    ]
-    rows += [{"name": n, "summary": p.summary, "origin": origin} for n, (p, origin) in advisor_plugins().items()]
+    rows = [describe(entry) for entry in advisor_entries().values()]
     _listing("advisors", rows, advisor_plugin_failures(), as_json)
 
 

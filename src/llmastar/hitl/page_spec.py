@@ -8,11 +8,10 @@ from typing import Any
 
 from pydantic import TypeAdapter
 
-from llmastar.advisors import ADVISOR_NAMES, advisor_plugins, is_llm_advisor
+from llmastar.advisors import advisor_entries, describe, is_llm_advisor, parse_advisor
 from llmastar.errors import InputError
 from llmastar.llm.spec import LlmSettings
 from llmastar.plan_spec import OPTIONS, SPEC_VERSION, PlanSpec, flag, leaf_type, leaves, spec_from_leaves, validated
-from llmastar.planners.noisy_oracle import is_noisy_oracle
 from llmastar.registry import OptionField, check_spec, option_fields, planner_entry, steerable_planners
 
 #: The longest plan-options JSON a page may send.
@@ -21,6 +20,16 @@ MAX_SPEC_CHARS = 4000
 
 class PageRequestError(InputError):
     """Plan options a page sent that the server will not plan with; the message is for the person."""
+
+
+def _page_advisor(text: str) -> bool:
+    """An advisor a page may choose: any the server has, but never an LLM named directly (the server's LLMs
+    are its own to choose)."""
+    try:
+        choice = parse_advisor(text)
+    except InputError:
+        return False
+    return not (choice.name == "llm" and choice.parameter is not None)
 
 
 def page_spec(text: str, planner: str, served: LlmSettings) -> PlanSpec:
@@ -39,9 +48,9 @@ def page_spec(text: str, planner: str, served: LlmSettings) -> PlanSpec:
         if leaf not in allowed:
             raise PageRequestError(f"the page cannot set '{str(leaf)[:40]}'; it sets {', '.join(allowed)}.")
     advisor = given.get("advisor", "llm")
-    names = (*ADVISOR_NAMES, *advisor_plugins())
-    if not isinstance(advisor, str) or not (advisor in names or is_noisy_oracle(advisor)):
-        raise PageRequestError(f"advisor must be one of {', '.join(names)} or noisy-oracle:P.")
+    names = [describe(e)["name"] for e in advisor_entries().values()]
+    if not isinstance(advisor, str) or not _page_advisor(advisor):
+        raise PageRequestError(f"advisor must be one of {', '.join(names)}.")
     chosen = {leaf.removeprefix("llm."): value for leaf, value in given.items() if leaf.startswith("llm.")}
     # The server's LLM only where one is asked; otherwise any LLM option given is refused by the registry.
     base = served if is_llm_advisor(advisor) else LlmSettings()

@@ -7,7 +7,6 @@ draws from one generator seeded by `seed`, so a run is repeatable question by qu
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -21,33 +20,13 @@ from llmastar.advice.advisor import (
     SubgoalQuestion,
     WaypointQuestion,
 )
-from llmastar.errors import InputError
 from llmastar.grid.core import Cell
 from llmastar.planners.oracle import OracleAdvisor
 from llmastar.search.motion import DIRECTIONS as DIRECTION_DELTAS
 from llmastar.search.problem import Problem
 
-PREFIX = "noisy-oracle:"
 #: At most this many random waypoints, as many as the oracle gives at most.
 MAX_WAYPOINTS = 8
-
-
-def is_noisy_oracle(advisor: str) -> bool:
-    return advisor.startswith(PREFIX)
-
-
-def parse_accuracy(spec: str) -> float:
-    """P from 'noisy-oracle:P', refused in one sentence unless it is a number from 0 to 1."""
-    text = spec.removeprefix(PREFIX)
-    try:
-        accuracy = float(text)
-    except ValueError:
-        accuracy = math.nan
-    if not 0.0 <= accuracy <= 1.0:
-        raise InputError(
-            f"the noisy oracle's accuracy must be a number from 0 to 1 ('noisy-oracle:0.75'), not '{text}'."
-        )
-    return accuracy
 
 
 def noisy_label(accuracy: float) -> str:
