@@ -30,9 +30,9 @@ def published() -> dict:
 
 
 def test_the_published_schema_is_the_one_llmastar_prints():
-    printed = runner.invoke(app, ["record-schema"])
+    printed = runner.invoke(app, ["schema", "plan"])
     assert printed.exit_code == 0
-    assert json.loads(printed.stdout) == published(), "regenerate: llmastar record-schema > " + str(PUBLISHED)
+    assert json.loads(printed.stdout) == published(), "regenerate: llmastar schema plan > " + str(PUBLISHED)
 
 
 ADVISED = [name for name, entry in REGISTRY.items() if entry.needs_advisor]

@@ -1,6 +1,6 @@
 """The published shape of one plan's record (what `plan --json` prints, what `bench` keeps in each row's
 extras): every key named and typed, grouped by the part of llmastar that writes it. A key no model here
-declares fails validation, so a planner cannot add an undocumented one; `llmastar record-schema` prints
+declares fails validation, so a planner cannot add an undocumented one; `llmastar schema plan` prints
 the JSON schema, and docs/schema/plan-record.schema.json is that schema as published."""
 
 from __future__ import annotations

@@ -17,7 +17,7 @@ from llmastar.cli.bench import bench_app
 from llmastar.cli.errors import EXIT_BAD_INPUT
 from llmastar.cli.llm import llm_app
 from llmastar.cli.plan import plan_command
-from llmastar.cli.planners import advisors_command, planners_command, record_schema_command
+from llmastar.cli.planners import advisors_command, planners_command, schema_command
 from llmastar.cli.serve import serve_command
 
 app = typer.Typer(
@@ -30,7 +30,7 @@ app.command("maps")(commands.maps_command)
 app.command("plan")(plan_command)
 app.command("planners")(planners_command)
 app.command("advisors")(advisors_command)
-app.command("record-schema")(record_schema_command)
+app.command("schema")(schema_command)
 app.command("serve")(serve_command)
 app.command("replay")(commands.replay_command)
 app.command("train-ppo")(commands.train_ppo_command)

@@ -9,6 +9,7 @@ from typing import Annotated
 import typer
 
 from llmastar.advisors import advisor_entries, advisor_plugin_failures, describe
+from llmastar.cli.errors import fail
 from llmastar.registry import planners, plugin_failures
 
 
@@ -46,8 +47,19 @@ def advisors_command(
     _listing("advisors", rows, advisor_plugin_failures(), as_json)
 
 
-def record_schema_command() -> None:
-    """Print the JSON schema of the record `plan --json` prints (docs/schema/plan-record.schema.json)."""
-    from llmastar.record_schema import schema_text
+SCHEMAS = ("plan", "transcript")
 
+
+def schema_command(
+    kind: Annotated[
+        str, typer.Argument(help="'plan' (the record `plan --json` prints) or 'transcript' (a session's).")
+    ] = "plan",
+) -> None:
+    """Print a published JSON schema: docs/schema/plan-record.schema.json or docs/schema/transcript.schema.json."""
+    if kind not in SCHEMAS:
+        fail(f"the schemas are {' and '.join(SCHEMAS)}, not '{kind[:40]}'.")
+    if kind == "plan":
+        from llmastar.record_schema import schema_text
+    else:
+        from llmastar.hitl.transcript_schema import schema_text
     typer.echo(schema_text(), nl=False)

@@ -6,11 +6,14 @@ import json
 from pathlib import Path
 from typing import Any
 
+from pydantic import ValidationError
+
 from llmastar.errors import InputError, LlmastarError
 from llmastar.grid.core import Grid
 from llmastar.grid.text import parse_text
 from llmastar.hitl.script import Script
 from llmastar.hitl.session import TRANSCRIPT_VERSION, Session
+from llmastar.hitl.transcript_schema import Transcript
 from llmastar.plan_spec import PlanSpec, server_files
 
 #: Keys of a result record that are clock readings, not outcomes.
@@ -36,6 +39,20 @@ def load_transcript(path: Path) -> dict[str, Any]:
         raise InputError(f"{path} is not a JSON transcript ({error}).") from None
     if not is_transcript(data):
         raise InputError(f"{path} is not an llmastar session transcript (version {', '.join(map(str, READABLE))}).")
+    return checked_transcript(data, str(path))
+
+
+def checked_transcript(data: dict[str, Any], name: str = "the transcript") -> dict[str, Any]:
+    """A version 5 transcript checked against its model (`transcript_schema.Transcript`): the first thing
+    wrong in it is one sentence, before any replay starts. Older versions are read as they were written."""
+    if data.get("version") != TRANSCRIPT_VERSION:
+        return data
+    try:
+        Transcript.model_validate(data)
+    except ValidationError as error:
+        first = error.errors()[0]
+        where = ".".join(str(part) for part in first["loc"])
+        raise InputError(f"{name} is damaged: at {where[:80]}, {str(first['msg']).lower()}.") from None
     return data
 
 
@@ -49,6 +66,7 @@ def check_served_transcript(data: object, max_side: int) -> dict[str, Any]:
     if not is_transcript(data):
         raise InputError("that file is not an llmastar session transcript.")
     assert isinstance(data, dict)
+    checked_transcript(data)
     rows = data["map"].get("rows") if isinstance(data["map"], dict) else None
     if not isinstance(rows, list) or len(rows) > max_side or any(len(str(r)) > max_side for r in rows):
         raise InputError(f"the transcript's map must be up to {max_side}x{max_side}.")
