@@ -86,10 +86,10 @@ def test_the_prompt_states_the_cost_model_and_the_heuristic_as_iv_c_asks():
     assert "h is the Manhattan distance" in prompts.system_prompt(four)
 
 
-def test_the_move_question_gives_every_valid_candidate_its_g_h_and_f():
+def test_with_move_numbers_the_question_gives_every_valid_candidate_its_g_h_and_f():
     problem = paper_problem("aisle-24")
     question = move_question(problem, (5, 5), (4, 4), 7.1)
-    text = prompts.move_question(question)
+    text = prompts.move_question(question, numbers=True)
     assert len(question.candidates) == 8 == text.count(" = ") - 1  # one "=" is in "g + h = f"
     # S: one straight step from g 7.1 to (6, 5); octile distance to the goal (21, 2) is 15 + 3 (sqrt 2 - 1).
     h = 15 + 3 * (2 ** 0.5 - 1)

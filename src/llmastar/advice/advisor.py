@@ -71,18 +71,23 @@ class Steering:
 
 @dataclass(frozen=True)
 class Candidate:
-    """A valid move's neighbour with the search's numbers for it: our addition to the paper's prompt, whose set-up
-    (IV-C) names the distance used for g and h but gives no per-move numbers."""
+    """A valid move's neighbour with the numbers the search ranks it by: what `--move-numbers` tells the LLM
+    (our addition to the paper's question, which names the cell, where the robot came from and the valid
+    moves) and what the person is shown with each proposal."""
 
     cell: Cell
     #: Cost from the start through the expanded cell.
     g: float
-    #: The heuristic's distance to the goal.
+    #: The heuristic's distance to the goal (under the authors' ranking: the Manhattan distance).
     h: float
+    #: The heuristic's weight w in f = g + w*h.
+    weight: float = 1.0
+    #: Under the authors' ranking, the key the search sorts by, |h(start) - h| + h; None under f.
+    key: float | None = None
 
     @property
     def f(self) -> float:
-        return self.g + self.h
+        return self.g + self.weight * self.h
 
 
 @dataclass(frozen=True)
@@ -98,12 +103,30 @@ class MoveQuestion:
     candidates: tuple[Candidate, ...] = ()
 
 
-def move_question(problem: Problem, cell: Cell, parent: Cell | None, g: float) -> MoveQuestion:
-    """The move question at `cell`, reached at cost `g`, with every valid neighbour's g, h and f."""
+def move_question(
+    problem: Problem, cell: Cell, parent: Cell | None, g: float, weight: float = 1.0, seed_ranking: bool = False
+) -> MoveQuestion:
+    """The move question at `cell`, reached at cost `g`, with every valid neighbour's numbers as the search
+    ranks it: g, h and f = g + w*h, or under the authors' ranking their key and its Manhattan h."""
     motion = problem.motion
     valid = tuple(motion.neighbours(problem.grid, cell))
-    candidates = tuple(Candidate(n, g + problem.step_cost(cell, n), motion.heuristic(n, problem.goal)) for n in valid)
+    if seed_ranking:
+        from_start = manhattan(problem.start, problem.goal)
+        candidates = tuple(
+            Candidate(n, g + problem.step_cost(cell, n), h, key=abs(from_start - h) + h)
+            for n in valid
+            for h in (manhattan(n, problem.goal),)
+        )
+    else:
+        candidates = tuple(
+            Candidate(n, g + problem.step_cost(cell, n), motion.heuristic(n, problem.goal), weight) for n in valid
+        )
     return MoveQuestion(cell, parent, problem.goal, valid, candidates=candidates)
+
+
+def manhattan(a: Cell, b: Cell) -> float:
+    """The authors' heuristic: rows apart plus columns apart."""
+    return float(abs(a[0] - b[0]) + abs(a[1] - b[1]))
 
 
 @dataclass(frozen=True)

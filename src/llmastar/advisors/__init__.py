@@ -10,6 +10,7 @@ from llmastar.advisors.entries import (
     ADVISOR_NAMES,
     AdvisorChoice,
     AdvisorEntry,
+    SearchWords,
     _advisor_plugins,
     advisor_entries,
     advisor_plugin_failures,
@@ -53,10 +54,12 @@ def advisor_factory(
     person: Person | None = None,
     legacy_steering: bool = False,
     memory: PlannerMemory | None = None,
+    search: SearchWords | None = None,
 ) -> AdvisorFactory:
     """The advisor the spec names (or `given`, an Advisor or a factory), made per problem; an LLM's made
-    with a walk's `memory` continues the walk's conversation history."""
-    inner = _given(given) if given is not None else _named(spec, memory)
+    with a walk's `memory` continues the walk's conversation history, and is told `search` (how its
+    planner uses the answers) in its set-up."""
+    inner = _given(given) if given is not None else _named(spec, memory, search)
     if person is None:
         if inner is None:
             raise InputError("the advisor 'person' needs a person in the loop: add --interactive.")
@@ -78,9 +81,9 @@ def _given(given: Any) -> AdvisorFactory:
     raise InputError("advisor must be 'llm', 'oracle', 'person', an LLM spec, an Advisor or a factory.")
 
 
-def _named(spec: PlanSpec, memory: PlannerMemory | None) -> AdvisorFactory | None:
+def _named(spec: PlanSpec, memory: PlannerMemory | None, search: SearchWords | None) -> AdvisorFactory | None:
     choice, entry = choice_entry(spec.advisor)
-    return entry.make(spec, choice, memory)
+    return entry.make(spec, choice, memory, search)
 
 
 def true_map_advisor(spec: PlanSpec, truth: Problem) -> AdvisorFactory | None:
@@ -90,9 +93,10 @@ def true_map_advisor(spec: PlanSpec, truth: Problem) -> AdvisorFactory | None:
     return entry.true_map(spec, choice, truth) if entry.true_map is not None else None
 
 
-def setup_text(spec: PlanSpec, problem: Problem) -> str:
+def setup_text(spec: PlanSpec, problem: Problem, search: str | None = None) -> str:
     """What the advisor is told at the start (the paper's initialisation stage): an LLM's system prompt,
-    the person's rules included; for any other advisor, a sentence saying it is told nothing."""
+    the person's rules and how the planner uses the answers (`search`) included; for any other advisor, a
+    sentence saying it is told nothing."""
     if not is_llm_advisor(spec.advisor):
         if spec.advisor == "person":
             return "No LLM is asked: you answer every question yourself, so no set-up is told to anyone."
@@ -101,4 +105,4 @@ def setup_text(spec: PlanSpec, problem: Problem) -> str:
     from llmastar.llm_advice.prompts import system_prompt
 
     choose_style(problem.grid, spec.llm.obstacles)
-    return system_prompt(problem, spec.llm.obstacles, spec.llm.rules)
+    return system_prompt(problem, spec.llm.obstacles, spec.llm.rules, search)

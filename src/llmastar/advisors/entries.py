@@ -34,7 +34,9 @@ class AdvisorChoice:
     parameter: float | str | None = None
 
 
-Maker = Callable[[PlanSpec, AdvisorChoice, "PlannerMemory | None"], "AdvisorFactory | None"]
+#: How the planner uses the answers, in the set-up's words, for a problem (its entry's `describe_search`).
+SearchWords = Callable[[Problem], str]
+Maker = Callable[[PlanSpec, AdvisorChoice, "PlannerMemory | None", "SearchWords | None"], "AdvisorFactory | None"]
 TrueMap = Callable[[PlanSpec, AdvisorChoice, Problem], "AdvisorFactory"]
 
 
@@ -53,7 +55,9 @@ class AdvisorEntry:
     origin: str = "llmastar"
 
 
-def _llm(spec: PlanSpec, choice: AdvisorChoice, memory: PlannerMemory | None) -> AdvisorFactory:
+def _llm(
+    spec: PlanSpec, choice: AdvisorChoice, memory: PlannerMemory | None, search: SearchWords | None
+) -> AdvisorFactory:
     settings = spec.llm if choice.parameter is None else dataclasses.replace(spec.llm, spec=str(choice.parameter))
     from llmastar.llm.spec import build_backend, build_client
     from llmastar.llm_advice.advisor import LlmAdvisor
@@ -72,12 +76,14 @@ def _llm(spec: PlanSpec, choice: AdvisorChoice, memory: PlannerMemory | None) ->
             settings.rules,
             memory.exchanges if memory is not None else None,
             settings.concurrency,
+            settings.move_numbers,
+            search(problem) if search is not None else None,
         )
 
     return make
 
 
-def _oracle(spec: PlanSpec, choice: AdvisorChoice, memory: PlannerMemory | None) -> AdvisorFactory:
+def _oracle(spec: PlanSpec, choice: AdvisorChoice, memory: PlannerMemory | None, search: Any) -> AdvisorFactory:
     from llmastar.planners.oracle import OracleAdvisor
 
     return OracleAdvisor
@@ -94,7 +100,7 @@ def _oracle_true_map(spec: PlanSpec, choice: AdvisorChoice, truth: Problem) -> A
     return oracle
 
 
-def _noisy(spec: PlanSpec, choice: AdvisorChoice, memory: PlannerMemory | None) -> AdvisorFactory:
+def _noisy(spec: PlanSpec, choice: AdvisorChoice, memory: PlannerMemory | None, search: Any) -> AdvisorFactory:
     from llmastar.planners.noisy_oracle import NoisyOracleAdvisor
 
     accuracy = float(choice.parameter or 0.0)
@@ -137,7 +143,9 @@ BUILTIN = (
         seeded=True,
         true_map=_noisy_true_map,
     ),
-    AdvisorEntry("person", "you, answering every question (with --interactive)", lambda spec, choice, memory: None),
+    AdvisorEntry(
+        "person", "you, answering every question (with --interactive)", lambda spec, choice, memory, search: None
+    ),
 )
 ADVISOR_NAMES = ("llm", "oracle", "person")
 
@@ -146,7 +154,7 @@ def _plugin_entry(plugin: AdvisorPlugin, origin: str) -> AdvisorEntry:
     return AdvisorEntry(
         plugin.name,
         plugin.summary,
-        lambda spec, choice, memory: lambda problem: plugin.build(spec, problem),
+        lambda spec, choice, memory, search: lambda problem: plugin.build(spec, problem),
         seeded=plugin.seeded,
         origin=origin,
     )

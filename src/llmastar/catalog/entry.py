@@ -110,6 +110,8 @@ class PlannerEntry:
     motion_note: str = "any motion model"
     #: What its search complexity counts, where that is not cells (said under every table it is in).
     complexity_note: str | None = None
+    #: How it uses an advisor's answers, as the LLM's set-up says it (None: the set-up says nothing of it).
+    describe_search: Callable[[Any, Problem], str] | None = None
     #: Cross-field rules between its options and the shared parts: raises InputError in one sentence.
     check: Callable[[Any, PlanSpec], None] | None = None
     #: With --sensing, how the robot replans; None (or a hook that returns None): the planner itself, built

@@ -7,10 +7,12 @@ from pydantic import Field
 from llmastar.catalog.advised import ADVISED_SHARED, AdvisedRanking, ranking_field
 from llmastar.catalog.entry import COST_OPTIONS, Options, Parts, PlannerEntry
 from llmastar.errors import InputError
+from llmastar.llm_advice.prompts import astar_words
 from llmastar.plan_spec import PlanSpec, flag
 from llmastar.planners.env_value import DEFAULT_ENV_VALUE, EnvValueChoice, ValueReward, ValueTerms
 from llmastar.planners.hierarchical import DEFAULT_MAX_STAGES
 from llmastar.search.planners import Planner
+from llmastar.search.problem import Problem
 
 
 class LlmAStarOptions(Options):
@@ -49,6 +51,14 @@ def _build(options: LlmAStarOptions, parts: Parts) -> Planner:
     )
 
 
+def _search(options: LlmAStarOptions, problem: Problem) -> str:
+    return (
+        "The planner searches in stages: each stage searches from where the last one ended to the next sub-goal "
+        "you pick, and the last stage to the goal. "
+        + astar_words(problem, seed_ranking=options.ranking == "seed", target="the stage's sub-goal")
+    )
+
+
 def _check(options: LlmAStarOptions, spec: PlanSpec) -> None:
     """The environment value's two readings need a value, and the belief reward a robot that senses."""
     asked = [flag(name) for name in ("value_reward", "value_terms") if name in options.model_fields_set]
@@ -77,4 +87,5 @@ ENTRY = PlannerEntry(
     seeded=True,
     asks=frozenset({"subgoals"}),
     check=_check,
+    describe_search=_search,
 )

@@ -6,12 +6,20 @@ from pydantic import Field
 
 from llmastar.catalog.advised import ADVISED_SHARED, AdvisedRanking, ranking_field
 from llmastar.catalog.entry import COST_OPTIONS, Options, Parts, PlannerEntry
+from llmastar.llm_advice.prompts import astar_words
 from llmastar.search.planners import Planner
+from llmastar.search.problem import Problem
 
 
 class LlmStepOptions(Options):
     ranking: AdvisedRanking = ranking_field()
     weight: float = Field(1.0, ge=1.0, description="The heuristic weight w in f = g + w*h, at least 1 (1: plain A*).")
+
+
+def _search(options: LlmStepOptions, problem: Problem) -> str:
+    return astar_words(problem, options.weight, options.ranking == "seed") + (
+        " Your moves are the ones it opens from each cell it expands; the others wait until nothing else is left."
+    )
 
 
 def _build(options: LlmStepOptions, parts: Parts) -> Planner:
@@ -30,4 +38,5 @@ ENTRY = PlannerEntry(
     steerable=True,
     asks=frozenset({"moves"}),
     asks_ahead=True,
+    describe_search=_search,
 )

@@ -4,12 +4,17 @@ from __future__ import annotations
 
 from llmastar.catalog.entry import ADVISOR_OPTIONS, SENSING_OPTIONS, NoOptions, Parts, PlannerEntry
 from llmastar.search.planners import Planner
+from llmastar.search.problem import Problem
 
 
 def _build(options: NoOptions, parts: Parts) -> Planner:
     from llmastar.planners.llm_direct import LlmDirect
 
     return LlmDirect(parts.advisor())
+
+
+def _search(options: NoOptions, problem: Problem) -> str:
+    return "There is no search: the path you write is checked move by move and used as written, never repaired."
 
 
 ENTRY = PlannerEntry(
@@ -21,4 +26,5 @@ ENTRY = PlannerEntry(
     needs_advisor=True,
     walker=True,
     asks=frozenset({"path"}),
+    describe_search=_search,
 )

@@ -7,6 +7,7 @@ from pydantic import Field
 from llmastar.catalog.advised import ADVISED_SHARED
 from llmastar.catalog.entry import Options, Parts, PlannerEntry
 from llmastar.search.planners import Planner
+from llmastar.search.problem import Problem
 
 
 class LlmGreedyOptions(Options):
@@ -21,6 +22,13 @@ def _build(options: LlmGreedyOptions, parts: Parts) -> Planner:
     return LlmGreedy(parts.advisor(), max_steps=options.max_steps)
 
 
+def _search(options: LlmGreedyOptions, problem: Problem) -> str:
+    return (
+        "There is no search: at each cell the robot steps to the move you propose whose cell is nearest the goal "
+        "(any valid move when you propose none), and it never goes back."
+    )
+
+
 ENTRY = PlannerEntry(
     "llm-greedy",
     "the paper's LLM Greedy: step to the proposed neighbour nearest the goal, no backtracking",
@@ -31,4 +39,5 @@ ENTRY = PlannerEntry(
     steerable=True,
     walker=True,
     asks=frozenset({"moves"}),
+    describe_search=_search,
 )

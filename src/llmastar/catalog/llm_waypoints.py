@@ -4,7 +4,9 @@ from __future__ import annotations
 
 from llmastar.catalog.advised import ADVISED_SHARED, AdvisedRanking, ranking_field
 from llmastar.catalog.entry import COST_OPTIONS, Options, Parts, PlannerEntry
+from llmastar.llm_advice.prompts import astar_words
 from llmastar.search.planners import Planner
+from llmastar.search.problem import Problem
 
 
 class WaypointsOptions(Options):
@@ -17,6 +19,11 @@ def _build(options: WaypointsOptions, parts: Parts) -> Planner:
     return LlmWaypoints(parts.advisor(), ranking=options.ranking)
 
 
+def _search(options: WaypointsOptions, problem: Problem) -> str:
+    target = "the current target (your next waypoint, then the goal)"
+    return astar_words(problem, seed_ranking=options.ranking == "seed", target=target)
+
+
 ENTRY = PlannerEntry(
     "llm-waypoints",
     "Meng et al.'s LLM-A* (EMNLP 2024): one call for waypoints, A* switching targets",
@@ -26,4 +33,5 @@ ENTRY = PlannerEntry(
     needs_advisor=True,
     steerable=True,
     asks=frozenset({"waypoints"}),
+    describe_search=_search,
 )

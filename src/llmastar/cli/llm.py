@@ -69,7 +69,7 @@ def check_command(
 
 
 @llm_app.command("eval")
-@llm_options(planning=False, keep=("obstacles", "move_advice"))
+@llm_options(planning=False, keep=("obstacles", "move_advice", "move_numbers"))
 def eval_command(
     llm: LlmSettings,
     states: Annotated[
@@ -129,6 +129,7 @@ def eval_command(
                 "seed": llm.seed,
                 "obstacles": llm.obstacles,
                 "move_advice": settings.move_advice,
+                "move_numbers": settings.move_numbers,
             },
         )
         (out / "eval.json").write_text(json.dumps(record, indent=1))

@@ -31,6 +31,7 @@ _PARAMETERS: dict[str, tuple[str, Any]] = {
     "obstacles": ("obstacles", str),
     "llm_history": ("history", str),
     "move_advice": ("move_advice", str),
+    "move_numbers": ("move_numbers", bool),
     "rules": ("rules", str),
     "llm_concurrency": ("concurrency", int),
 }
@@ -42,6 +43,7 @@ PLANNING_ONLY = (
     "obstacles",
     "llm_history",
     "move_advice",
+    "move_numbers",
     "rules",
     "llm_concurrency",
 )

@@ -159,11 +159,11 @@ def _refuse_session_flags(spec: PlanSpec, interactive: bool, mode: str, transcri
 
 
 def _setup(spec: PlanSpec, problem: Problem) -> str:
-    from llmastar.advisors import setup_text
+    from llmastar.registry import setup_for
 
     if not planner_entry(spec.planner).needs_advisor:
         raise InputError(f"--show-setup shows what an advisor is told; {spec.planner} consults none.")
-    return setup_text(spec, problem)
+    return setup_for(spec, problem)
 
 
 def _interactive(

@@ -49,7 +49,8 @@ def proposal_event(proposal: Proposal, index: int, problem: Problem) -> dict[str
             moves=cells,
             costs=costs,
             valid=[list(c) for c in question.valid],
-            # The numbers the LLM is given for every valid move (IV-C), so the person judges on the same.
+            # The numbers the search ranks every valid move by (the LLM is told them with --move-numbers),
+            # so the person judges on them; under the authors' ranking the key it sorts by too.
             candidates=[
                 {
                     "cell": list(c.cell),
@@ -57,6 +58,7 @@ def proposal_event(proposal: Proposal, index: int, problem: Problem) -> dict[str
                     "h": round(c.h, 4),
                     "f": round(c.f, 4),
                     "proposed": c.cell in proposed,
+                    **({"key": round(c.key, 4)} if c.key is not None else {}),
                 }
                 for c in question.candidates
             ],

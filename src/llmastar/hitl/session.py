@@ -20,7 +20,7 @@ from typing import Any, Literal
 
 from llmastar.advice.advisor import Progress, Region
 from llmastar.advice.steering import Decision, Proposal
-from llmastar.advisors import is_llm_advisor, setup_text
+from llmastar.advisors import is_llm_advisor
 from llmastar.errors import InputError, LlmastarError
 from llmastar.grid.core import Cell
 from llmastar.grid.text import format_text
@@ -36,7 +36,7 @@ from llmastar.hitl.session_view import (
     usage_counts,
 )
 from llmastar.plan_spec import PlanSpec
-from llmastar.registry import Attached, build_planner, holders
+from llmastar.registry import Attached, build_planner, holders, setup_for
 from llmastar.report import result_record
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result
@@ -233,7 +233,7 @@ class Session(PlannerSide):
 
     def setup(self) -> str:
         """What the advisor was told at the start (the system prompt, the person's rules included)."""
-        return setup_text(self.spec, self.problem)
+        return setup_for(self.spec, self.problem)
 
     def undo(self) -> tuple[bool, str]:
         """Take back the person's last decision: the run restarts from the transcript's decisions before it

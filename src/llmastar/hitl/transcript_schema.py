@@ -42,6 +42,7 @@ class Candidate(BaseModel):
     h: float
     f: float
     proposed: bool
+    key: float | None = None
 
 
 class ProposalEvent(Stamped):

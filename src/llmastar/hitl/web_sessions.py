@@ -17,7 +17,6 @@ from typing import Any
 from fastapi import APIRouter, Depends, File, Form, Request, UploadFile
 from fastapi.responses import JSONResponse, Response, StreamingResponse
 
-from llmastar.advisors import setup_text
 from llmastar.grid.text import format_text
 from llmastar.hitl.baselines import baseline_rows, card_row
 from llmastar.hitl.decisions import parse_decision
@@ -29,7 +28,7 @@ from llmastar.hitl.session_store import SessionStore
 from llmastar.hitl.web_maps import MAX_SIDE, load_upload, resolve_map_name
 from llmastar.hitl.web_state import BadRequest, server_config, session_store, stored_session, upload_folder
 from llmastar.plan_spec import PlanSpec
-from llmastar.registry import steerable_planners
+from llmastar.registry import setup_for, steerable_planners
 from llmastar.search.problem import Problem
 
 MAX_TRANSCRIPT_BYTES = 20_000_000
@@ -124,7 +123,7 @@ async def setup(form: PlanForm = Depends(plan_form), config: ServerConfig = Depe
     """The set-up the advisor would be told for this form, before any run (rules included)."""
     with tempfile.TemporaryDirectory(prefix="llmastar-setup-") as scratch:
         problem, plan, _ = await requested(form, Path(scratch) / "upload", config)
-    return {"setup": setup_text(plan, problem)}
+    return {"setup": setup_for(plan, problem)}
 
 
 @router.post("/api/replays")

@@ -46,6 +46,10 @@ class LlmSettings:
     #: How move questions are asked: 'list' (a generated JSON list) or 'scores' (option letters read off
     #: one forward pass, falling back to 'list' where the backend gives no log-probabilities).
     move_advice: MoveAdvice = "list"
+    #: List-mode move questions also give each valid move's numbers as the search ranks it (g + h = f, or
+    #: the authors' key): our addition; the paper's question names the cell, where the robot came from and
+    #: the valid moves, which is the default.
+    move_numbers: bool = False
     #: How the prompt describes the map's obstacles.
     obstacles: ObstacleStyle = "auto"
     #: What earlier exchanges go with each question: 'reset' (none, the paper's choice) or 'window:N'.

@@ -56,14 +56,19 @@ class LlmAdvisor:
         rules: str = "",
         exchanges: list | None = None,
         concurrency: int = 1,
+        move_numbers: bool = False,
+        search: str | None = None,
     ) -> None:
+        """`move_numbers`: list-mode move questions give each valid move's numbers (`--move-numbers`);
+        `search`: how the planner uses the answers, for the set-up (its entry's words; None: textbook A*)."""
         self.client = client
         self.problem = problem
         self.label = client.backend.model
         if move_advice not in ("list", "scores"):
             raise InputError(f"--move-advice must be 'list' or 'scores', not '{move_advice}'.")
         self.move_advice = move_advice
-        initial = prompts.initial_messages(problem, obstacle_style, rules)
+        self.move_numbers = move_numbers
+        initial = prompts.initial_messages(problem, obstacle_style, rules, search)
         self._conversation = (
             Conversation(initial, history) if exchanges is None else Conversation(initial, history, exchanges)
         )
@@ -99,7 +104,7 @@ class LlmAdvisor:
                 self._remembered[key] = self._scored_moves(question, text)
             if not self.scores_unavailable:
                 return self._remembered[key]
-        text = prompts.move_question(question)
+        text = prompts.move_question(question, self.move_numbers)
         key = self._list_key(text)
         if key not in self._remembered:
             self._remembered[key] = self._listed_moves(question, text, key)
@@ -160,7 +165,7 @@ class LlmAdvisor:
             return
         ahead: list[Ahead] = []
         for question in questions:
-            text = prompts.move_question(question)
+            text = prompts.move_question(question, self.move_numbers)
             key = self._list_key(text)
             if key not in self._remembered:
                 ahead.append((key, partial(self.client.ask, self._conversation.messages_for(text), MoveChoice)))

@@ -25,14 +25,33 @@ def _moves_text() -> str:
     return ", ".join(f"{name} ({di:+d},{dj:+d})" for name, (di, dj) in DIRECTION_DELTAS.items())
 
 
-def system_prompt(problem: Problem, obstacle_style: str = "auto", rules: str = "") -> str:
+def heuristic_words(problem: Problem) -> str:
+    """The motion model's distance, as the set-up names it."""
+    if problem.motion.heuristic_code == 1:
+        return "the Manhattan distance"
+    return "the octile distance (diagonal steps cost sqrt(2))"
+
+
+def astar_words(problem: Problem, weight: float = 1.0, seed_ranking: bool = False, target: str = "the goal") -> str:
+    """How an A* search ranks its open cells, as the set-up says it: textbook f = g + w*h, or the authors' key."""
+    if seed_ranking:
+        return (
+            "The search ranks open cells as the authors' A* code did: a cell's key is |h(start) - h| + h, with h "
+            f"the Manhattan distance to {target}, and the cell with the lowest key is expanded next."
+        )
+    f = "f = g + h" if weight == 1.0 else f"f = g + {weight:g}*h"
+    return (
+        f"The search is A*: g is the cost of the path from the start, h is {heuristic_words(problem)} to "
+        f"{target}, and the cell with the lowest {f} is expanded next."
+    )
+
+
+def system_prompt(problem: Problem, obstacle_style: str = "auto", rules: str = "", search: str | None = None) -> str:
     """The set-up the LLM is told once, at the start (the paper's initialisation, IV-C), with the person's
-    own rules last."""
+    own rules last. `search` says how the planner it advises uses its answers (the planner's entry writes
+    it); None: textbook A*."""
     grid, motion = problem.grid, problem.motion
     diagonal = "sqrt(2)" if motion.cost == "octile" else "2"
-    heuristic = (
-        "the Manhattan distance" if motion.heuristic_code == 1 else "the octile distance (diagonal steps cost sqrt(2))"
-    )
     corner = (
         "A diagonal move may pass a blocked corner."
         if motion.corner_cutting
@@ -47,8 +66,7 @@ def system_prompt(problem: Problem, obstacle_style: str = "auto", rules: str = "
             describe_obstacles(grid, obstacle_style),
             f"Moves, as (row change, column change): {_moves_text()}.",
             f"A straight move costs 1 and a diagonal move costs {diagonal}. {corner}",
-            f"The search is A*: g is the cost of the path from the start, h is {heuristic} to the goal, and the "
-            "cell with the lowest f = g + h is expanded next.",
+            search if search is not None else astar_words(problem),
             "Objective: a short collision-free path from start to goal.",
             "Rules: never move into an obstacle or off the map; move toward the goal, or where the person "
             "guiding you says; prefer choices that let the search finish quickly.",
@@ -90,26 +108,47 @@ def _number(value: float) -> str:
     return f"{value:.1f}"
 
 
+def _move_name(question: MoveQuestion, cell: Cell) -> str:
+    names = {(di, dj): name for name, (di, dj) in DIRECTION_DELTAS.items()}
+    return names[(cell[0] - question.cell[0], cell[1] - question.cell[1])]
+
+
 def _candidates(question: MoveQuestion) -> str:
-    """Each valid move with its g, h and f, written "N 8.1 + 18.2 = 26.3": our addition (the paper's IV-C set-up
-    names the distance used for g and h, not each move's numbers); one decimal and the move's name only (its cell
-    follows from the move table), so the list costs about 13 tokens a move."""
+    """Each valid move with the numbers the search ranks it by (`--move-numbers`, our addition: the paper's
+    question gives none): "N 8.1 + 18.2 = 26.3" as g + h = f (g + w*h under a weight w), or under the authors'
+    ranking "N 18 (h 15)", the key and its Manhattan h; one decimal and the move's name only (its cell follows
+    from the move table), so the list costs about 13 tokens a move."""
     if not question.candidates:
         return ""
-    cell = question.cell
-    names = {(di, dj): name for name, (di, dj) in DIRECTION_DELTAS.items()}
+    first = question.candidates[0]
+    if first.key is not None:
+        listed = ", ".join(
+            f"{_move_name(question, c.cell)} {_number(c.key or 0.0)} (h {_number(c.h)})" for c in question.candidates
+        )
+        return f" Valid moves with the search's key |h(start) - h| + h (h: the Manhattan distance): {listed}."
+    h = "h" if first.weight == 1.0 else f"{first.weight:g}*h"
     listed = ", ".join(
-        f"{names[(c.cell[0] - cell[0], c.cell[1] - cell[1])]} {_number(c.g)} + {_number(c.h)} = {_number(c.f)}"
+        f"{_move_name(question, c.cell)} {_number(c.g)} + {h.replace('h', _number(c.h))} = {_number(c.f)}"
         for c in question.candidates
     )
-    return f" Valid moves as g + h = f: {listed}."
+    return f" Valid moves as g + {h} = f: {listed}."
 
 
-def move_question(question: MoveQuestion) -> str:
+def _valid_moves(question: MoveQuestion) -> str:
+    """The valid moves by name, as the paper's question gives them (no numbers)."""
+    if not question.valid:
+        return ""
+    return f" Valid moves: {', '.join(_move_name(question, c) for c in question.valid)}."
+
+
+def move_question(question: MoveQuestion, numbers: bool = False) -> str:
+    """The paper's per-step question: the cell, the cell the robot came from and the valid moves; with
+    `numbers` (`--move-numbers`) each valid move's numbers as the search ranks it instead."""
     came = f", arrived from {cell_text(question.parent)}" if question.parent is not None else ""
+    listed = _candidates(question) if numbers else _valid_moves(question)
     return (
         f"The robot is at {cell_text(question.cell)}{came}. The goal is {cell_text(question.goal)}."
-        f'{_candidates(question)} Which moves are worth taking from here? Reply as {{"moves": [...]}} with '
+        f'{listed} Which moves are worth taking from here? Reply as {{"moves": [...]}} with '
         f"names from N, S, W, E, NW, NE, SW, SE.{_steering(question.steering)}"
     )
 
@@ -188,5 +227,7 @@ def reward_question(question: RewardQuestion) -> str:
     )
 
 
-def initial_messages(problem: Problem, obstacle_style: str = "auto", rules: str = "") -> list[Message]:
-    return [{"role": "system", "content": system_prompt(problem, obstacle_style, rules)}]
+def initial_messages(
+    problem: Problem, obstacle_style: str = "auto", rules: str = "", search: str | None = None
+) -> list[Message]:
+    return [{"role": "system", "content": system_prompt(problem, obstacle_style, rules, search)}]

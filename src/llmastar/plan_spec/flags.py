@@ -111,6 +111,12 @@ OPTIONS: dict[str, Option] = {
         "llm-astar-step against a server: move questions in flight at once, the next open cells' asked ahead "
         "(1: none). The search and its result are those of 1; questions asked and never used are reported.",
     ),
+    "llm.move_numbers": Option(
+        "--move-numbers",
+        "List-mode move questions also give each valid move's g + h = f (the authors' key under --ranking seed): "
+        "our addition; by default the question is the paper's, the cell, where the robot came from and the "
+        "valid moves.",
+    ),
     "llm.move_advice": Option(
         "--move-advice",
         "How move questions are asked: 'list' (the model writes a JSON list "

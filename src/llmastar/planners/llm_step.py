@@ -6,7 +6,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from llmastar.advice.advisor import Advisor, AsksAhead, Expanded, move_question
+from llmastar.advice.advisor import Advisor, AsksAhead, Expanded, MoveQuestion, move_question
 from llmastar.advice.steering import vetoes_of
 from llmastar.grid.core import Cell
 from llmastar.planners.base import AdvisedPlanner, Run
@@ -26,18 +26,24 @@ class PruningHook:
     advisor: Advisor
     run: Run
     record: SearchRecord
+    #: How the search ranks open cells, so each question's numbers are the search's own.
+    weight: float = 1.0
+    seed_ranking: bool = False
     held_back: list[tuple[Cell, Cell]] = field(default_factory=list)
     parents: dict[Cell, Cell | None] = field(default_factory=dict)
 
+    def question(self, cell: Cell, parent: Cell | None, g: float) -> MoveQuestion:
+        return move_question(self.problem, cell, parent, g, self.weight, self.seed_ranking)
+
     def __call__(self, cell: Cell, parent: Cell | None, g: float) -> Sequence[Cell]:
-        question = move_question(self.problem, cell, parent, g)
+        question = self.question(cell, parent, g)
         self.parents[cell] = parent
         self.advisor.observe(
             Expanded(cell, self.record.open_cells, self.record.closed_cells, lambda: self._path_to(cell))
         )
         if isinstance(self.advisor, AsksAhead) and self.advisor.lookahead:
             upcoming = self.record.upcoming(self.advisor.lookahead)
-            self.advisor.ask_ahead([move_question(self.problem, c, p, g) for c, p, g in upcoming])
+            self.advisor.ask_ahead([self.question(c, p, g) for c, p, g in upcoming])
         proposed = set(self.advisor.moves(question) or [])
         vetoes = vetoes_of(self.advisor)  # read after the question: the answer may have vetoed moves
         allowed = [n for n in question.valid if vetoes.allows(cell, n)]
@@ -74,7 +80,7 @@ class LlmStepAStar(AdvisedPlanner):
 
     def search(self, problem: Problem, advisor: Advisor, budget: Budget, run: Run, started: float) -> None:
         record = SearchRecord()
-        hook = PruningHook(problem, advisor, run, record)
+        hook = PruningHook(problem, advisor, run, record, self.weight, self.ranking == "seed")
         try:
             hooked_astar(
                 problem,

@@ -7,7 +7,7 @@ planner, and the only place that wires planners, advisors and replanners togethe
 """
 
 from llmastar.catalog.entry import Attached, PlannerEntry
-from llmastar.registry.build import advisor_for, build_planner
+from llmastar.registry.build import advisor_for, build_planner, search_words, setup_for
 from llmastar.registry.check import check_spec
 from llmastar.registry.entries import (
     REGISTRY,
@@ -44,6 +44,8 @@ __all__ = [
     "planners",
     "plugin_failures",
     "reference_planner",
+    "search_words",
+    "setup_for",
     "steerable_planners",
     "users",
 ]

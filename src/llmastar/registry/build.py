@@ -4,9 +4,10 @@ robot's walk, replanning with the entry's own replanner or with the planner buil
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
-from llmastar.advisors import advisor_factory, true_map_advisor
+from llmastar.advisors import advisor_factory, setup_text, true_map_advisor
 from llmastar.catalog.entry import Attached, Parts, PlannerEntry
 from llmastar.plan_spec import PlanSpec
 from llmastar.registry.check import check_spec
@@ -24,8 +25,27 @@ if TYPE_CHECKING:
 
 def advisor_for(spec: PlanSpec, attached: Attached) -> AdvisorFactory:
     """The advisor the spec names (or the attached one), wrapped for the attached person if there is one:
-    what every advised planner's builder consults, a plugin's included."""
-    return advisor_factory(spec, attached.advisor, attached.person, attached.legacy_steering, attached.memory)
+    what every advised planner's builder consults, a plugin's included. An LLM is told how the planner
+    uses its answers, in the planner's entry's words."""
+    return advisor_factory(
+        spec, attached.advisor, attached.person, attached.legacy_steering, attached.memory, search_words(spec)
+    )
+
+
+def search_words(spec: PlanSpec) -> Callable[[Problem], str] | None:
+    """How the spec's planner uses an advisor's answers, for the LLM's set-up (None: its entry says not)."""
+    entry = planner_entry(spec.planner)
+    describe = entry.describe_search
+    if describe is None:
+        return None
+    options = options_of(spec, entry)
+    return lambda problem: describe(options, problem)
+
+
+def setup_for(spec: PlanSpec, problem: Problem) -> str:
+    """What the spec's advisor is told at the start, as its planner would tell it (see advisors.setup_text)."""
+    words = search_words(spec)
+    return setup_text(spec, problem, words(problem) if words is not None else None)
 
 
 def _built(entry: PlannerEntry, spec: PlanSpec, attached: Attached) -> Planner:

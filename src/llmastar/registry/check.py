@@ -73,6 +73,12 @@ def _check_llm(leaf: str, spec: PlanSpec, entry: PlannerEntry, attached: Attache
         raise InputError(
             f"--move-advice has no effect on {entry.name}; only {' and '.join(move_askers())} ask move questions."
         )
+    if leaf == "llm.move_numbers" and not entry.asks_moves:
+        raise InputError(
+            f"--move-numbers has no effect on {entry.name}; only {' and '.join(move_askers())} ask move questions."
+        )
+    if leaf == "llm.move_numbers" and spec.llm.move_advice == "scores":
+        raise InputError("--move-numbers has no effect with --move-advice scores: its options are letters alone.")
     if leaf == "llm.concurrency":
         _check_concurrency(entry, steered)
 
