@@ -52,7 +52,8 @@ class LlmSettings:
     move_numbers: bool = False
     #: How the prompt describes the map's obstacles.
     obstacles: ObstacleStyle = "auto"
-    #: What earlier exchanges go with each question: 'reset' (none, the paper's choice) or 'window:N'.
+    #: What earlier exchanges go with each question: 'reset' (none: the authors' code resets the context to
+    #: the initial messages at every step) or 'window:N' (the chained conversation the paper's text describes).
     history: str = "reset"
     #: The person's own rules, added to the system prompt (the paper's initialisation stage).
     rules: Annotated[str, Field(max_length=MAX_RULES)] = ""

@@ -104,7 +104,8 @@ OPTIONS: dict[str, Option] = {
     "llm.obstacles": Option("--obstacles", "How the prompt describes obstacles: auto, rectangles, grid or coarse."),
     "llm.history": Option(
         "--llm-history",
-        "'reset' (initial messages only, each step: the paper's choice) or 'window:N' (also the last N exchanges).",
+        "'reset' (initial messages only at each step, as the authors' code does) or 'window:N' (also the last N "
+        "exchanges: the chained conversation the paper's text describes).",
     ),
     "llm.concurrency": Option(
         "--llm-concurrency",
