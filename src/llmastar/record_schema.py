@@ -117,6 +117,7 @@ class PlanRecord(BaseModel):
     written_path: list[Cell] | None = None
     # --- LLM Greedy's ---
     walk_steps: int | None = None
+    asked_again: int | None = Field(None, description="With --on-repeat ask-again: the questions asked again.")
     # --- PPO's ---
     trained_on: str | None = None
     training_cells_visited: int | None = None

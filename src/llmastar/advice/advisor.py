@@ -101,6 +101,9 @@ class MoveQuestion:
     valid: tuple[Cell, ...]
     steering: Steering = Steering()
     candidates: tuple[Candidate, ...] = ()
+    #: How often this very question was asked before at this state (a walker that stays and asks again): an
+    #: advisor whose answers are sampled answers afresh.
+    attempt: int = 0
 
 
 def move_question(

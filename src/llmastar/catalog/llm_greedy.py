@@ -6,20 +6,28 @@ from pydantic import Field
 
 from llmastar.catalog.advised import ADVISED_SHARED
 from llmastar.catalog.entry import Options, Parts, PlannerEntry
+from llmastar.planners.llm_greedy import OnRepeat
 from llmastar.search.planners import Planner
 from llmastar.search.problem import Problem
 
 
 class LlmGreedyOptions(Options):
     max_steps: int | None = Field(
-        None, ge=1, description="Steps before it stops as stalled (none: 4x the map's perimeter)."
+        None, ge=1, description="Questions before it stops as stalled (none: 4x the map's perimeter)."
+    )
+    on_repeat: OnRepeat = Field(
+        "end",
+        description="When the move it would take repeats a state (cell, came from): 'end' (our choice: it stops "
+        "as stalled, since the same question would get the same choices) or 'ask-again' (the authors' code: the "
+        "robot stays and asks again, each question counting against --max-steps; an LLM sampled at a "
+        "temperature above 0, or the noisy oracle, may answer otherwise).",
     )
 
 
 def _build(options: LlmGreedyOptions, parts: Parts) -> Planner:
     from llmastar.planners.llm_greedy import LlmGreedy
 
-    return LlmGreedy(parts.advisor(), max_steps=options.max_steps)
+    return LlmGreedy(parts.advisor(), max_steps=options.max_steps, on_repeat=options.on_repeat)
 
 
 def _search(options: LlmGreedyOptions, problem: Problem) -> str:

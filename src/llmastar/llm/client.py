@@ -113,15 +113,21 @@ class LlmClient:
             self._in_flight += 1
 
     def complete(
-        self, messages: list[dict[str, str]], reply_type: type[BaseModel] | None, top_logprobs: int | None = None
+        self,
+        messages: list[dict[str, str]],
+        reply_type: type[BaseModel] | None,
+        top_logprobs: int | None = None,
+        redraw: int = 0,
     ) -> ChatReply:
         """One counted call; raises LlmBudgetSpent before a call the budget does not allow. With
-        `top_logprobs`, one token is asked for and its alternatives come back in the reply."""
+        `top_logprobs`, one token is asked for and its alternatives come back in the reply. `redraw` asks the
+        same question again with another sampling seed (the plan's seed + redraw), so a sampled reply may
+        differ; at temperature 0 it cannot."""
         request = ChatRequest(
             messages=tuple(messages),
             schema=json_schema(reply_type) if reply_type else None,
             temperature=self.options.temperature,
-            seed=self.options.seed,
+            seed=self.options.seed + redraw,
             max_tokens=1 if top_logprobs else max(self.options.max_tokens, reply_tokens(reply_type)),
             top_logprobs=top_logprobs,
         )
@@ -140,14 +146,14 @@ class LlmClient:
             self.ledger.add(reply, "scores" if top_logprobs else "list")
         return reply
 
-    def ask(self, messages: list[dict[str, str]], reply_type: type[R]) -> Answer[R]:
-        """Ask, validate, and re-ask with the error stated, up to `reasks` times."""
+    def ask(self, messages: list[dict[str, str]], reply_type: type[R], redraw: int = 0) -> Answer[R]:
+        """Ask, validate, and re-ask with the error stated, up to `reasks` times (`redraw`: see `complete`)."""
         conversation = list(messages)
         error = ""
         attempts = 0
         spent = Usage()
         for attempts in range(1, self.options.reasks + 2):
-            reply = self.complete(conversation, reply_type)
+            reply = self.complete(conversation, reply_type, redraw=redraw)
             spent += reply_usage(reply)
             try:
                 return Answer(reply_type.model_validate(extract_json(reply.text)), attempts=attempts, usage=spent)

@@ -105,7 +105,7 @@ class LlmAdvisor:
             if not self.scores_unavailable:
                 return self._remembered[key]
         text = prompts.move_question(question, self.move_numbers)
-        key = self._list_key(text)
+        key = self._list_key(text) + (f"|attempt {question.attempt}" if question.attempt else "")
         if key not in self._remembered:
             self._remembered[key] = self._listed_moves(question, text, key)
         return self._remembered[key]
@@ -118,7 +118,7 @@ class LlmAdvisor:
         started = time.perf_counter()
         answer = self._ahead.take(key) if self._ahead is not None else None
         if answer is None:
-            answer = self.client.ask(self._conversation.messages_for(text), MoveChoice)
+            answer = self.client.ask(self._conversation.messages_for(text), MoveChoice, redraw=question.attempt)
         self._waited += time.perf_counter() - started
         self._used += answer.usage
         reply = answer.value

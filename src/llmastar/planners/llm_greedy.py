@@ -1,10 +1,15 @@
 """The paper's LLM Greedy: step to the proposed valid neighbour nearest the goal; no open list, no
-backtracking. It can loop or stall, so it stops with a status when a state repeats or steps run out."""
+backtracking. It can loop or stall. By default (our choice) it stops as stalled when a state (cell, came
+from) repeats, since the same question would get the same choices; with `on_repeat="ask-again"` it does
+what the authors' code does instead: the robot stays where it is and asks again (a sampled LLM, at a
+temperature above 0, may answer otherwise), every question counting against the step budget."""
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
+from typing import Literal
 
 from llmastar.advice.advisor import Advisor, Expanded, move_question
 from llmastar.advice.steering import vetoes_of
@@ -20,9 +25,13 @@ def default_step_limit(problem: Problem) -> int:
     return 4 * (problem.grid.height + problem.grid.width)
 
 
+OnRepeat = Literal["end", "ask-again"]
+
+
 @dataclass(frozen=True)
 class LlmGreedy(AdvisedPlanner):
     max_steps: int | None = None
+    on_repeat: OnRepeat = "end"
     name: str = "llm-greedy"
 
     def search(self, problem: Problem, advisor: Advisor, budget: Budget, run: Run, started: float) -> None:
@@ -35,6 +44,8 @@ class LlmGreedy(AdvisedPlanner):
         accessed: set[Cell] = {problem.start}
         walked: set[Cell] = {problem.start}
         seen_states: set[tuple[Cell, Cell | None]] = set()
+        #: Questions asked so far, and how often at the state the robot stands in (ask-again only).
+        asked, attempts, stays = 0, 0, 0
         parent: Cell | None = None
         run.status = Status.STALLED
         try:
@@ -43,7 +54,9 @@ class LlmGreedy(AdvisedPlanner):
                 if cell == problem.goal:
                     run.status = Status.FOUND
                     break
-                if len(walk) > limit or (cell, parent) in seen_states:
+                if len(walk) > limit or asked >= limit:
+                    break
+                if (cell, parent) in seen_states and not attempts:
                     break  # a repeated (cell, came-from) state would repeat the same choices forever
                 if budget.max_seconds is not None and time.perf_counter() - started >= budget.max_seconds:
                     run.status = Status.BUDGET_SECONDS
@@ -51,7 +64,8 @@ class LlmGreedy(AdvisedPlanner):
                 seen_states.add((cell, parent))
                 question = move_question(problem, cell, parent, problem.path_cost(walk))
                 advisor.observe(Expanded(cell, accessed, walked, lambda: walk))
-                proposed = set(advisor.moves(question) or [])
+                proposed = set(advisor.moves(dataclasses.replace(question, attempt=attempts)) or [])
+                asked += 1
                 vetoes = vetoes_of(advisor)
                 allowed = [n for n in question.valid if vetoes.allows(cell, n)]
                 options = [n for n in allowed if n in proposed]
@@ -61,11 +75,17 @@ class LlmGreedy(AdvisedPlanner):
                 if not options:
                     break  # boxed in: no move at all, or none the person allows
                 accessed.update(options)
-                parent = cell
-                walk.append(min(options, key=lambda n: motion.heuristic(n, problem.goal)))
+                chosen = min(options, key=lambda n: motion.heuristic(n, problem.goal))
+                if self.on_repeat == "ask-again" and (chosen, cell) in seen_states:
+                    attempts, stays = attempts + 1, stays + 1  # the authors' robot stays and asks again
+                    continue
+                attempts, parent = 0, cell
+                walk.append(chosen)
                 walked.add(walk[-1])
         finally:
             run.closed_cells = set(walk)
             run.accessed = len(accessed)
             run.cost = problem.path_cost(walk)
             run.extras["walk_steps"] = len(walk) - 1
+            if self.on_repeat == "ask-again":
+                run.extras["asked_again"] = stays
