@@ -9,8 +9,9 @@ from dataclasses import dataclass
 
 from llmastar.plan_spec import PlanSpec
 
-#: Bumped when what identifies a job changes (2: the job is a plan spec), so no old row is taken for a new job.
-KEY_VERSION = 2
+#: Bumped when what identifies a job changes (2: the job is a plan spec; 3: the spec's planner options have their
+#: own place, version 2), so no old row is taken for a new job.
+KEY_VERSION = 3
 #: LLM settings that say how a reply is fetched, not which reply: left out of the key.
 TRANSPORT = ("timeout_s", "cache", "replay", "concurrency")
 
