@@ -97,12 +97,20 @@ def plan_command(
                 problem, budget, trace=figure is not None or show or animation is not None
             )
     record = result_record(result, problem, map_label) | ({"setup": setup} if setup is not None and as_json else {})
-    typer.echo(json.dumps(record)) if as_json else _print_summary(record)
+    _report(record, as_json)
     _draw(problem, result, map_label, not as_json, show, figure, animation, echo)
     if not result.found:
         fail(status_sentence(result.status, problem, result.extras), exit_code(result.status))
     if "memory_error" in result.extras:
         fail(result.extras["memory_error"], EXIT_NOT_KEPT)
+
+
+def _report(record: dict, as_json: bool) -> None:
+    """The record as one JSON object (stdout holds nothing else), or as the summary a person reads."""
+    if as_json:
+        typer.echo(json.dumps(record))
+    else:
+        _print_summary(record)
 
 
 def _check_outputs(spec: PlanSpec, figure: Path | None, animation: Path | None) -> None:

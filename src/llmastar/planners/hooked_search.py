@@ -111,9 +111,8 @@ def hooked_astar(
     `h_weight` w open cells are ranked by g + w*h, ties by h, as the kernel's weighted A* ranks them (so
     with nothing pruned it is the same search as `wastar`).
     """
-    search = _HookedSearch(
-        problem, start, targets, successors, shaping, record or SearchRecord(), seed_ranking, h_weight
-    )
+    kept = record if record is not None else SearchRecord()
+    search = _HookedSearch(problem, start, targets, successors, shaping, kept, seed_ranking, h_weight)
     return search.run(budget, clock_start if clock_start is not None else time.perf_counter(), reserve)
 
 
