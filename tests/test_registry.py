@@ -55,3 +55,14 @@ def test_unknown_names_and_ignored_options_are_refused_in_one_sentence():
         llmastar.get_planner("llm-astar", advisor="psychic")
     with pytest.raises(InputError, match="needs a person"):
         llmastar.get_planner("llm-astar", advisor="person")
+
+
+def test_an_option_no_planner_has_is_named_with_the_planner_s_own():
+    from llmastar.errors import InputError
+    from llmastar.plan_spec import PlanSpec
+    from llmastar.registry import build_planner
+
+    with pytest.raises(InputError, match=r"^'weigth' is no planner's option; astar takes ranking\.$"):
+        build_planner(PlanSpec.of("astar", weigth=2))
+    with pytest.raises(InputError, match=r"^'wieght' is no planner's option; dijkstra takes no options of its own\.$"):
+        build_planner(PlanSpec.of("dijkstra", wieght=2))

@@ -28,11 +28,17 @@ def options_of(spec: PlanSpec, entry: PlannerEntry | None = None) -> Options:
         first = error.errors()[0]
         if first["type"] == "extra_forbidden":
             name = str(first["loc"][0])
+            if not any(name in e.options.model_fields for e in planners().values()):
+                raise InputError(f"'{name[:40]}' is no planner's option; {entry.name} takes {_named(entry)}.") from None
             raise InputError(f"{flag(name)} has no effect on {entry.name}; it is for {holders(name)}.") from None
     try:
         return validated(lambda: entry.options.model_validate(spec.options))
     except InputError as refused:
         raise InputError(f"{entry.name}: {refused}") from None
+
+
+def _named(entry: PlannerEntry) -> str:
+    return ", ".join(entry.option_names) or "no options of its own"
 
 
 def holders(name: str) -> str:
