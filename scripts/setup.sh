@@ -2,7 +2,8 @@
 # Create .venv in the checkout and install llmastar; quick when already done.
 #   setup.sh        what the main job needs (llmastar, the embedded LLM, PPO)
 #   setup.sh test   that plus the test-only parts (pytest, llama.cpp's server, Playwright, Ray, Chromium)
-# Each step says what it does in one line, so the long llama-cpp-python build never looks like a hang.
+# Each step says what it does in one line. llama-cpp-python compiles in the background (scripts/llm_runtime.sh):
+# `setup.sh main` returns while it builds (the main job waits for it before its LLM rows); `setup.sh test` waits.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PYTHON="${PYTHON:-python3}"
@@ -42,7 +43,7 @@ if [ ! -x .venv/bin/python ]; then
 fi
 
 stamp=".venv/.llmastar-$purpose"
-want="$(sha256sum pyproject.toml scripts/setup.sh | sha256sum | cut -d' ' -f1)"
+want="$(sha256sum pyproject.toml scripts/setup.sh scripts/llm_runtime.sh | sha256sum | cut -d' ' -f1)"
 if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ]; then
   say "already set up for the $purpose job (.venv is current)"
   exit 0
@@ -54,33 +55,9 @@ if ! .venv/bin/python -c "import torch" 2>/dev/null; then
   pip install -qq "torch==2.13.0"
 fi
 
-# llama-cpp-python has no binary wheel here and builds from source. A native build crashed on this
-# machine's AVX-512/AMX CPU, so it is built for any x86-64 with AVX2, and only what llmastar loads: no
-# multimodal library (LLAVA_BUILD), no tests, examples or tools. pip caches the wheel, so this is paid once.
-export CMAKE_ARGS="${CMAKE_ARGS:--DGGML_NATIVE=OFF -DGGML_AVX2=ON -DGGML_AVX512=OFF -DGGML_AMX_INT8=OFF -DGGML_AMX_TILE=OFF -DLLAVA_BUILD=OFF -DLLAMA_BUILD_TESTS=OFF -DLLAMA_BUILD_EXAMPLES=OFF -DLLAMA_BUILD_TOOLS=OFF}"
-llama="llama-cpp-python>=0.3.2"
-if ! .venv/bin/python -c "import llama_cpp" 2>/dev/null; then
-  if [ -n "$(pip cache list 'llama_cpp_python*' --format abspath 2>/dev/null)" ]; then
-    say "installing llama-cpp-python from the wheel pip built on an earlier run"
-    pip install -qq "$llama"
-  else
-    say "building llama-cpp-python from source, once: about 5 minutes on 2 cores (pip keeps the wheel)"
-    log=.venv/llama-cpp-python-build.log
-    began=$(date +%s)
-    # pip -v shows the compiler's progress ("[ 40%]" or "[40/100]"); print a line each tenth of the way.
-    if ! pip install -v "$llama" 2>&1 | tee "$log" | awk -v began="$began" '
-        match($0, /^ *\[ *[0-9]+%\]/) { p = substr($0, RSTART, RLENGTH); gsub(/[^0-9]/, "", p); pct = p + 0 }
-        match($0, /^ *\[[0-9]+\/[0-9]+\]/) { split(substr($0, RSTART, RLENGTH), a, /[^0-9]+/); pct = int(100 * a[2] / a[3]) }
-        pct >= shown + 10 { shown = pct - pct % 10; s = systime() - began
-                            printf "setup:   compiling llama.cpp: %d%% (%d min %02d s)\n", shown, s / 60, s % 60; fflush() }'
-    then
-      tail -n 30 "$log" >&2
-      say "the llama-cpp-python build failed; the whole log is in $log" >&2
-      exit 1
-    fi
-    say "built llama-cpp-python in $(elapsed "$began")"
-  fi
-fi
+# llama-cpp-python builds from source for minutes: it starts first, in the background (scripts/llm_runtime.sh),
+# and everything else installs meanwhile. pip caches the wheel, so a later set-up installs it in seconds.
+bash scripts/llm_runtime.sh start
 
 if [ "$purpose" = test ]; then
   say "installing llmastar with the test tools (pytest, llama.cpp's server, Playwright, Ray)"
@@ -88,6 +65,28 @@ else
   say "installing llmastar and what the main job needs (numpy, numba, stable-baselines3, ...)"
 fi
 began=$(date +%s)
+if bash scripts/llm_runtime.sh building; then
+  # Everything but llama-cpp-python (pip would build it a second time), then llmastar itself.
+  .venv/bin/python - "$extras" > .venv/requirements-but-llama.txt <<'PY'
+import sys, tomllib
+project = tomllib.load(open("pyproject.toml", "rb"))["project"]
+def wanted(requirements):
+    for requirement in requirements:
+        if requirement.startswith("llmastar["):
+            yield from wanted(project["optional-dependencies"][requirement[9:-1]])
+        elif not requirement.startswith("llama-cpp-python"):
+            yield requirement
+print("\n".join(wanted(project["dependencies"] + project["optional-dependencies"][sys.argv[1]])))
+PY
+  pip install -qq -r .venv/requirements-but-llama.txt
+  pip install -qq --no-deps -e .
+  say "installed in $(elapsed "$began")"
+  if [ "$purpose" = main ]; then
+    say "llama-cpp-python is still building; the main job's LLM rows wait for it (bash scripts/llm_runtime.sh wait)"
+    exit 0
+  fi
+  bash scripts/llm_runtime.sh wait
+fi
 pip install -qq -e ".[$extras]"
 say "installed in $(elapsed "$began")"
 echo "$want" > "$stamp"
