@@ -80,8 +80,6 @@ wait_for_build() {
   fi
   say "built llama-cpp-python in $(elapsed "$began")"
   rm -rf "$state"
-  # The build installed llama-cpp-python alone; its own dependencies (jinja2, diskcache) come now.
-  pip install -qq "$llama"
 }
 
 case "${1:-}" in

@@ -14,5 +14,6 @@ if bash scripts/llm_runtime.sh building; then
   fi
   echo "main: the LLM rows wait for llama-cpp-python's build"
   bash scripts/llm_runtime.sh wait
+  bash scripts/setup.sh main  # what needed llama-cpp-python installs now, in seconds
 fi
 .venv/bin/llmastar bench paper --quick --out results/paper "$@"
