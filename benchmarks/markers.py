@@ -5,6 +5,7 @@ test can check that the command still exists (tests/test_docs_blocks.py)."""
 from __future__ import annotations
 
 import datetime
+import re
 import sys
 from pathlib import Path
 
@@ -24,8 +25,14 @@ def stamp(command: str | None = None) -> str:
     return f"Written by `{command or this_command()}` on {datetime.date.today().isoformat()}."
 
 
+def nested(text: str) -> str:
+    """A block sits under a question's section and a topic's: its own headings start at level 4."""
+    return re.sub(r"(?m)^(#{1,3}) ", lambda match: "#" * min(len(match.group(1)) + 1, 4) + " ", text)
+
+
 def write_block(name: str, text: str, path: Path = BENCHMARKS, command: str | None = None) -> None:
     start, end = f"<!-- {name}:start -->", f"<!-- {name}:end -->"
+    text = nested(text)
     current = path.read_text() if path.exists() else ""
     block = f"{start}\n{stamp(command)}\n\n{text.rstrip()}\n{end}"
     if start in current and end in current:

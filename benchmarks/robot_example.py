@@ -1,5 +1,5 @@
-"""README's robot section, measured: the commands it shows, run on the ROS example map (docs/examples, made by
-make_ros_example.py) with --json, and what each reported. Writes README.md between the robot-example markers.
+"""The robots of docs/guides/robots.md, measured: the commands it shows, run on the ROS example map (docs/examples,
+made by make_ros_example.py) with --json, and what each reported. Writes the robot-example block of BENCHMARKS.md.
 
     .venv/bin/python benchmarks/robot_example.py
 """
@@ -18,7 +18,6 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from markers import write_block
 
 ROOT = Path(__file__).resolve().parents[1]
-README = ROOT / "README.md"
 QUERY = "--map docs/examples/berlin.yaml --start 6,22 --goal 255,253"
 #: Each row: what it shows, and the options after the query.
 RUNS = [
@@ -66,7 +65,7 @@ def main() -> None:
         f"Each row is `.venv/bin/llmastar plan {QUERY} OPTIONS --json`; the cost is under the costmap where there is one "
         "(else the length in cells), the length is in metres (0.25 m a cell)\n\n" + "\n".join(lines) + "\n"
     )
-    write_block("robot-example", text, README)
+    write_block("robot-example", text)
 
 
 if __name__ == "__main__":

@@ -56,6 +56,31 @@ def test_each_block_names_the_command_that_wrote_it_and_that_command_still_write
     assert f'"{name}"' in source or f"<!-- {name}:start -->" in source, f"{words[1]} does not write {name}"
 
 
+#: Every page a reader reads: README, BENCHMARKS, DEVELOPERS and the docs site's pages.
+DOC_FILES = ("README.md", "BENCHMARKS.md", "DEVELOPERS.md", *sorted(
+    str(path.relative_to(ROOT)) for path in (ROOT / "docs").rglob("*.md")
+))
+README_LINES = 200
+
+
+def test_readme_stays_short():
+    lines = (ROOT / "README.md").read_text(encoding="utf-8").count("\n")
+    assert lines <= README_LINES, f"README.md has {lines} lines; the budget is {README_LINES}: move detail to docs/"
+
+
+@pytest.mark.parametrize("name", DOC_FILES)
+def test_headings_never_skip_a_level_nor_repeat_the_title(name):
+    """One title (#) a page, and each heading at most one level below the one before it (a table of contents
+    and the docs site's navigation read them so)."""
+    text = re.sub(r"```.*?```", "", (ROOT / name).read_text(encoding="utf-8"), flags=re.S)
+    levels = [len(m.group(1)) for m in re.finditer(r"^(#{1,6}) \S", text, re.M)]
+    if name == "docs/benchmarks.md":  # the page is BENCHMARKS.md, included whole
+        return
+    assert levels and levels[0] == 1 and levels.count(1) == 1, f"{name}: one '#' title first, found {levels[:5]}"
+    for before, after in zip(levels, levels[1:]):
+        assert after <= before + 1, f"{name}: a heading of level {after} follows one of level {before}"
+
+
 def _cli_flags() -> set[str]:
     """Every flag of every command of the command line, read from the command tree itself."""
     import typer
@@ -75,9 +100,9 @@ def _cli_flags() -> set[str]:
 
 
 def test_every_flag_the_docs_name_is_a_flag_of_the_command_line():
-    """README.md and BENCHMARKS.md quote no help text; the flags they name are checked against the CLI."""
+    """The pages quote no help text; the flags they name are checked against the CLI."""
     known = _cli_flags() | {"--help"}
-    for name in ("README.md", "BENCHMARKS.md"):
+    for name in (n for n in DOC_FILES if n != "DEVELOPERS.md"):  # DEVELOPERS.md names other tools' flags
         text = (ROOT / name).read_text(encoding="utf-8")
         quoted = " ".join(re.findall(r"`([^`]+)`", text) + re.findall(r"```bash\n(.*?)```", text, re.S))
         named = set(re.findall(r"(?<![\w-])--[a-z][a-z0-9-]*[a-z0-9]", quoted))

@@ -4,9 +4,11 @@ from llmastar.api import get_planner
 from llmastar.catalog.entry import Options as PlannerOptions
 from llmastar.errors import LlmastarError, MapFormatError
 from llmastar.grid import Grid, MapSpec, load_map
+from llmastar.grid.frame import MapFrame, Pose
 from llmastar.llm.spec import LlmSettings
 from llmastar.plan_spec import PlanSpec, Sensing
 from llmastar.plugins import AdvisorPlugin, PlannerPlugin
+from llmastar.pose_plan import PosePlan, plan_to_pose
 from llmastar.registry import Attached, advisor_for, build_planner, planners
 from llmastar.search import Budget, MotionModel, Problem, Result, Status
 from llmastar.usage import LlmBudget, Usage
@@ -20,11 +22,14 @@ __all__ = [
     "LlmSettings",
     "LlmastarError",
     "MapFormatError",
+    "MapFrame",
     "MapSpec",
     "MotionModel",
     "PlanSpec",
     "PlannerOptions",
     "PlannerPlugin",
+    "Pose",
+    "PosePlan",
     "Problem",
     "Result",
     "Sensing",
@@ -34,6 +39,7 @@ __all__ = [
     "build_planner",
     "get_planner",
     "load_map",
+    "plan_to_pose",
     "planners",
 ]
 __version__ = "0.1.0"

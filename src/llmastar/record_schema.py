@@ -33,6 +33,16 @@ class RobotSection(BaseModel):
     costs: bool
 
 
+class FrameSection(BaseModel):
+    """The map frame the poses are in (ROS's conventions, grid/frame.py)."""
+
+    model_config = STRICT
+    frame_id: str
+    resolution: float
+    origin: tuple[float, float, float]
+    unit: Literal["m", "cells"]
+
+
 class SensingSection(BaseModel):
     model_config = STRICT
     radius: int
@@ -85,6 +95,9 @@ class PlanRecord(BaseModel):
     wall_s: float
     motion: MotionSection
     robot: RobotSection | None = None
+    frame: FrameSection
+    path_poses: list[tuple[float, float, float]] = Field(description="The path as (x, y, yaw) in the map frame.")
+    any_angle_poses: list[tuple[float, float, float]] | None = None
     setup: str | None = Field(None, description="With --show-setup: what the advisor was told at the start.")
     # --- an advisor's (planners/base.py) ---
     advisor: str | None = None
@@ -104,6 +117,9 @@ class PlanRecord(BaseModel):
     stage_log: list[dict[str, Any]] | None = None
     env_value: Literal["off", "bonus", "cost"] | None = None
     search_summed_over_stages: int | None = None
+    # --- an any-angle path (Theta*, or --smooth for any planner; search/any_angle.py) ---
+    any_angle_path: list[Cell] | None = Field(None, description="The path's corners, joined by straight segments.")
+    any_angle_length: float | None = Field(None, description="The any-angle path's length in cells.")
     # --- jump point search's ---
     search_unit: str | None = None
     cells_scanned: int | None = None

@@ -44,5 +44,26 @@ def result_record(result: Result, problem: Problem, map_name: str) -> dict[str, 
             "cost": problem.motion.cost,
         },
         **({"robot": problem.costmap.describe()} if problem.costmap is not None else {}),
+        **frame_record(problem, result),
         **result.extras,
     }
+
+
+def frame_record(problem: Problem, result: Result) -> dict[str, Any]:
+    """The map frame and the path in it (x, y, yaw per pose; metres where the map has a resolution, else cells),
+    the any-angle path's poses too where there is one."""
+    grid = problem.grid
+    frame = grid.frame
+    record: dict[str, Any] = {
+        "frame": {
+            "frame_id": frame.frame_id,
+            "resolution": frame.resolution,
+            "origin": list(frame.origin),
+            "unit": "m" if grid.resolution else "cells",
+        },
+        "path_poses": [[p.x, p.y, p.yaw] for p in frame.poses(list(result.path), grid.height)],
+    }
+    corners = result.extras.get("any_angle_path")
+    if corners:
+        record["any_angle_poses"] = [[p.x, p.y, p.yaw] for p in frame.poses([tuple(c) for c in corners], grid.height)]
+    return record

@@ -36,6 +36,8 @@ GOAL = (1.0, 0.84, 0.0)
 #: Reward regions, drawn as dashed outlines: green to prefer, red to avoid.
 PREFER = (0.0, 0.55, 0.25)
 AVOID = (0.85, 0.1, 0.1)
+#: The any-angle path (Theta*, --smooth): a line between cell centres over the cell path.
+ANY_ANGLE = (0.0, 0.6, 0.6)
 PATH_CMAP = LinearSegmentedColormap.from_list("start_to_goal", [(0.1, 0.3, 1.0), (0.9, 0.1, 0.1)])
 
 
@@ -68,9 +70,11 @@ def draw(
     title: str | None = None,
     ax: plt.Axes | None = None,
     costmap: Costmap | None = None,
+    legend: bool = True,
 ) -> plt.Figure:
     """Draw one map with its search and path; returns the figure (new unless `ax` is given). With the
-    problem's `costmap`, the cells only the robot's footprint blocks and the costly cells are drawn apart."""
+    problem's `costmap`, the cells only the robot's footprint blocks and the costly cells are drawn apart.
+    Without `legend` it is a bare panel (no legend, labels or ticks), for figures that share one legend."""
     if ax is None:
         side = 6.0
         aspect = grid.height / grid.width
@@ -99,13 +103,23 @@ def draw(
             ax.plot(xs, ys, color=PATH_CMAP(0.5), linewidth=1.2, zorder=4)
         else:
             ax.plot(xs, ys, color=(0.15, 0.15, 0.15), linewidth=0.8, alpha=0.6)
+    corners = result.extras.get("any_angle_path") if result is not None else None
+    if corners:
+        ys, xs = zip(*corners)
+        ax.plot(xs, ys, color=ANY_ANGLE, linewidth=1.6, zorder=6)
     regions = _reward_regions(result)
     _outline_regions(ax, regions)
+    if not legend:
+        ax.set_axis_off()
+        fig.tight_layout(pad=0.1)
+        return fig
     ax.set_xlabel("column j")
     ax.set_ylabel("row i")
     if title:
         ax.set_title(title, fontsize=9)
     handles = _legend(costmap, jump_points, result is not None and result.trace is not None, bool(path), regions)
+    if corners:
+        handles.append(Line2D([], [], color=ANY_ANGLE, linewidth=1.6, label="any-angle path"))
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False)
     fig.tight_layout()
     return fig
@@ -127,6 +141,11 @@ def _outline_regions(ax: plt.Axes, regions: list[dict]) -> None:
                 zorder=5,
             )
         )
+
+
+def panel_legend() -> list[Artist]:
+    """The legend a figure of bare panels shares: what a searched path on a known map shows."""
+    return _legend(None, False, True, True, [])
 
 
 def _legend(

@@ -136,6 +136,11 @@ def test_bench_paper_reproduces_the_authors_astar_row_and_writes_table_results_a
     # The paper's figures made of them: Fig. 2-style panels per map size and the Fig. 4 bars.
     for name in ("fig2-16x16.png", "fig2-24x24.png", "fig2-32x32.png", "fig4-ablation.png"):
         assert (tmp_path / "figures" / name).stat().st_size > 50_000, name
+    # Fig. 2's panels are one size, so no panel is larger for carrying a legend of its own.
+    from PIL import Image
+
+    sizes = {Image.open(panel).size for panel in (tmp_path / "figures" / "panels").glob("*.png")}
+    assert sizes == {(240, 240)}, sizes
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["groups"] == ["classical", "oracle"] and summary["jobs"] == 99
 

@@ -233,3 +233,24 @@ def test_a_map_painted_on_the_page_steered_undone_finished_and_replayed(server, 
     page.screenshot(path=str(ARTIFACTS / "page-replayed.png"))
     assert errors == []
     context.close()
+
+
+def test_the_selector_names_the_map_shown_and_a_ros_map_shows_poses_in_metres(server, browser):
+    page = browser.new_page(viewport={"width": 1280, "height": 800})
+    page.goto(server)
+    page.wait_for_function("() => document.getElementById('map').options.length === 9")
+    page.click("#new_map")
+    shown = page.evaluate("() => document.getElementById('map').selectedOptions[0].textContent")
+    assert shown == "(new 16x16 map)"  # not the built-in map shown before
+    examples = ROOT / "docs" / "examples"
+    page.set_input_files("#file", [str(examples / "berlin.yaml"), str(examples / "berlin.png")])
+    page.wait_for_function("() => document.getElementById('message').textContent.startsWith('loaded')")
+    assert page.evaluate("() => document.getElementById('map').selectedOptions[0].textContent") == "(file: berlin.yaml)"
+    page.fill("#start", "250,0")
+    page.dispatch_event("#start", "change")
+    # Berlin is 256 rows at 0.25 m a cell, origin (0, 0): cell (250, 0), the sixth row from the bottom, has its
+    # centre at x = 0.5 * 0.25, y = 5.5 * 0.25.
+    page.wait_for_function("() => document.getElementById('poses').textContent.includes('start (0.125, 1.375) m')")
+    page.select_option("#map", "aisle-24")
+    page.wait_for_function("() => document.getElementById('poses').textContent === ''")
+    page.close()

@@ -139,7 +139,7 @@ def test_the_planners_that_take_no_costmap_refuse_one_naming_those_that_do(plann
         build_planner(PlanSpec(planner=planner, robot=Robot(inflation_radius=3.0)))
     message = str(refused.value)
     assert message.startswith(f"{planner} assumes every move costs its length and takes no costmap")
-    assert "astar, dijkstra, wastar, gbfs, dstar-lite, llm-astar-step, llm-astar, llm-waypoints" in message
+    assert "astar, dijkstra, wastar, gbfs, theta-star, dstar-lite, llm-astar-step, llm-astar, llm-waypoints" in message
 
 
 def test_the_footprint_is_for_every_planner_and_a_start_inside_it_is_refused():

@@ -118,7 +118,7 @@ def test_other_motion_models_are_refused_naming_the_planners_that_take_them(moti
 
     with pytest.raises(InputError, match="jps plans only with 8-connected moves, octile costs and no corner cutting"):
         JPS.plan(Problem(Grid(np.ones((4, 4), dtype=bool)), (0, 0), (3, 3), motion))  # the search itself refuses
-    with pytest.raises(InputError, match="for this motion model use one of astar, dijkstra, wastar, gbfs, dstar-lite"):
+    with pytest.raises(InputError, match="for this motion model use one of astar, dijkstra, wastar, gbfs, theta-star, dstar-lite"):
         build_planner(PlanSpec(planner="jps", motion=motion))  # and the registry names those that take it
 
 

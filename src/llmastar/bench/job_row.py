@@ -14,7 +14,8 @@ from llmastar.grid.map_spec import resolve
 from llmastar.registry import build_planner
 from llmastar.report import result_record
 from llmastar.search.planners import Planner
-from llmastar.search.result import Status
+from llmastar.search.problem import Problem
+from llmastar.search.result import Result, Status
 
 COLUMNS = (
     "key",
@@ -87,6 +88,19 @@ def row_slug(label: str) -> str:
     return re.sub(r"[^a-z0-9]+", "-", label.lower()).strip("-")
 
 
+def save_panel(problem: Problem, result: Result, path: Path) -> None:
+    """The job's bare panel, one size for every map of a size, for the paper's Fig. 2 (bench/paper_figures.py)."""
+    import matplotlib.pyplot as plt
+
+    from llmastar.viz import draw  # first: it selects matplotlib's Agg backend
+
+    figure, ax = plt.subplots(figsize=(2.4, 2.4), dpi=100)
+    draw(problem.grid, problem.start, problem.goal, result, ax=ax, costmap=problem.costmap, legend=False)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    figure.savefig(path)  # not "tight": every panel keeps the same pixel size
+    plt.close(figure)
+
+
 def figure_name(job: Job) -> str:
     return f"{job.map.replace(':', '-')}__{row_slug(job.row)}__q{job.query}__s{job.seed}.png"
 
@@ -116,6 +130,7 @@ def run_job(job: Job, figure_dir: str | None = None) -> dict[str, Any]:
             draw(problem.grid, problem.start, problem.goal, result, title, costmap=problem.costmap),
             Path(figure_dir) / figure_name(job),
         )
+        save_panel(problem, result, Path(figure_dir) / "panels" / figure_name(job))
     row = {column: record.get(column) for column in COLUMNS}
     row.update(
         key=job.key(),

@@ -5,6 +5,7 @@ row, as bars). Fig. 3, PPO's convergence, is the plot `train-ppo` writes beside 
 from __future__ import annotations
 
 import statistics
+import textwrap
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -26,10 +27,10 @@ SIZES = (16, 24, 32)
 
 
 def _figure_file(folder: Path, map_name: str, label: str) -> Path | None:
-    """The per-job figure of (map, row), first seed; named as bench.job_row.figure_name names it."""
+    """The per-job bare panel of (map, row), first seed; named as bench.job_row.figure_name names it."""
     from llmastar.bench.job_row import row_slug
 
-    found = sorted(folder.glob(f"{map_name}__{row_slug(label)}__q0__s*.png"))
+    found = sorted((folder / "panels").glob(f"{map_name}__{row_slug(label)}__q0__s*.png"))
     return found[0] if found else None
 
 
@@ -38,7 +39,7 @@ def panels(rows: Sequence[dict], figures: Path) -> list[Path]:
     import matplotlib.image as mpimg
     import matplotlib.pyplot as plt
 
-    from llmastar.viz import save_figure  # first: it selects matplotlib's Agg backend
+    from llmastar.viz import panel_legend, save_figure  # first: it selects matplotlib's Agg backend
 
     labels = [label for label in PANEL_ROWS if any(r["row"] == label for r in rows)]
     written = []
@@ -48,7 +49,7 @@ def panels(rows: Sequence[dict], figures: Path) -> list[Path]:
         if not maps or not labels or not any(cells.values()):
             continue
         figure, axes = plt.subplots(
-            len(maps), len(labels), figsize=(3.2 * len(labels), 2.8 * len(maps)), dpi=100, squeeze=False
+            len(maps), len(labels), figsize=(1.9 * len(labels), 1.9 * len(maps) + 1.2), dpi=100, squeeze=False
         )
         for i, name in enumerate(maps):
             for j, label in enumerate(labels):
@@ -58,9 +59,12 @@ def panels(rows: Sequence[dict], figures: Path) -> list[Path]:
                 if image is not None:
                     ax.imshow(mpimg.imread(image))
                 if i == 0:
-                    ax.set_title(label, fontsize=8)
-        figure.suptitle(f"{size}x{size} maps ({', '.join(maps)}): paths and searched cells, as the paper's Fig. 2")
-        figure.tight_layout()
+                    ax.set_title(textwrap.fill(label, 16), fontsize=8)
+                if j == 0:
+                    ax.text(-0.08, 0.5, name, transform=ax.transAxes, rotation=90, ha="right", va="center", fontsize=8)
+        figure.legend(handles=panel_legend(), loc="lower center", ncol=4, fontsize=8, frameon=False)
+        figure.suptitle(f"{size}x{size} maps: paths and searched cells, as the paper's Fig. 2", fontsize=10)
+        figure.tight_layout(rect=(0.02, 0.08, 1, 0.95))
         path = figures / f"fig2-{size}x{size}.png"
         save_figure(figure, path)
         written.append(path)

@@ -69,6 +69,12 @@ def _dstar_replanner(options: NoOptions, spec: PlanSpec, problem: Problem) -> Re
     return DStarLite(problem.motion, costs=problem.multipliers)
 
 
+def _theta_star(options: NoOptions, parts: Parts) -> Planner:
+    from llmastar.search.theta_star import ThetaStar
+
+    return ThetaStar()
+
+
 def _jps(options: NoOptions, parts: Parts) -> Planner:
     from llmastar.search.jps import JumpPointSearch
 
@@ -115,6 +121,13 @@ ENTRIES = (
         motion_note="8-connected moves, octile costs and no corner cutting (MovingAI's rules)",
         complexity_note="jps's search complexity counts jump points (open + closed), not cells; the cells it "
         "passes over while jumping are in each row's extras as `cells_scanned`.",
+    ),
+    PlannerEntry(
+        "theta-star",
+        "Theta* (Nash et al. 2007): A* whose paths run at any angle between cell centres where they have line of "
+        "sight (any_angle_length; its cell path follows those lines); a time budget is checked when it ends",
+        _theta_star,
+        shared=KERNEL_SHARED,
     ),
     PlannerEntry(
         "dstar-lite",

@@ -13,6 +13,7 @@ from typing import Annotated, Any, Optional
 import typer
 
 from llmastar.cli.errors import EXIT_NOT_KEPT, exit_code, fail, status_sentence, user_errors
+from llmastar.cli.frame_options import FrameQuery, frame_options
 from llmastar.cli.llm_options import llm_options
 from llmastar.cli.spec_options import spec_options
 from llmastar.errors import InputError, LlmastarError
@@ -31,6 +32,7 @@ FIGURE_SUFFIXES = (".png", ".svg", ".pdf")
 def plan_command(
     llm: LlmSettings,
     spec_values: dict[str, Any],
+    frame: FrameQuery,
     map_spec: Annotated[str, typer.Option("--map", help="A built-in map name or a file (.txt, .map, .yaml, image).")],
     start: Annotated[
         Optional[str], typer.Option(help="Start cell 'I,J' (row, column); built-in maps have one.")
@@ -81,10 +83,11 @@ def plan_command(
         spec = spec_from_leaves({**spec_values, "planner": planner, "seed": llm.seed, "llm": llm})
         _refuse_session_flags(spec, interactive, mode, transcript)
         check_spec(spec, steered=interactive)
-        _check_outputs(spec, figure, animation)
-        loaded = load_map(map_spec, unknown_is_free=unknown_free, image_threshold=image_threshold)
-        missing = f"{map_spec} has no built-in start and goal; give --start I,J and --goal I,J."
-        problem = spec.query_problem(loaded, start, goal, missing, ("--start", "--goal"))
+        _check_outputs(spec, figure, animation, frame.path_out)
+        loaded = load_map(map_spec, unknown_free, image_threshold, frame.map_topic)
+        missing = f"{map_spec} has no built-in start and goal; give --start I,J and --goal I,J (or poses)."
+        poses = (frame.start_pose, frame.goal_pose)
+        problem = spec.query_problem(loaded, start, goal, missing, ("--start", "--goal"), poses)
         budget = Budget(max_expansions, max_seconds)
         map_label = map_spec.lower() if map_spec.lower() in PAPER_MAPS else Path(map_spec).name
         setup = _setup(spec, problem) if show_setup else None
@@ -96,6 +99,7 @@ def plan_command(
             result = build_planner(spec).plan(
                 problem, budget, trace=figure is not None or show or animation is not None
             )
+    result = _handed_on(problem, result, frame, echo)
     record = result_record(result, problem, map_label) | ({"setup": setup} if setup is not None and as_json else {})
     _report(record, as_json)
     _draw(problem, result, map_label, not as_json, show, figure, animation, echo)
@@ -113,8 +117,12 @@ def _report(record: dict, as_json: bool) -> None:
         _print_summary(record)
 
 
-def _check_outputs(spec: PlanSpec, figure: Path | None, animation: Path | None) -> None:
-    """What the run will write is refused before it plans: a figure or animation it cannot make."""
+def _check_outputs(spec: PlanSpec, figure: Path | None, animation: Path | None, path_out: Path | None) -> None:
+    """What the run will write is refused before it plans: a figure, animation or path file it cannot make."""
+    if path_out is not None:
+        from llmastar.grid.path_out import check_path_out
+
+        check_path_out(path_out)
     if figure is not None and figure.suffix.lower() not in FIGURE_SUFFIXES:
         raise InputError(f"the figure must end in {', '.join(FIGURE_SUFFIXES)}, not '{figure.suffix}'.")
     if animation is not None and spec.sensing is None:
@@ -221,6 +229,13 @@ def _print_summary(record: dict) -> None:
             f"  partial path {record['path_length']} cells, from {tuple(record['path'][0])} to "
             f"{tuple(record['path'][-1])} (in the JSON with --json)"
         )
+    if record.get("any_angle_length") is not None:
+        frame = record["frame"]
+        metres = f" ({record['any_angle_length'] * frame['resolution']:.3f} m)" if frame["unit"] == "m" else ""
+        typer.echo(
+            f"  any-angle path: {len(record['any_angle_path'])} corners, length {record['any_angle_length']:.4f} "
+            f"cells{metres}, beside the cell path's {record['octile_cost']:.4f}"
+        )
     robot = record.get("robot")
     if robot:
         typer.echo(f"  robot: {robot['source']}; {robot['inflated_cells']} cells blocked by its footprint alone")
@@ -275,6 +290,22 @@ def _print_summary(record: dict) -> None:
         )
 
 
+def _handed_on(problem: Problem, result: Result, frame: FrameQuery, echo: Callable[[str], None]) -> Result:
+    """What a robot is handed: the path smoothed when asked, and written out as poses in the map frame."""
+    from llmastar.grid.path_out import write_path
+    from llmastar.pose_plan import handed_poses
+    from llmastar.search.any_angle import smoothed
+
+    if frame.smooth:
+        result = smoothed(problem, result)
+    if frame.path_out is not None and result.found:
+        poses = handed_poses(problem, result, frame.goal_yaw)
+        with user_errors():
+            write_path(frame.path_out, poses, problem.grid.frame_id)
+        echo(f"path written to {frame.path_out} ({len(poses)} poses in the {problem.grid.frame_id} frame)")
+    return result
+
+
 def _write_animation(problem: Problem, result: Result, map_name: str, animation: Path) -> None:
     from llmastar.unknown.animation import write_walk_figures
 
@@ -293,4 +324,4 @@ def _write_figure(problem: Problem, result: Result, map_name: str, figure: Path)
         fail(f"cannot write the figure {figure} ({error.strerror or error}).")
 
 
-plan_command = llm_options()(spec_options()(plan_command))
+plan_command = llm_options()(spec_options()(frame_options()(plan_command)))

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from llmastar.errors import InputError, MapFormatError
+from llmastar.grid.frame import MapFrame
 
 Cell = tuple[int, int]
 
@@ -46,6 +47,14 @@ class Grid:
     name: str = "grid"
     #: Metres per cell when the map says (ROS map_server yaml); lengths a user gives are then in metres.
     resolution: float | None = None
+    #: The pose (x, y, yaw) of the bottom row's lower-left corner in the map frame (ROS's origin), and its name.
+    origin: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    frame_id: str = "map"
+
+    @property
+    def frame(self) -> MapFrame:
+        """The map frame: metres where the map has a resolution, else cells (resolution 1)."""
+        return MapFrame(self.resolution or 1.0, self.origin, self.frame_id)
 
     def __post_init__(self) -> None:
         array = np.array(self.free, dtype=bool, copy=True)

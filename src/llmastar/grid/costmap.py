@@ -17,7 +17,7 @@ nav2's conventions, with the choices they leave open written here:
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -151,4 +151,4 @@ def robot_map(
         multipliers[~robot_free] = 1.0  # never entered; 1 keeps the arrays finite
     name = grid.name if radius <= 0 else f"{grid.name} (radius {length_text(radius, unit)})"
     costmap = Costmap(inflated, costs, multipliers, ", ".join(source) or "none", unit, distance, grid)
-    return RobotMap(Grid(robot_free, name, grid.resolution), costmap)
+    return RobotMap(replace(grid, free=robot_free, name=name), costmap)

@@ -6,12 +6,15 @@ import difflib
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
+
 from llmastar.errors import MapFormatError
 from llmastar.grid.builtin import PAPER_MAPS
 from llmastar.grid.core import Cell, Grid
 from llmastar.grid.image import IMAGE_SUFFIXES, load_image
 from llmastar.grid.movingai import load_movingai
 from llmastar.grid.ros import load_ros
+from llmastar.grid.ros_bag import is_bag, load_bag
 from llmastar.grid.text import load_text
 
 
@@ -22,9 +25,14 @@ class MapSpec:
     grid: Grid
     start: Cell | None = None
     goal: Cell | None = None
+    #: nav2 cost bytes per cell where the map is a costmap (a ROS 2 bag's costmap topic).
+    costs: np.ndarray | None = None
 
 
-FILE_KINDS = "text (.txt), MovingAI (.map), ROS map_server (.yaml) or an image (.png, .pgm, ...)"
+FILE_KINDS = (
+    "text (.txt), MovingAI (.map), ROS map_server (.yaml), a ROS 2 bag (its folder, .db3 or .mcap) "
+    "or an image (.png, .pgm, ...)"
+)
 
 
 def _closest_builtin(name: str) -> str | None:
@@ -37,16 +45,27 @@ def _closest_builtin(name: str) -> str | None:
     return close[0] if close else None
 
 
-def load_map(spec: str, unknown_is_free: bool = False, image_threshold: int = 128) -> MapSpec:
-    """Resolve a built-in map name or a map file; raise MapFormatError with one sentence otherwise."""
+def load_map(
+    spec: str, unknown_is_free: bool = False, image_threshold: int = 128, map_topic: str | None = None
+) -> MapSpec:
+    """Resolve a built-in map name or a map file; raise MapFormatError with one sentence otherwise.
+    `map_topic` is the topic of a ROS 2 bag's map (default /map); it is refused for any other map."""
     builtin = PAPER_MAPS.get(spec.lower())
+    not_a_bag = f"--map-topic names a topic of a ROS 2 bag; {spec} is not one."
     if builtin is not None:
+        if map_topic is not None:
+            raise MapFormatError(not_a_bag)
         return MapSpec(builtin.grid(), builtin.start, builtin.goal)
     path = Path(spec)
     if not path.exists():
         close = _closest_builtin(spec.lower())
         hint = f"; did you mean '{close}'?" if close else f"; built-in maps are {', '.join(PAPER_MAPS)}."
         raise MapFormatError(f"{spec}: no built-in map has this name and no such file exists{hint}")
+    if is_bag(path):
+        bag = load_bag(path, map_topic or "/map", unknown_is_free)
+        return MapSpec(bag.grid, costs=bag.costs)
+    if map_topic is not None:
+        raise MapFormatError(not_a_bag)
     suffix = path.suffix.lower()
     if suffix == ".txt":
         return MapSpec(load_text(path))

@@ -86,4 +86,4 @@ def load_ros(path: Path, unknown_is_free: bool = False) -> Grid:
     free = occupancy < info.free_thresh
     if unknown_is_free:
         free = occupancy <= info.occupied_thresh
-    return Grid(free, name=Path(path).stem, resolution=info.resolution)
+    return Grid(free, name=Path(path).stem, resolution=info.resolution, origin=info.origin)

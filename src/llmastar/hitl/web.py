@@ -24,7 +24,7 @@ from fastapi.responses import HTMLResponse, JSONResponse, RedirectResponse, Resp
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from llmastar.errors import LlmastarError
-from llmastar.hitl import web_maps, web_sessions
+from llmastar.hitl import web_maps, web_nav2, web_sessions
 from llmastar.hitl.guard import COOKIE, guard, presented_token, token_matches
 from llmastar.hitl.page_spec import form_schema
 from llmastar.hitl.server_config import ServerConfig
@@ -70,6 +70,7 @@ def create_app(config: ServerConfig | None = None) -> FastAPI:
         route(app)
     app.include_router(web_maps.router)
     app.include_router(web_sessions.router)
+    app.include_router(web_nav2.router)
     return app
 
 

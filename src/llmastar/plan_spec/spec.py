@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import dataclasses
 import json
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
+import numpy as np
 from pydantic import ConfigDict, Field, TypeAdapter
 from pydantic.dataclasses import dataclass
 from pydantic_core import to_jsonable_python
@@ -15,6 +17,7 @@ from llmastar.advice.steering import VetoRule
 from llmastar.errors import InputError
 from llmastar.grid.core import Cell, Grid, cell_text, parse_cell
 from llmastar.grid.costmap import length_text, robot_map
+from llmastar.grid.frame import Pose
 from llmastar.grid.load import MapSpec
 from llmastar.llm.spec import LlmSettings
 from llmastar.plan_spec.flags import validated
@@ -112,16 +115,20 @@ class PlanSpec:
     def __hash__(self) -> int:
         return hash(json.dumps(self.to_json(), sort_keys=True))
 
-    def problem(self, grid: Grid, start: Cell, goal: Cell) -> Problem:
+    def problem(self, grid: Grid, start: Cell, goal: Cell, costs: np.ndarray | None = None) -> Problem:
         """The query under this spec's motion model and robot: the one way a front end makes a Problem to
-        plan. A start or goal that the robot's footprint cannot stand on is refused in one sentence."""
-        if self.robot.is_point:
+        plan. `costs` are nav2 cost bytes that came with the map (a bag's costmap topic). A start or goal that
+        the robot's footprint cannot stand on is refused in one sentence."""
+        if self.robot.is_point and costs is None:
             return Problem(grid, start, goal, self.motion)
         robot = self.robot
         if robot.costmap is not None and robot.inflation_radius is not None:
             raise InputError("--costmap and --inflation-radius both give costs; choose one.")
+        if costs is not None and (robot.costmap is not None or robot.inflation_radius is not None):
+            given = "--costmap" if robot.costmap is not None else "--inflation-radius"
+            raise InputError(f"the map is a costmap and {given} gives costs too; choose one.")
         made = robot_map(
-            grid, robot.radius, robot.inflation_radius, robot.cost_scaling, robot.cost_weight, robot.costmap
+            grid, robot.radius, robot.inflation_radius, robot.cost_scaling, robot.cost_weight, robot.costmap, costs
         )
         for name, cell in (("start", start), ("goal", goal)):
             if grid.is_free(cell) and not made.grid.is_free(cell):
@@ -134,15 +141,28 @@ class PlanSpec:
         return Problem(made.grid, start, goal, self.motion, made.costmap)
 
     def query_problem(
-        self, loaded: MapSpec, start: str | None, goal: str | None, missing: str, names: tuple[str, str]
+        self,
+        loaded: MapSpec,
+        start: str | None,
+        goal: str | None,
+        missing: str,
+        names: tuple[str, str],
+        poses: Sequence[Pose | None] = (None, None),
     ) -> Problem:
-        """The problem a front end's query asks for: start and goal as typed ('I,J'), else the map's own
-        (`missing` says what to do when it has none), under this spec (see `problem`)."""
-        start_cell = parse_cell(start, names[0]) if start else loaded.start
-        goal_cell = parse_cell(goal, names[1]) if goal else loaded.goal
+        """The problem a front end's query asks for: start and goal as typed ('I,J') or as poses in the map
+        frame, else the map's own (`missing` says what to do when it has none), under this spec (see `problem`)."""
+        cells: list[Cell | None] = []
+        for typed, pose, own, name in zip((start, goal), poses, (loaded.start, loaded.goal), names):
+            if typed and pose is not None:
+                raise InputError(f"give the {name.removeprefix('--')} as a cell or as a pose, not both.")
+            if pose is not None:
+                cells.append(pose_cell(loaded.grid, pose, f"{name}-pose"))
+            else:
+                cells.append(parse_cell(typed, name) if typed else own)
+        start_cell, goal_cell = cells
         if start_cell is None or goal_cell is None:
             raise InputError(missing)
-        return self.problem(loaded.grid, start_cell, goal_cell)
+        return self.problem(loaded.grid, start_cell, goal_cell, loaded.costs)
 
     def replace(self, **changes: Any) -> PlanSpec:
         """A copy with some fields changed, validated again."""
@@ -172,3 +192,15 @@ class PlanSpec:
 _ADAPTER: TypeAdapter[PlanSpec] = TypeAdapter(PlanSpec)
 #: The spec's shared parts by name: a keyword or top-level leaf not among them is a planner option.
 SHARED_FIELDS = frozenset(f.name for f in dataclasses.fields(PlanSpec)) - {"options"}
+
+
+def pose_cell(grid: Grid, pose: Pose, what: str) -> Cell:
+    """The cell a pose in the map frame stands in, refused in one sentence when off the map or in an obstacle."""
+    cell = grid.frame.cell_of(pose.x, pose.y, grid.height)
+    unit = "m" if grid.resolution else "cells"
+    at = f"{what} ({pose.x:g}, {pose.y:g}) {unit} in the {grid.frame_id} frame"
+    if not grid.in_bounds(cell):
+        raise InputError(f"the {at} falls in cell {cell_text(cell)}, off the {grid.height}x{grid.width} map.")
+    if not grid.is_free(cell):
+        raise InputError(f"the {at} falls in cell {cell_text(cell)}, an obstacle.")
+    return cell

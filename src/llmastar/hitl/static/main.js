@@ -22,7 +22,25 @@ const redraw = () => {
   draw($("grid"), view());
   $("start").value = state.map && state.map.start ? state.map.start.join(",") : "";
   $("goal").value = state.map && state.map.goal ? state.map.goal.join(",") : "";
+  $("poses").textContent = posesText(state.map);
 };
+// Where the map has a frame (ROS), the start and goal as poses in metres, with ROS's conventions (grid/frame.py).
+function poseOf(map, cell) {
+  const f = map.frame, [x0, y0, yaw] = f.origin;
+  const lx = (cell[1] + 0.5) * f.resolution, ly = (map.rows.length - 1 - cell[0] + 0.5) * f.resolution;
+  return [x0 + Math.cos(yaw) * lx - Math.sin(yaw) * ly, y0 + Math.sin(yaw) * lx + Math.cos(yaw) * ly];
+}
+function posesText(map) {
+  if (!map || !map.frame) return "";
+  const shown = ["start", "goal"].filter(k => map[k]).map(k => `${k} (${poseOf(map, map[k]).map(v => v.toFixed(3)).join(", ")}) m`);
+  return shown.length ? `in the ${map.frame.frame_id} frame: ${shown.join(", ")}` : "";
+}
+// A map that is no longer the one the selector names (new, uploaded) is named in the selector as such.
+function nameInSelector(label) {
+  let own = $("map").querySelector("option[data-own]");
+  if (!own) { own = document.createElement("option"); own.dataset.own = "1"; own.value = ""; $("map").prepend(own); }
+  own.textContent = label; $("map").value = "";
+}
 const tool = () => document.querySelector("input[name=tool]:checked").value;
 
 async function init() {
@@ -42,6 +60,7 @@ async function init() {
 }
 
 async function pickMap() {
+  if (!$("map").value) return;  // the selector's own entry names the map already shown
   try { state.map = { ...(await getJson(`/api/maps/${encodeURIComponent($("map").value)}`)), edited: false }; }
   catch (failure) { say(failure.message); return; }
   state.upload = null; $("file").value = ""; state.snapshot = null; redraw();
@@ -54,7 +73,7 @@ async function loadUpload() {
   const main = files.find(f => /\.(ya?ml|txt|map)$/i.test(f.name)) || files[0];
   body.append("file", main);
   const other = files.find(f => f !== main); if (other) body.append("image", other);
-  try { state.map = { ...(await postForm("/api/map-preview", body)), edited: false }; state.upload = body; say(`loaded ${state.map.name}.`, true); }
+  try { state.map = { ...(await postForm("/api/map-preview", body)), edited: false }; state.upload = body; say(`loaded ${state.map.name}.`, true); nameInSelector(`(file: ${state.map.name})`); }
   catch (failure) { say(failure.message); return; }
   state.snapshot = null; redraw();
 }
@@ -62,7 +81,8 @@ async function loadUpload() {
 function newMap() {
   try { state.map = blankMap(Number($("new_rows").value), Number($("new_cols").value)); }
   catch (failure) { say(failure.message); return; }
-  state.upload = null; state.snapshot = null; say(`a new ${state.map.rows.length}x${state.map.rows[0].length} map: paint walls by dragging.`, true); redraw();
+  state.upload = null; state.snapshot = null; say(`a new ${state.map.rows.length}x${state.map.rows[0].length} map: paint walls by dragging.`, true);
+  nameInSelector(`(new ${state.map.rows.length}x${state.map.rows[0].length} map)`); redraw();
 }
 
 function planForm() {

@@ -1,6 +1,7 @@
-"""README's examples are run as a reader would copy them: each fenced Python block runs in a fresh interpreter,
-and the output each `print(...)  # comment` states is what it prints (`...` stands for any text); every command
-of the "Using it" block runs and exits 0. So a README that drifts from the code fails here, not in a user's
+"""The examples of README.md and the docs site are run as a reader would copy them: each fenced Python block runs
+in a fresh interpreter, and the output each `print(...)  # comment` states is what it prints (`...` stands for
+any text); every command of getting started's "First plans" block runs and exits 0, and so do the robot, ROS 2
+and memory commands of the guides. So documentation that drifts from the code fails here, not in a user's
 hands."""
 
 from __future__ import annotations
@@ -24,8 +25,12 @@ STATED = re.compile(r"^\s*print\(.*\)\s+#\s*(.+?)\s*$")
 pytestmark = pytest.mark.slow
 
 
+#: The pages whose Python blocks run.
+PAGES = ("README.md", "docs/getting-started.md", "docs/guides/robots.md")
+
+
 def blocks() -> list[str]:
-    return BLOCK.findall((ROOT / "README.md").read_text(encoding="utf-8"))
+    return [block for page in PAGES for block in BLOCK.findall((ROOT / page).read_text(encoding="utf-8"))]
 
 
 def stated(block: str) -> list[str]:
@@ -52,15 +57,15 @@ def test_each_readme_python_block_prints_what_its_comments_say(index):
 OWN_MAP = ROOT / "tests" / "data" / "shared" / "benchmarks" / "movingai" / "random512-10-0.map"
 
 
-def section_commands(heading: str) -> list[str]:
-    """The commands of the first bash block under README's `heading`, comments removed."""
-    section = (ROOT / "README.md").read_text(encoding="utf-8").split(f"## {heading}", 1)[1]
+def section_commands(heading: str, page: str = "docs/getting-started.md") -> list[str]:
+    """The commands of the first bash block under the page's `heading`, comments removed."""
+    section = (ROOT / page).read_text(encoding="utf-8").split(f"## {heading}", 1)[1]
     block = section.split("```bash\n", 1)[1].split("```", 1)[0]
     return [line.split("  #", 1)[0].strip() for line in block.splitlines() if line.strip()]
 
 
 def using_it_commands() -> list[str]:
-    return section_commands("Using it")
+    return section_commands("First plans")
 
 
 def run_in(folder: Path, command: str) -> subprocess.CompletedProcess:
@@ -118,7 +123,7 @@ def test_every_using_it_command_runs_and_exits_zero(chain, tmp_path):
 
 def test_every_robot_command_runs_on_the_ros_example_and_says_what_the_robot_is(tmp_path):
     shutil.copytree(ROOT / "docs" / "examples", tmp_path / "docs" / "examples")
-    commands = section_commands("A robot with a size")
+    commands = section_commands("A robot with a size", "docs/guides/robots.md")
     assert len(commands) >= 4 and all(c.startswith(".venv/bin/llmastar ") for c in commands)
     for command in commands:
         done = run_in(tmp_path, command)
@@ -128,9 +133,9 @@ def test_every_robot_command_runs_on_the_ros_example_and_says_what_the_robot_is(
 
 
 def test_the_memory_commands_walk_as_the_readme_says(tmp_path):
-    """The two walks of "What the robot remembers": the second, with the first's memory, as README states it."""
-    first, second = section_commands("What the robot remembers")
-    told = (ROOT / "README.md").read_text(encoding="utf-8").split("## What the robot remembers", 1)[1]
+    """The two walks of "What the robot remembers": the second, with the first's memory, as the guide states it."""
+    first, second = section_commands("What the robot remembers", "docs/guides/unknown-terrain.md")
+    told = (ROOT / "docs/guides/unknown-terrain.md").read_text(encoding="utf-8").split("## What the robot remembers", 1)[1]
     walked = [run_in(tmp_path, command) for command in (first, second)]
     assert all(done.returncode == 0 for done in walked), walked[-1].stderr
     assert "path length 35 cells" in walked[0].stdout and "13 replans" in walked[0].stdout
@@ -138,3 +143,15 @@ def test_the_memory_commands_walk_as_the_readme_says(tmp_path):
     assert "path length 32 cells" in walked[1].stdout and "0 replans" in walked[1].stdout
     assert "191 cells in all" in walked[1].stdout and "prior memory" in walked[1].stdout
     assert "walks 35 cells" in told and "13 replans and 1,052 cells" in told and "0 replans and 191 cells" in told
+
+
+def test_every_ros2_command_plans_from_pose_to_pose_and_writes_its_path(tmp_path):
+    shutil.copytree(ROOT / "docs" / "examples", tmp_path / "docs" / "examples")
+    commands = section_commands("On a ROS 2 robot", "docs/guides/robots.md")
+    assert len(commands) >= 3 and all("--path-out" in c for c in commands)
+    for command in commands:
+        done = run_in(tmp_path, command)
+        assert done.returncode == 0, f"{command}: {done.stderr[-500:]}"
+        assert "path written to" in done.stdout, done.stdout
+    assert (tmp_path / "plan" / "metadata.yaml").exists() and (tmp_path / "plan.csv").exists()
+    assert (tmp_path / "plan.json").exists()
