@@ -142,12 +142,12 @@ def cells_along(points: Sequence[Cell], legal: Callable[[Cell, Cell], bool] | No
     merged = [chain[0]]
     k = 1
     while k < len(chain):
-        before, ahead = merged[-1], chain[k + 1] if k + 1 < len(chain) else None
-        if ahead is not None and abs(ahead[0] - before[0]) == 1 and abs(ahead[1] - before[1]) == 1:
-            if legal(before, ahead):
-                merged.append(ahead)
-                k += 2
-                continue
+        before, ahead = merged[-1], chain[min(k + 1, len(chain) - 1)]
+        diagonal = abs(ahead[0] - before[0]) == 1 and abs(ahead[1] - before[1]) == 1
+        if k + 1 < len(chain) and diagonal and legal(before, ahead):
+            merged.append(ahead)
+            k += 2
+            continue
         merged.append(chain[k])
         k += 1
     return merged
