@@ -25,6 +25,7 @@ def test_a_cell_centre_by_hand() -> None:
     assert frame.cell_of(10.25, 20.25, 3) == (2, 0)
     assert frame.cell_of(11.99, 21.49, 3) == (0, 3)
     assert frame.cell_of(9.99, 20.0, 3) == (2, -1)  # off the map to the left
+    assert frame.cell_of(1e308, -1e308, 3) == (-1, -1)  # far enough to overflow: off the map, not an error
 
 
 def test_a_rotated_origin_turns_the_map_about_its_corner() -> None:

@@ -113,6 +113,13 @@ def test_a_robot_s_footprint_is_drawn_apart_from_the_walls(server, browser):
         const at = (i, j) => Array.from(c.getImageData(j * s + s / 2, i * s + s / 2, 1, 1).data.slice(0, 3));
         return { footprint: at(5, 8), wall: at(5, 11) }; }""")
     assert colours["footprint"] == [0xD8, 0xB3, 0x65] and colours["wall"] == [0x33, 0x33, 0x33]
+    # The path pulled straight by line of sight is drawn over the cells, its length beside the cell path's.
+    assert "smoothed length" in page.inner_text("#metrics")
+    teal = page.evaluate("""() => { const c = document.getElementById('grid').getContext('2d');
+        const d = c.getImageData(0, 0, 640, 640).data; let n = 0;
+        for (let k = 0; k < d.length; k += 4) if (d[k] === 0 && d[k + 1] === 0x99 && d[k + 2] === 0x99) n++;
+        return n; }""")
+    assert teal > 100
     page.close()
 
 

@@ -47,9 +47,10 @@ class MapFrame:
         dx, dy = x - x0, y - y0
         local_x = math.cos(theta) * dx + math.sin(theta) * dy
         local_y = -math.sin(theta) * dx + math.cos(theta) * dy
-        column = math.floor(local_x / self.resolution)
-        row_from_bottom = math.floor(local_y / self.resolution)
-        return (height - 1 - row_from_bottom, column)
+        across, up = local_x / self.resolution, local_y / self.resolution
+        if not (math.isfinite(across) and math.isfinite(up)):
+            return (-1, -1)  # a pose at no finite place is off every map
+        return (height - 1 - math.floor(up), math.floor(across))
 
     def poses(self, path: list[Cell], height: int) -> list[Pose]:
         """The path as poses, each facing the next cell (the last keeps the previous heading), as nav2 hands

@@ -84,8 +84,9 @@ def proposal_event(proposal: Proposal, index: int, problem: Problem) -> dict[str
     return event
 
 
-#: Said with the ending only when the plan had them: the vetoes in force, why no path was found, the robot.
-FINISHED_OPTIONAL = ("veto", "vetoed", "no_path_reason", "robot")
+#: Said with the ending only when the plan had them: the vetoes in force, why no path was found, the robot, the
+#: path pulled straight by line of sight (every found path has one; the page draws it).
+FINISHED_OPTIONAL = ("veto", "vetoed", "no_path_reason", "robot", "any_angle_path", "any_angle_length")
 
 
 def finished_event(record: dict[str, Any]) -> dict[str, Any]:

@@ -20,6 +20,7 @@ from llmastar.hitl.script import Script
 from llmastar.hitl.session_view import View, expanded_view, finished_view, stage_event, stage_view
 from llmastar.plan_spec import PlanSpec
 from llmastar.report import result_record
+from llmastar.search.any_angle import smoothed
 from llmastar.search.planners import Planner
 from llmastar.search.problem import Problem
 from llmastar.search.result import Result
@@ -232,7 +233,7 @@ class PlannerSide:
             result = self._planner.plan(self.problem, trace=True)
             if "llm_error" in result.extras:  # name the transcript, never the session's temporary file
                 result.extras["llm_error"] = self._record.private(result.extras["llm_error"])
-            record = result_record(result, self.problem, self.map_name)
+            record = result_record(smoothed(self.problem, result), self.problem, self.map_name)
             with self._lock:
                 if not self._current_locked():
                     return  # an undo replaced this run

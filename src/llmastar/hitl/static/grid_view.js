@@ -4,7 +4,7 @@
 export const COLOURS = {
   obstacle: "#333", free: "#fff", closed: "#6baed6", open: "#c6dbef", path: "#f90", subgoal: "#8c564b",
   key: "#e377c2", start: "#2a2", goal: "#d22", proposal: "#a0f", selected: "#0cc", prefer: "#1a9850",
-  avoid: "#d73027", walk: "#111", footprint: "#d8b365",
+  avoid: "#d73027", walk: "#111", footprint: "#d8b365", anyAngle: "#099",
 };
 export const SIDE = 640;
 
@@ -36,6 +36,11 @@ export function draw(canvas, view) {
   if (snap.walk && snap.walk.length > 1) {  // the robot's walk in terrain it had not seen
     ctx.strokeStyle = COLOURS.walk; ctx.lineWidth = Math.max(2, s / 5); ctx.beginPath();
     snap.walk.forEach(([i, j], k) => k ? ctx.lineTo(j * s + s / 2, i * s + s / 2) : ctx.moveTo(j * s + s / 2, i * s + s / 2));
+    ctx.stroke();
+  }
+  if (snap.any_angle && snap.any_angle.length > 1) {  // the path pulled straight by line of sight, over the cells
+    ctx.strokeStyle = COLOURS.anyAngle; ctx.lineWidth = Math.max(2, s / 6); ctx.beginPath();
+    snap.any_angle.forEach(([i, j], k) => k ? ctx.lineTo(j * s + s / 2, i * s + s / 2) : ctx.moveTo(j * s + s / 2, i * s + s / 2));
     ctx.stroke();
   }
   fill(view.start ? [view.start] : [], COLOURS.start); fill(view.goal ? [view.goal] : [], COLOURS.goal);

@@ -136,7 +136,8 @@ function apply(data) {
     `LLM calls ${snap.llm_calls ?? 0}`, `tokens ${snap.prompt_tokens ?? 0} prompt + ${snap.completion_tokens ?? 0} completion`];
   if (f && f.type === "finished") {
     lines.unshift(`status ${f.status}`, `path length ${f.path_length}`, `MDT ${f.mdt}`, `search complexity ${f.search_complexity}`);
-    state.snapshot = { ...snap, path: f.path };
+    if (f.any_angle_length != null) lines.splice(2, 0, `smoothed length ${f.any_angle_length.toFixed(2)} (cells ${f.cost.toFixed(2)})`);
+    state.snapshot = { ...snap, path: f.path, any_angle: f.any_angle_path };
   }
   $("metrics").textContent = lines.join("\n");
   redraw();
