@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Sequence
 from typing import Any
 
 from fastapi import APIRouter, Depends
@@ -105,7 +106,7 @@ def _stamped(pose: Pose, frame_id: str) -> dict[str, Any]:
     }
 
 
-def _answer(code: int, message: str, began: float, poses: list[Pose] = (), frame_id: str = "map") -> dict[str, Any]:  # type: ignore[assignment]
+def _answer(code: int, message: str, began: float, poses: Sequence[Pose] = (), frame_id: str = "map") -> dict[str, Any]:
     spent = time.perf_counter() - began
     return {
         "path": {
@@ -121,7 +122,7 @@ def _answer(code: int, message: str, began: float, poses: list[Pose] = (), frame
 @router.post("/api/compute_path_to_pose")
 def compute_path_to_pose(request: ComputePathToPose, config: ServerConfig = Depends(server_config)) -> dict[str, Any]:
     from llmastar.pose_plan import handed_poses
-    from llmastar.registry import build_planner, planners
+    from llmastar.registry import build_planner, planner_entry, planners
     from llmastar.search.any_angle import smoothed
 
     began = time.perf_counter()
@@ -129,7 +130,10 @@ def compute_path_to_pose(request: ComputePathToPose, config: ServerConfig = Depe
     grid = loaded.grid
     name = request.planner_id or "astar"
     if name not in planners():
-        return _answer(INVALID_PLANNER, f"there is no planner {name!r}; planners: {', '.join(planners())}.", began)
+        known = ", ".join(planners())
+        return _answer(
+            INVALID_PLANNER, f"there is no planner {name!r}; planners: {known}.", began, frame_id=grid.frame_id
+        )
     for part, given in (("goal", request.goal), ("start", request.start if request.use_start else None)):
         if given is not None and given.header.frame_id not in ("", grid.frame_id):
             return _answer(
@@ -147,7 +151,8 @@ def compute_path_to_pose(request: ComputePathToPose, config: ServerConfig = Depe
         from_cell = grid.frame.cell_of(start.x, start.y, grid.height) if start is not None else loaded.start
         assert from_cell is not None  # a map without a start answered TF_ERROR above
         to_cell = grid.frame.cell_of(goal.x, goal.y, grid.height)
-        spec = PlanSpec.of(name, llm=next(iter(config.llms.values())))  # an LLM planner asks the server's first LLM
+        advised = planner_entry(name).needs_advisor  # an advised planner asks the server's first LLM
+        spec = PlanSpec.of(name, llm=next(iter(config.llms.values()))) if advised else PlanSpec.of(name)
         problem = spec.problem(grid, from_cell, to_cell, loaded.costs)
         result = build_planner(spec).plan(problem)
     except InputError as error:
@@ -156,7 +161,10 @@ def compute_path_to_pose(request: ComputePathToPose, config: ServerConfig = Depe
         raise BadRequest(str(error)) from None
     if not result.found:
         return _answer(
-            CODES.get(result.status, UNKNOWN), f"no path: {result.status.value}.", began, frame_id=grid.frame_id
+            CODES.get(result.status, UNKNOWN),
+            f"no path: {result.status.value.replace('_', ' ')}.",
+            began,
+            frame_id=grid.frame_id,
         )
     if request.smooth:
         result = smoothed(problem, result)
