@@ -62,6 +62,9 @@ def test_ros_map_thresholds_negate_and_unknown(tmp_path):
     assert load_ros(tmp_path / "m.yaml", unknown_is_free=True).free.tolist() == [[True, False, True]]
     (tmp_path / "m.yaml").write_text(yaml_text.format(neg=1))
     assert load_ros(tmp_path / "m.yaml").free.tolist() == [[False, True, False]]
+    (tmp_path / "m.yaml").write_text(yaml_text.format(neg=0).replace("resolution: 0.05", "resolution: 0"))
+    with pytest.raises(MapFormatError, match="'resolution' must be positive"):  # poses would divide by it
+        load_ros(tmp_path / "m.yaml")
 
 
 def test_image_threshold(tmp_path):

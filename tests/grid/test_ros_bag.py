@@ -108,6 +108,9 @@ def test_bad_bags_are_one_sentence_each(tmp_path) -> None:
     )
     with pytest.raises(MapFormatError, match=r"says 5x6 cells but holds 20 values"):
         load_map(str(wrong))
+    flat = write_bag(tmp_path / "flat", [("/map", "nav_msgs/msg/OccupancyGrid", grid_message(ROOM, 0.0, (0, 0, 0)))])
+    with pytest.raises(MapFormatError, match=r"resolution of 0 m a cell; it must be positive"):
+        load_map(str(flat))
     with Writer(tmp_path / "empty", version=9) as writer:
         writer.add_connection("/map", "nav_msgs/msg/OccupancyGrid", typestore=STORE)
     with pytest.raises(MapFormatError, match="holds no message on /map"):

@@ -67,9 +67,12 @@ def read_ros_info(path: Path) -> RosMapInfo:
     if not isinstance(origin, list) or len(origin) != 3:
         raise MapFormatError(f"{source}: 'origin' must be a list [x, y, yaw].")
     image_path = Path(image) if Path(image).is_absolute() else path.parent / image
+    resolution = _number(meta, "resolution", source, 0.05)
+    if not resolution > 0:
+        raise MapFormatError(f"{source}: 'resolution' must be positive (metres a cell), not {resolution:g}.")
     return RosMapInfo(
         image=image_path,
-        resolution=_number(meta, "resolution", source, 0.05),
+        resolution=resolution,
         origin=(float(origin[0]), float(origin[1]), float(origin[2])),
         occupied_thresh=occupied,
         free_thresh=free,

@@ -94,6 +94,10 @@ def load_bag(path: Path, topic: str = "/map", unknown_is_free: bool = False) -> 
     origin = info.origin
     name = f"{path.stem if path.is_file() else path.name}{topic.replace('/', '-')}"
     resolution = float(info.resolution)
+    if not (resolution > 0 and math.isfinite(resolution)):
+        raise MapFormatError(
+            f"{path}: the map on {topic} has a resolution of {resolution:g} m a cell; it must be positive."
+        )
     pose = (float(origin.position.x), float(origin.position.y), _yaw(origin.orientation))
     frame_id = message.header.frame_id or "map"
     if "costmap" in topic:
