@@ -10,7 +10,7 @@ from typing import Any
 
 from llmastar.grid.frame import Pose
 from llmastar.grid.load import load_map
-from llmastar.grid.path_out import write_path
+from llmastar.grid.path_out import check_path_out, write_path
 from llmastar.plan_spec import PlanSpec
 from llmastar.registry import build_planner
 from llmastar.search.any_angle import smoothed
@@ -27,7 +27,9 @@ class PosePlan:
     frame_id: str
 
     def write(self, out: Path | str) -> None:
-        """The poses as .json, .csv, else a ROS 2 bag folder with one nav_msgs/msg/Path on /plan."""
+        """The poses as .json, .csv, else a ROS 2 bag folder with one nav_msgs/msg/Path on /plan (a new one: an
+        existing folder is an InputError, as on the command line)."""
+        check_path_out(Path(out))
         write_path(Path(out), self.poses, self.frame_id)
 
 

@@ -55,12 +55,7 @@ def frame_record(problem: Problem, result: Result) -> dict[str, Any]:
     grid = problem.grid
     frame = grid.frame
     record: dict[str, Any] = {
-        "frame": {
-            "frame_id": frame.frame_id,
-            "resolution": frame.resolution,
-            "origin": list(frame.origin),
-            "unit": "m" if grid.resolution else "cells",
-        },
+        "frame": {**frame.describe(), "unit": "m" if grid.resolution else "cells"},
         "path_poses": [[p.x, p.y, p.yaw] for p in frame.poses(list(result.path), grid.height)],
     }
     corners = result.extras.get("any_angle_path")

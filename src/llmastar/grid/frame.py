@@ -30,6 +30,10 @@ class MapFrame:
     origin: tuple[float, float, float] = (0.0, 0.0, 0.0)
     frame_id: str = "map"
 
+    def describe(self) -> dict[str, object]:
+        """What records and the page say of the frame."""
+        return {"frame_id": self.frame_id, "resolution": self.resolution, "origin": list(self.origin)}
+
     def pose_of(self, cell: Cell, height: int, yaw: float = 0.0) -> Pose:
         """The centre of `cell` in the map frame."""
         local_x = (cell[1] + 0.5) * self.resolution
@@ -65,6 +69,16 @@ class MapFrame:
                 yaw = posed[-1].yaw if posed else 0.0
             posed.append(Pose(centre.x, centre.y, yaw))
         return posed
+
+
+def yaw_of(x: float, y: float, z: float, w: float) -> float:
+    """The yaw (rotation about z) of a quaternion, as ROS messages carry a pose's orientation."""
+    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+
+def quaternion_of(yaw: float) -> tuple[float, float, float, float]:
+    """The quaternion (x, y, z, w) of a rotation by `yaw` about z."""
+    return (0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2))
 
 
 def parse_pose(text: str, flag: str) -> Pose:

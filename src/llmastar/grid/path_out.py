@@ -5,13 +5,12 @@ from __future__ import annotations
 
 import csv
 import json
-import math
 import shutil
 from collections.abc import Sequence
 from pathlib import Path
 
 from llmastar.errors import InputError
-from llmastar.grid.frame import Pose
+from llmastar.grid.frame import Pose, quaternion_of
 
 PATH_TOPIC = "/plan"
 
@@ -59,7 +58,7 @@ def _write_bag(out: Path, poses: Sequence[Pose], frame_id: str, stamp_ns: int) -
             header=header,
             pose=types["geometry_msgs/msg/Pose"](
                 position=point(x=p.x, y=p.y, z=0.0),
-                orientation=quaternion(x=0.0, y=0.0, z=math.sin(p.yaw / 2), w=math.cos(p.yaw / 2)),
+                orientation=quaternion(**dict(zip("xyzw", quaternion_of(p.yaw)))),
             ),
         )
         for p in poses

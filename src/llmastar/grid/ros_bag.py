@@ -18,6 +18,7 @@ import numpy as np
 
 from llmastar.errors import MapFormatError
 from llmastar.grid.core import Grid
+from llmastar.grid.frame import yaw_of
 
 BAG_SUFFIXES = (".db3", ".mcap")
 MAP_TYPE = "nav_msgs/msg/OccupancyGrid"
@@ -65,12 +66,6 @@ def _latest(path: Path, topic: str) -> Any:
         raise MapFormatError(f"{path}: not a readable ROS 2 bag ({str(error).splitlines()[0]}).") from None
 
 
-def _yaw(orientation: Any) -> float:
-    """The yaw of a quaternion (the rotation about z a map's origin may have)."""
-    q = orientation
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-
-
 def cost_bytes(percent: np.ndarray) -> np.ndarray:
     """nav2's costmap values as published (0-100, -1) back to its cost bytes (0-255)."""
     costs = np.rint(1 + (percent.astype(np.float64) - 1) * 251 / 97).astype(np.int64)
@@ -98,7 +93,11 @@ def load_bag(path: Path, topic: str = "/map", unknown_is_free: bool = False) -> 
         raise MapFormatError(
             f"{path}: the map on {topic} has a resolution of {resolution:g} m a cell; it must be positive."
         )
-    pose = (float(origin.position.x), float(origin.position.y), _yaw(origin.orientation))
+    pose = (
+        float(origin.position.x),
+        float(origin.position.y),
+        yaw_of(origin.orientation.x, origin.orientation.y, origin.orientation.z, origin.orientation.w),
+    )
     frame_id = message.header.frame_id or "map"
     if "costmap" in topic:
         costs = cost_bytes(values)

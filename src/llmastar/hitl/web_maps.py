@@ -94,14 +94,9 @@ def map_view(loaded: MapSpec, name: str) -> dict[str, Any]:
         "rows": format_text(loaded.grid).splitlines(),
         "start": list(loaded.start) if loaded.start else None,
         "goal": list(loaded.goal) if loaded.goal else None,
-        **({"frame": frame_view(loaded)} if loaded.grid.resolution else {}),
+        # A map with a frame (ROS): the page shows the start and goal in metres.
+        **({"frame": loaded.grid.frame.describe()} if loaded.grid.resolution else {}),
     }
-
-
-def frame_view(loaded: MapSpec) -> dict[str, Any]:
-    """The map frame of a map that has one (ROS), so the page shows the start and goal in metres."""
-    grid = loaded.grid
-    return {"frame_id": grid.frame_id, "resolution": grid.resolution, "origin": list(grid.origin)}
 
 
 async def load_upload(file: UploadFile, image: UploadFile | None, folder: Path, limit: int) -> tuple[MapSpec, str]:

@@ -8,7 +8,6 @@ HTTP 200 whatever the error code, as an action's result is."""
 
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Sequence
 from typing import Any
@@ -17,7 +16,7 @@ from fastapi import APIRouter, Depends
 from pydantic import BaseModel, ConfigDict, Field
 
 from llmastar.errors import InputError, LlmastarError
-from llmastar.grid.frame import Pose
+from llmastar.grid.frame import Pose, quaternion_of, yaw_of
 from llmastar.hitl.server_config import ServerConfig
 from llmastar.hitl.web_maps import resolve_map_name
 from llmastar.hitl.web_state import BadRequest, server_config
@@ -92,8 +91,7 @@ class ComputePathToPose(BaseModel):
 
 def _pose(message: PoseStamped) -> Pose:
     q = message.pose.orientation
-    yaw = math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-    return Pose(message.pose.position.x, message.pose.position.y, yaw)
+    return Pose(message.pose.position.x, message.pose.position.y, yaw_of(q.x, q.y, q.z, q.w))
 
 
 def _stamped(pose: Pose, frame_id: str) -> dict[str, Any]:
@@ -101,7 +99,7 @@ def _stamped(pose: Pose, frame_id: str) -> dict[str, Any]:
         "header": {"frame_id": frame_id, "stamp": {"sec": 0, "nanosec": 0}},
         "pose": {
             "position": {"x": pose.x, "y": pose.y, "z": 0.0},
-            "orientation": {"x": 0.0, "y": 0.0, "z": math.sin(pose.yaw / 2), "w": math.cos(pose.yaw / 2)},
+            "orientation": dict(zip("xyzw", quaternion_of(pose.yaw))),
         },
     }
 

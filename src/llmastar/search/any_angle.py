@@ -22,59 +22,36 @@ from llmastar.search.result import Result
 
 @njit(cache=True, nogil=True)
 def supercover(r0: int, c0: int, r1: int, c1: int) -> np.ndarray:
-    """Every cell the segment between the two centres passes through, in order, as rows of (row, column)."""
-    dr, dc = r1 - r0, c1 - c0
-    rstep = 1 if dr >= 0 else -1
-    cstep = 1 if dc >= 0 else -1
-    dr, dc = abs(dr), abs(dc)
-    out = np.empty((2 * (dr + dc) + 1, 2), dtype=np.int64)
-    n = 0
-    out[n, 0], out[n, 1] = r0, c0
-    n += 1
-    r, c = r0, c0
-    if dc >= dr:
-        error = previous = dc
-        for _ in range(dc):
-            c += cstep
-            error += 2 * dr
-            if error > 2 * dc:
-                r += rstep
-                error -= 2 * dc
-                if error + previous < 2 * dc:
-                    out[n, 0], out[n, 1] = r - rstep, c
-                    n += 1
-                elif error + previous > 2 * dc:
-                    out[n, 0], out[n, 1] = r, c - cstep
-                    n += 1
-                else:
-                    out[n, 0], out[n, 1] = r - rstep, c
-                    out[n + 1, 0], out[n + 1, 1] = r, c - cstep
-                    n += 2
-            out[n, 0], out[n, 1] = r, c
-            n += 1
-            previous = error
-    else:
-        error = previous = dr
-        for _ in range(dr):
-            r += rstep
-            error += 2 * dc
-            if error > 2 * dr:
-                c += cstep
-                error -= 2 * dr
-                if error + previous < 2 * dr:
-                    out[n, 0], out[n, 1] = r, c - cstep
-                    n += 1
-                elif error + previous > 2 * dr:
-                    out[n, 0], out[n, 1] = r - rstep, c
-                    n += 1
-                else:
-                    out[n, 0], out[n, 1] = r, c - cstep
-                    out[n + 1, 0], out[n + 1, 1] = r - rstep, c
-                    n += 2
-            out[n, 0], out[n, 1] = r, c
-            n += 1
-            previous = error
-    return out[:n]
+    """Every cell the segment between the two centres passes through, in order, as rows of (row, column). Walked
+    along its major axis (`m`); where it steps along the minor one (`n`) it passes through the cell behind on one
+    axis or the other, or exactly through their corner (then both)."""
+    at = np.array([r0, c0])
+    step = np.array([1 if r1 >= r0 else -1, 1 if c1 >= c0 else -1])
+    span = np.array([abs(r1 - r0), abs(c1 - c0)])
+    m = 1 if span[1] >= span[0] else 0
+    n = 1 - m
+    out = np.empty((2 * (span[0] + span[1]) + 1, 2), dtype=np.int64)
+    out[0] = at
+    k = 1
+    error = previous = span[m]
+    for _ in range(span[m]):
+        at[m] += step[m]
+        error += 2 * span[n]
+        if error > 2 * span[m]:
+            at[n] += step[n]
+            error -= 2 * span[m]
+            if error + previous <= 2 * span[m]:  # behind on the minor axis (also at an exact corner)
+                out[k] = at
+                out[k, n] -= step[n]
+                k += 1
+            if error + previous >= 2 * span[m]:  # behind on the major axis (also at an exact corner)
+                out[k] = at
+                out[k, m] -= step[m]
+                k += 1
+        out[k] = at
+        k += 1
+        previous = error
+    return out[:k]
 
 
 @njit(cache=True, nogil=True)
