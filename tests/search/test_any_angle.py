@@ -98,3 +98,15 @@ def test_a_shortcut_never_crosses_costlier_cells() -> None:
 
     assert len(corners) < len(result.path)  # it did shortcut, along the cheap row
     assert sum(charge(a, b) for a, b in zip(corners, corners[1:])) <= result.cost + 1e-9
+
+
+def test_theta_star_honours_its_budgets() -> None:
+    """The expansion budget stops the search; the time budget, looked at when it ends, drops a path found late."""
+    from llmastar.search.budget import Budget
+    from llmastar.search.result import Status
+
+    problem = Problem(Grid(np.ones((30, 40), dtype=bool), "open"), (2, 3), (27, 35))
+    assert ThetaStar().plan(problem, Budget(max_expansions=3)).status is Status.BUDGET_EXPANSIONS
+    late = ThetaStar().plan(problem, Budget(max_seconds=0.0))
+    assert late.status is Status.BUDGET_SECONDS and late.path == ()
+    assert ThetaStar().plan(problem, Budget(max_seconds=60.0)).found

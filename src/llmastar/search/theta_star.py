@@ -146,8 +146,8 @@ class ThetaStar:
         )
         search_s = time.perf_counter() - search_start
         status = {1: Status.FOUND, 2: Status.NO_PATH, 0: Status.BUDGET_EXPANSIONS}[code]
-        if budget.max_seconds is not None and search_s > budget.max_seconds and status is not Status.FOUND:
-            status = Status.BUDGET_SECONDS
+        if budget.max_seconds is not None and search_s > budget.max_seconds:
+            status = Status.BUDGET_SECONDS  # looked at when the search ends: a path found too late is not kept
         stats = SearchStats(
             expanded=expanded,
             open_size=int((state == OPEN).sum()),
